@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# The test command (`npm test`): installs what the tests need, builds, runs every test.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+[ -d node_modules ] || npm ci
+bash scripts/ensure-chromium.sh
+npm run build --silent
+# Node's test runner over the unit, CLI and browser tests; one file at a time keeps the
+# software-rendered browser tests off each other's cores.
+node --import tsx --test --test-concurrency=1 test/*.test.ts test/browser/*.test.ts

@@ -1,0 +1,19 @@
+/**
+ * structural-color physics core: plain TypeScript, no three.js. The renderer, the CLI and the
+ * tests all build their textures from these functions.
+ */
+export * from './errors.js';
+export * from './spectral-grid.js';
+export * from './illuminants.js';
+export * from './colorimetry.js';
+export * from './colour-difference.js';
+export * from './gamut.js';
+export * from './interference.js';
+export * from './thin-film.js';
+export * from './grating.js';
+export * from './texture-data.js';
+export * from './reflectance-texture.js';
+export * from './micro-opd-texture.js';
+export * from './intensity-texture.js';
+export * from './thickness-maps.js';
+export * from './textures.js';

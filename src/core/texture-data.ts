@@ -1,0 +1,62 @@
+/**
+ * Plain-data textures: a Float32Array of RGBA texels plus a descriptor of its axes, ranges,
+ * units and normalisation. The renderer uploads these as they are; the CLI writes them to
+ * disk with the descriptor as JSON.
+ *
+ * Sampling convention (all textures): texel i of an axis with n samples sits at
+ *   x_i = min + i (max − min) / (n − 1),
+ * i.e. texel centres on the end points, so a bilinear lookup at
+ *   u = ((x − min) / (max − min) · (n − 1) + 0.5) / n
+ * is exact at both ends and never reads past them.
+ */
+
+export interface TextureAxis {
+  /** What the axis is, e.g. 'opd_nm', 'waves', 'L·N'. */
+  readonly quantity: string;
+  readonly unit: string;
+  readonly min: number;
+  readonly max: number;
+  readonly samples: number;
+  /** Short human text for previews and manifests. */
+  readonly label: string;
+}
+
+export interface TextureData {
+  readonly name: string;
+  readonly description: string;
+  readonly width: number;
+  readonly height: number;
+  /** RGBA, row-major, row 0 first (v = axis min), width·height·4 floats. */
+  readonly data: Float32Array;
+  readonly uAxis: TextureAxis;
+  readonly vAxis: TextureAxis;
+  /** What each channel stores. */
+  readonly channels: readonly [string, string, string, string];
+  /** Extra facts: normalisation constants, structure parameters, units of the values. */
+  readonly meta: Readonly<Record<string, unknown>>;
+}
+
+/** Coordinate of sample i on an axis, by the convention above. */
+export function axisValue(axis: TextureAxis, i: number): number {
+  return axis.samples === 1 ? axis.min : axis.min + (i * (axis.max - axis.min)) / (axis.samples - 1);
+}
+
+/**
+ * CPU bilinear lookup (what the GPU's LINEAR filter does, in double precision) at axis
+ * coordinates (x, y), clamped to the axes' ranges. Returns RGBA.
+ */
+export function sampleBilinear(tex: TextureData, x: number, y: number): [number, number, number, number] {
+  const fx = tex.uAxis.samples === 1 ? 0 : ((x - tex.uAxis.min) / (tex.uAxis.max - tex.uAxis.min)) * (tex.uAxis.samples - 1);
+  const fy = tex.vAxis.samples === 1 ? 0 : ((y - tex.vAxis.min) / (tex.vAxis.max - tex.vAxis.min)) * (tex.vAxis.samples - 1);
+  const cx = Math.min(Math.max(fx, 0), tex.width - 1), cy = Math.min(Math.max(fy, 0), tex.height - 1);
+  const x0 = Math.min(Math.floor(cx), tex.width - 2 < 0 ? 0 : tex.width - 2), y0 = Math.min(Math.floor(cy), tex.height - 2 < 0 ? 0 : tex.height - 2);
+  const x1 = Math.min(x0 + 1, tex.width - 1), y1 = Math.min(y0 + 1, tex.height - 1);
+  const tx = cx - x0, ty = cy - y0;
+  const out: [number, number, number, number] = [0, 0, 0, 0];
+  for (let c = 0; c < 4; c++) {
+    const a = tex.data[(y0 * tex.width + x0) * 4 + c], b = tex.data[(y0 * tex.width + x1) * 4 + c];
+    const d = tex.data[(y1 * tex.width + x0) * 4 + c], e = tex.data[(y1 * tex.width + x1) * 4 + c];
+    out[c] = (a * (1 - tx) + b * tx) * (1 - ty) + (d * (1 - tx) + e * tx) * ty;
+  }
+  return out;
+}
