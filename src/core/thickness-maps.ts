@@ -94,7 +94,7 @@ export function buildThicknessMap(name: ThicknessMapName, options: ThicknessMapO
     }
   }
   const descriptions: Record<ThicknessMapName, string> = {
-    drainage: 'Gravity drainage: thin at the top, √depth profile (approximation)',
+    drainage: 'Gravity drainage: thin at the top, sqrt(depth) profile (approximation)',
     swirl: 'Swirling turbulence: domain-warped noise (approximation)',
     rings: 'Concentric rings around the top pole',
   };
