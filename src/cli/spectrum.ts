@@ -30,29 +30,32 @@ interface SpectrumOptions {
 export function computeSpectrum(o: SpectrumOptions): Record<string, unknown> {
   const structure = checkChoice('--structure', o.structure, STRUCTURES);
   const illuminant = parseIlluminant(o.illuminant, '--illuminant');
-  const thetaIn = checkAngleDeg('--theta-in-deg', parseNumberOption('--theta-in-deg', o.thetaInDeg) ?? 0);
+  const thetaInDeg = parseNumberOption('--theta-in-deg', o.thetaInDeg) ?? 0;
+  const thetaIn = checkAngleDeg('--theta-in-deg', thetaInDeg);
   let opdNm: number;
   let waves: number;
   let reflectance: Float64Array;
-  const geometry: Record<string, unknown> = { theta_in_deg: (thetaIn * 180) / Math.PI };
+  const geometry: Record<string, unknown> = { theta_in_deg: thetaInDeg };
   if (structure === 'thin-film') {
     const thickness = checkNumber('--thickness-nm', parseNumberOption('--thickness-nm', o.thicknessNm) ?? 500, { min: 0, max: 100000, unit: 'nm' });
     const nFilm = checkIndex('--n-film', parseNumberOption('--n-film', o.nFilm) ?? 1.33);
     const nOutside = checkIndex('--n-outside', parseNumberOption('--n-outside', o.nOutside) ?? 1);
-    const thetaOut = checkAngleDeg('--theta-out-deg', parseNumberOption('--theta-out-deg', o.thetaOutDeg) ?? (thetaIn * 180) / Math.PI);
+    const thetaOutDeg = parseNumberOption('--theta-out-deg', o.thetaOutDeg) ?? thetaInDeg;
+    const thetaOut = checkAngleDeg('--theta-out-deg', thetaOutDeg);
     waves = checkInteger('--waves', parseNumberOption('--waves', o.waves) ?? 2, 1, MAX_WAVES);
     const tir = thinFilmIsTotallyReflected(Math.sin(thetaIn), nFilm, nOutside) || thinFilmIsTotallyReflected(Math.sin(thetaOut), nFilm, nOutside);
     // Under total internal reflection no wave enters the film: a single wave, R = 1.
     opdNm = tir ? 0 : thinFilmOpd(thickness, thetaIn, thetaOut, nFilm, nOutside);
     reflectance = equalWavesSpectrum(opdNm, tir ? 1 : waves);
-    Object.assign(geometry, { theta_out_deg: (thetaOut * 180) / Math.PI, thickness_nm: thickness, n_film: nFilm, n_outside: nOutside, total_internal_reflection: tir });
+    Object.assign(geometry, { theta_out_deg: thetaOutDeg, thickness_nm: thickness, n_film: nFilm, n_outside: nOutside, total_internal_reflection: tir });
   } else {
     const pitch = checkNumber('--pitch-nm', parseNumberOption('--pitch-nm', o.pitchNm) ?? 1600, { min: 0, max: 1e6, minExclusive: true, unit: 'nm' });
-    const thetaOut = checkAngleDeg('--theta-out-deg', parseNumberOption('--theta-out-deg', o.thetaOutDeg) ?? -(thetaIn * 180) / Math.PI);
+    const thetaOutDeg = parseNumberOption('--theta-out-deg', o.thetaOutDeg) ?? -thetaInDeg;
+    const thetaOut = checkAngleDeg('--theta-out-deg', thetaOutDeg);
     waves = checkInteger('--waves', parseNumberOption('--waves', o.waves) ?? 8, 1, MAX_WAVES);
     opdNm = gratingOpd(pitch, thetaIn, thetaOut);
     reflectance = equalWavesSpectrum(opdNm, waves);
-    Object.assign(geometry, { theta_out_deg: (thetaOut * 180) / Math.PI, pitch_nm: pitch });
+    Object.assign(geometry, { theta_out_deg: thetaOutDeg, pitch_nm: pitch });
   }
   const xyz = spectrumToXYZ(reflectance, illuminant);
   return {
