@@ -7,4 +7,5 @@ bash scripts/ensure-chromium.sh
 npm run build --silent
 # Node's test runner over the unit, CLI and browser tests; one file at a time keeps the
 # software-rendered browser tests off each other's cores.
+shopt -s nullglob
 node --import tsx --test --test-concurrency=1 test/*.test.ts test/browser/*.test.ts
