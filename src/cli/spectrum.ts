@@ -1,6 +1,13 @@
 /**
  * `structural-color spectrum`: one structure at one geometry, as JSON — the reflectance
  * spectrum on the 360–830 nm grid, its OPD, XYZ (paper eq. 1–4) and unclipped linear sRGB.
+ *
+ * `--amplitudes paper` (default) is the paper's model of m equal waves; `--amplitudes fresnel`
+ * is the physical mode: the exact Airy sum for a thin film (thin-film-airy.ts) or the
+ * transfer-matrix method for `--structure multilayer` (multilayer.ts), s and p averaged, with a
+ * substrate `--n-substrate` (real or complex, `0.96+6.69i`). The physical mode is specular
+ * (θout = θin). `--structure multilayer --layers n:nm,n:nm,… --repeat N` is a periodic stack;
+ * in paper mode it is m = N equal waves whose OPD is that of one period.
  */
 import type { Command } from 'commander';
 import { checkAngleDeg, checkChoice, checkInteger, checkNumber } from '../core/errors.js';
@@ -10,9 +17,48 @@ import { equalWavesSpectrum, MAX_WAVES } from '../core/interference.js';
 import { checkIndex, thinFilmOpd, thinFilmIsTotallyReflected } from '../core/thin-film.js';
 import { gratingOpd } from '../core/grating.js';
 import { SAMPLE_COUNT, WAVELENGTHS_NM } from '../core/spectral-grid.js';
+import { ParameterError } from '../core/errors.js';
+import { parseComplexIndex, type Complex } from '../core/complex.js';
+import { airyFilmOpdNm, airyFilmSpectra } from '../core/thin-film-airy.js';
+import { MAX_REPEAT, MAX_LAYERS, LAYER_THICKNESS_MAX_NM, multilayerPeriodOpdNm, multilayerSpectra, type Layer } from '../core/multilayer.js';
 import { action, parseNumberOption } from './errors.js';
 
-export const STRUCTURES = ['thin-film', 'grating'] as const;
+export const STRUCTURES = ['thin-film', 'grating', 'multilayer'] as const;
+export const AMPLITUDES = ['paper', 'fresnel'] as const;
+
+/**
+ * Parses `--layers` text `n:thicknessNm,n:thicknessNm,…` (n real or complex `n+κi`, thickness
+ * in nm, [0, 1e6]); 1 … MAX_LAYERS layers, listed from the outside medium down.
+ */
+export function parseLayers(parameter: string, text: string | undefined): Layer[] {
+  const format = `a comma-separated list of n:thickness_nm (e.g. 1.56:80,1.0:120; n real or n+κi, thickness 0 … ${LAYER_THICKNESS_MAX_NM} nm, 1 … ${MAX_LAYERS} layers)`;
+  if (text === undefined || text.trim() === '') throw new ParameterError(parameter, `is required with --structure multilayer: ${format}`);
+  const items = text.split(',');
+  if (items.length > MAX_LAYERS) throw new ParameterError(parameter, `must be ${format}, got ${items.length} layers`);
+  return items.map((raw, i) => {
+    const item = raw.trim();
+    const colon = item.lastIndexOf(':');
+    if (colon <= 0 || colon === item.length - 1) throw new ParameterError(parameter, `layer ${i + 1} ${JSON.stringify(raw)} must be n:thickness_nm; the list must be ${format}`);
+    const n = parseComplexIndex(`${parameter} (layer ${i + 1} index)`, item.slice(0, colon));
+    const tParam = `${parameter} (layer ${i + 1} thickness)`;
+    const thicknessNm = checkNumber(tParam, parseNumberOption(tParam, item.slice(colon + 1)), { min: 0, max: LAYER_THICKNESS_MAX_NM, unit: 'nm' });
+    return { n, thicknessNm };
+  });
+}
+
+function complexJson(n: Complex): { re: number; im: number } {
+  return { re: n.re, im: n.im };
+}
+
+/** The given option names (camelCase keys of SpectrumOptions) that are not allowed here. */
+function rejectOptions(o: SpectrumOptions, keys: readonly (keyof SpectrumOptions)[], why: string): void {
+  for (const k of keys) {
+    if (o[k] !== undefined) {
+      const flag = `--${String(k).replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`)}`;
+      throw new ParameterError(flag, why);
+    }
+  }
+}
 
 interface SpectrumOptions {
   structure: string;
@@ -24,11 +70,19 @@ interface SpectrumOptions {
   thetaOutDeg?: string;
   waves?: string;
   illuminant: string;
+  amplitudes?: string;
+  nSubstrate?: string;
+  layers?: string;
+  repeat?: string;
 }
 
 /** Computes the `spectrum` JSON object from raw option strings (exported for tests). */
 export function computeSpectrum(o: SpectrumOptions): Record<string, unknown> {
   const structure = checkChoice('--structure', o.structure, STRUCTURES);
+  const amplitudes = checkChoice('--amplitudes', o.amplitudes ?? 'paper', AMPLITUDES);
+  if (structure !== 'multilayer') rejectOptions(o, ['layers', 'repeat'], 'is only used with --structure multilayer');
+  if (amplitudes === 'paper') rejectOptions(o, ['nSubstrate'], 'is only used with --amplitudes fresnel (the paper mode has equal amplitudes, so no substrate)');
+  if (structure === 'multilayer' || amplitudes === 'fresnel') return computePhysicalOrMultilayer(structure, amplitudes, o);
   const illuminant = parseIlluminant(o.illuminant, '--illuminant');
   const thetaInDeg = parseNumberOption('--theta-in-deg', o.thetaInDeg) ?? 0;
   const thetaIn = checkAngleDeg('--theta-in-deg', thetaInDeg);
@@ -72,13 +126,84 @@ export function computeSpectrum(o: SpectrumOptions): Record<string, unknown> {
   };
 }
 
+/** --amplitudes fresnel (thin film, multilayer) and --structure multilayer (both modes). */
+function computePhysicalOrMultilayer(structure: (typeof STRUCTURES)[number], amplitudes: (typeof AMPLITUDES)[number], o: SpectrumOptions): Record<string, unknown> {
+  if (structure === 'grating') throw new ParameterError('--amplitudes', 'fresnel applies to --structure thin-film and multilayer; a grating has the paper mode only (choose --amplitudes paper)');
+  const illuminant = parseIlluminant(o.illuminant ?? 'E', '--illuminant');
+  const thetaInDeg = parseNumberOption('--theta-in-deg', o.thetaInDeg) ?? 0;
+  const thetaIn = checkAngleDeg('--theta-in-deg', thetaInDeg);
+  const thetaOutDeg = parseNumberOption('--theta-out-deg', o.thetaOutDeg) ?? thetaInDeg;
+  checkAngleDeg('--theta-out-deg', thetaOutDeg);
+  const mode = amplitudes === 'fresnel' ? 'the physical (fresnel) mode' : 'a multilayer';
+  if (thetaOutDeg !== thetaInDeg) throw new ParameterError('--theta-out-deg', `${mode} is specular: must equal --theta-in-deg (${thetaInDeg}), got ${thetaOutDeg}`);
+  const cosThetaI = Math.cos(thetaIn);
+  const nOutside = checkIndex('--n-outside', parseNumberOption('--n-outside', o.nOutside) ?? 1);
+  const nSubstrate = o.nSubstrate === undefined ? { re: 1, im: 0 } : parseComplexIndex('--n-substrate', o.nSubstrate);
+  const geometry: Record<string, unknown> = { theta_in_deg: thetaInDeg, theta_out_deg: thetaOutDeg };
+  let reflectance: Float64Array;
+  let opdNm: number;
+  let waves: number | null = null;
+  const extra: Record<string, unknown> = {};
+  if (structure === 'thin-film') {
+    rejectOptions(o, ['waves'], 'is not used with --amplitudes fresnel (the Airy sum adds every multiple reflection)');
+    const thickness = checkNumber('--thickness-nm', parseNumberOption('--thickness-nm', o.thicknessNm) ?? 500, { min: 0, max: 100000, unit: 'nm' });
+    const nFilm = parseComplexIndex('--n-film', o.nFilm ?? '1.33');
+    const film = { nOutside, nFilm, nSubstrate, thicknessNm: thickness };
+    const spectra = airyFilmSpectra(film, cosThetaI);
+    reflectance = spectra.reflectance;
+    opdNm = airyFilmOpdNm(film, cosThetaI);
+    const tir = nOutside * Math.sin(Math.abs(thetaIn)) >= nFilm.re && nFilm.im === 0;
+    Object.assign(geometry, { thickness_nm: thickness, n_film: nFilm.im === 0 ? nFilm.re : complexJson(nFilm), n_outside: nOutside, n_substrate: complexJson(nSubstrate), total_internal_reflection: tir });
+    Object.assign(extra, { reflectance_s: Array.from(spectra.reflectanceS), reflectance_p: Array.from(spectra.reflectanceP), transmittance: Array.from(spectra.transmittance) });
+  } else {
+    rejectOptions(o, ['thicknessNm', 'nFilm', 'pitchNm'], 'is not used with --structure multilayer (give the layers with --layers n:thickness_nm,…)');
+    const layers = parseLayers('--layers', o.layers);
+    const repeat = checkInteger('--repeat', parseNumberOption('--repeat', o.repeat) ?? 1, 1, MAX_REPEAT);
+    const stack = { nOutside, layers, repeat, nSubstrate };
+    opdNm = multilayerPeriodOpdNm(stack, cosThetaI);
+    if (amplitudes === 'fresnel') {
+      rejectOptions(o, ['waves'], 'is not used with --amplitudes fresnel (the transfer-matrix method adds every multiple reflection)');
+      const spectra = multilayerSpectra(stack, cosThetaI);
+      reflectance = spectra.reflectance;
+      Object.assign(extra, { reflectance_s: Array.from(spectra.reflectanceS), reflectance_p: Array.from(spectra.reflectanceP), transmittance: Array.from(spectra.transmittance) });
+    } else {
+      if (o.waves === undefined && repeat > MAX_WAVES) throw new ParameterError('--repeat', `in paper mode is the number of equal waves m, so it must be an integer in [1, ${MAX_WAVES}] (or give --waves), got ${repeat}`);
+      waves = checkInteger('--waves', parseNumberOption('--waves', o.waves) ?? repeat, 1, MAX_WAVES);
+      reflectance = equalWavesSpectrum(opdNm, waves);
+    }
+    Object.assign(geometry, {
+      layers: layers.map((l) => ({ n: typeof l.n === 'number' || l.n.im === 0 ? (typeof l.n === 'number' ? l.n : l.n.re) : complexJson(l.n), thickness_nm: l.thicknessNm })),
+      repeat, n_outside: nOutside, n_substrate: complexJson(nSubstrate), period_opd_nm: opdNm,
+    });
+  }
+  const xyz = spectrumToXYZ(reflectance, illuminant);
+  return {
+    structure,
+    amplitudes,
+    illuminant: illuminant.name,
+    waves,
+    ...geometry,
+    opd_nm: opdNm,
+    wavelength_nm: Array.from(WAVELENGTHS_NM),
+    reflectance: Array.from(reflectance),
+    ...extra,
+    xyz,
+    linear_srgb: xyzToLinearSRGB(xyz),
+    samples: SAMPLE_COUNT,
+  };
+}
+
 export function registerSpectrum(program: Command): void {
   program
     .command('spectrum')
     .description('Reflectance spectrum, OPD, XYZ and linear sRGB of one structure at one geometry, as JSON')
-    .option('--structure <name>', 'thin-film | grating', 'thin-film')
+    .option('--structure <name>', 'thin-film | grating | multilayer', 'thin-film')
+    .option('--amplitudes <mode>', 'paper (m equal waves, the paper) | fresnel (exact Fresnel amplitudes, Airy sum / transfer matrices, s and p averaged; thin film and multilayer)', 'paper')
+    .option('--n-substrate <n>', 'substrate index below the film or stack, real or complex n+κi (e.g. 1.5, 0.96+6.69i), n in (0, 10], κ in [0, 10] (fresnel mode; default 1, air)')
+    .option('--layers <list>', `multilayer period, n:thickness_nm,… from the outside down (e.g. 1.56:80,1.0:120), 1 … ${MAX_LAYERS} layers, thickness 0 … 1e6 nm`)
+    .option('--repeat <N>', `number of periods of --layers, 1 … ${MAX_REPEAT} (default 1; paper mode: m = N waves)`)
     .option('--thickness-nm <nm>', 'film thickness d, nm, 0 … 100000 (thin film; default 500)')
-    .option('--n-film <n>', 'film refractive index, (0, 10] (default 1.33, soap water)')
+    .option('--n-film <n>', 'film refractive index, (0, 10] (default 1.33, soap water); with --amplitudes fresnel also n+κi, κ in [0, 10]')
     .option('--n-outside <n>', 'index of the surrounding medium, (0, 10] (default 1, air)')
     .option('--pitch-nm <nm>', 'grating pitch d, nm, (0, 1e6] (grating; default 1600, a CD track)')
     .option('--theta-in-deg <deg>', 'angle of incidence, degrees, (−90, 90) (default 0)')

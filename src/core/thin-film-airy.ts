@@ -96,8 +96,15 @@ function airyCombine(r12: Complex, t12: Complex, r23: Complex, t23: Complex, e1:
   return { r: cDiv(cAdd(r12, r23e), den), t: cDiv(cMul(cMul(t12, t23), e1), den) };
 }
 
+/**
+ * Grazing incidence (cosθi = 0): r₁₂ = −1 (s), +1 (p) with |r₁₂| = 1, nothing enters, so the
+ * whole stack reflects totally; the Airy quotient itself is 0/0 there for a vanishing phase.
+ */
+const GRAZING: FilmAmplitudes = { rs: { re: -1, im: 0 }, rp: { re: 1, im: 0 }, ts: { re: 0, im: 0 }, tp: { re: 0, im: 0 } };
+
 /** Unchecked Airy amplitudes; n0 real (Snell invariant n₀ sinθ₀). */
 function airyAmplitudesRaw(f: CheckedFilm, cosThetaI: number, lambdaNm: number): FilmAmplitudes {
+  if (cosThetaI === 0) return GRAZING;
   const nSin = f.n0.re * Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI));
   const i12 = interfaceAmplitudes(f.n0, f.nf, nSin);
   const i23 = interfaceAmplitudes(f.nf, f.ns, nSin);
@@ -211,6 +218,7 @@ export function rouardStackAmplitudes(nOutside: number, layers: readonly RouardL
     n: checkComplexIndex(`layers[${i}].n`, layer?.n),
     d: checkNumber(`layers[${i}].thicknessNm`, layer?.thicknessNm, { min: 0, max: FILM_THICKNESS_MAX_NM, unit: 'nm' }),
   }));
+  if (c === 0) return GRAZING;
   const nSin = n0 * Math.sqrt(Math.max(0, 1 - c * c));
   // Effective coefficients of everything below medium j, starting with the substrate interface.
   const media: Complex[] = [{ re: n0, im: 0 }, ...checked.map((x) => x.n), ns];

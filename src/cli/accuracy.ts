@@ -1,0 +1,59 @@
+/**
+ * `structural-color accuracy [--json]`: the CPU accuracy report of src/core/accuracy.ts —
+ * ΔE2000 (max / mean over each case's sweep) of the paper mode's table against the
+ * equal-amplitude spectrum, of the paper model against the exact reference, and of the
+ * physical mode's table against an independently computed exact reference. The three.js
+ * iridescence column needs a browser render (hook `AccuracyOptions.threeIridescence`).
+ */
+import type { Command } from 'commander';
+import { parseIlluminant } from '../core/illuminants.js';
+import { ACCURACY_CASES, runAccuracy, type AccuracyReport, type DeltaEStats } from '../core/accuracy.js';
+import { ParameterError } from '../core/errors.js';
+import { action } from './errors.js';
+
+interface AccuracyCliOptions {
+  json?: boolean;
+  illuminant: string;
+  cases?: string;
+}
+
+function cell(s: DeltaEStats | null): string {
+  return s ? `${s.max.toFixed(3)} / ${s.mean.toFixed(3)}` : 'n/a';
+}
+
+/** Plain-text table of a report. */
+export function formatAccuracyReport(r: AccuracyReport): string {
+  const head = ['case', 'paper table vs equal waves', 'paper model vs exact', 'same, Y matched', 'physical table vs exact', 'three.js CPU port vs exact', 'three.js render vs exact'];
+  const body = r.rows.map((row) => [row.id, cell(row.paperTextureVsEqualWaves), cell(row.paperVsExact), cell(row.paperVsExactLuminanceMatched), cell(row.physicalTextureVsExact), cell(row.threeIridescenceCpuPortVsExact), cell(row.threeIridescenceVsExact)]);
+  const widths = head.map((h, i) => Math.max(h.length, ...body.map((b) => b[i].length)));
+  const line = (cols: string[]) => cols.map((c, i) => c.padEnd(widths[i])).join('  ');
+  return [
+    `ΔE2000 max / mean under ${r.illuminant} (CIELAB relative to the light's white)`,
+    line(head),
+    line(widths.map((w) => '-'.repeat(w))),
+    ...body.map(line),
+    '',
+    ...r.notes.map((n) => `- ${n}`),
+    `- computed in ${(r.buildMs / 1000).toFixed(1)} s`,
+    '',
+  ].join('\n');
+}
+
+export function registerAccuracy(program: Command): void {
+  program
+    .command('accuracy')
+    .description('ΔE2000 of the paper mode and of the physical (Fresnel) mode against exact references, for a fixed set of films and stacks')
+    .option('--json', 'print the report as JSON')
+    .option('--illuminant <name>', 'E | D65 | A | F11 | blackbody:<kelvin> (500 … 100000)', 'D65')
+    .option('--cases <ids>', `comma-separated subset of: ${ACCURACY_CASES.map((c) => c.id).join(', ')}`)
+    .action(action(async (opts: AccuracyCliOptions) => {
+      const illuminant = parseIlluminant(opts.illuminant, '--illuminant');
+      let caseIds: string[] | undefined;
+      if (opts.cases !== undefined) {
+        caseIds = opts.cases.split(',').map((s) => s.trim());
+        for (const id of caseIds) if (!ACCURACY_CASES.some((c) => c.id === id)) throw new ParameterError('--cases', `must be ids among ${ACCURACY_CASES.map((c) => c.id).join(', ')}, got ${JSON.stringify(id)}`);
+      }
+      const report = await runAccuracy({ illuminant, caseIds });
+      process.stdout.write(opts.json ? `${JSON.stringify(report, null, 2)}\n` : formatAccuracyReport(report));
+    }));
+}
