@@ -5,6 +5,9 @@
 import { Command } from 'commander';
 import { registerSpectrum } from './spectrum.js';
 import { registerTextures } from './textures.js';
+import { registerRender } from './render.js';
+import { registerBench } from './bench.js';
+import { registerAccuracy } from './accuracy.js';
 
 const program = new Command();
 program
@@ -15,5 +18,8 @@ program
 
 registerSpectrum(program);
 registerTextures(program);
+registerRender(program);
+registerBench(program);
+registerAccuracy(program);
 
 await program.parseAsync(process.argv);

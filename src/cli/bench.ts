@@ -1,0 +1,41 @@
+/**
+ * `structural-color bench [--json]`: the soap bubble at 512² and 1024² with four materials
+ * interleaved in one page (src/render/bench.ts), median frame times and their ratio to
+ * three.js's MeshPhysicalMaterial. Run it when nothing else heavy runs: the renderer is
+ * software (SwiftShader) and shares the machine's cores.
+ */
+import type { Command } from 'commander';
+import { checkInteger } from '../core/errors.js';
+import { openHarnessForCli } from './render.js';
+import { action, parseNumberOption } from './errors.js';
+
+interface BenchOptions { json?: boolean; frames?: string; sizes?: string }
+interface Row { mode: string; size: number; median_ms: number; ratio_to_three_physical: number; frames: number }
+
+export function registerBench(program: Command): void {
+  program
+    .command('bench')
+    .description('Benchmark the soap bubble: structural-color vs spectral reference vs three.js iridescence / physical')
+    .option('--json', 'print {"results":[{mode,size,median_ms,ratio_to_three_physical}]}')
+    .option('--frames <n>', 'timed frames per mode and size, 3 … 1000 (default 15)')
+    .option('--sizes <list>', 'comma-separated square sizes in px (default 512,1024)')
+    .action(action(async (opts: BenchOptions) => {
+      const frames = checkInteger('--frames', parseNumberOption('--frames', opts.frames) ?? 15, 3, 1000);
+      const sizes = (opts.sizes ?? '512,1024').split(',').map((t) => checkInteger('--sizes', parseNumberOption('--sizes', t), 16, 4096));
+      const session = await openHarnessForCli();
+      let rows: Row[];
+      try {
+        rows = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runBench(o: unknown): Promise<Row[]> } }).structuralColor.runBench(o), { sizes, frames });
+        if (session.pageErrors.length) throw new Error(session.pageErrors.join('; '));
+      } finally {
+        await session.close();
+      }
+      if (opts.json) {
+        process.stdout.write(`${JSON.stringify({ results: rows.map(({ mode, size, median_ms, ratio_to_three_physical }) => ({ mode, size, median_ms, ratio_to_three_physical })) })}\n`);
+        return;
+      }
+      process.stdout.write('mode                 size   median ms   × three-physical\n');
+      for (const r of rows) process.stdout.write(`${r.mode.padEnd(20)} ${String(r.size).padStart(5)} ${r.median_ms.toFixed(2).padStart(11)} ${r.ratio_to_three_physical.toFixed(2).padStart(18)}\n`);
+      process.stdout.write(`(${frames} frames per mode and size, interleaved; SwiftShader software WebGL2)\n`);
+    }));
+}

@@ -1,0 +1,9 @@
+// globalValue — the global texture (paper §3.1, Fig. 6a) at surface coordinates uv: the
+// normalised thickness the film scale multiplies; 1 without a global texture.
+float globalValue( vec2 uv ) {
+#ifdef USE_GLOBAL_MAP
+	return textureLod( uGlobalMap, uv, 0.0 ).r;
+#else
+	return 1.0;
+#endif
+}

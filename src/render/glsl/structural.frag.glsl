@@ -1,0 +1,129 @@
+// structural.frag.glsl — fragment stage of StructuralColorMaterial (paper Fig. 3): for every
+// light, OPD → reflectance (× intensity) × light colour; plus the environment reflection, for
+// which the light direction is the eye direction mirrored about the normal.
+// Light weighting (our choice, the paper is silent): each light contributes R · colour · lobe,
+// lobe = N·L (uShininess = 0: gratings, whose own R and sinc² make the lobe) or a normalised
+// Blinn-Phong highlight (a film is a mirror: a point light shows only near its reflection).
+// MIRROR_LIGHTS (an approximation, for mirror-like structures with a narrow lobe): every light
+// uses the OPD of the mirror direction reflect(−E, N) — inside a narrow highlight L is close to
+// it — so a pixel does one OPD + reflectance lookup in all instead of one per light.
+#include "uniforms.glsl"
+#include "lights.glsl"
+#include "surface-frame.glsl"
+#include "global-value.glsl"
+#include "component-texels.glsl"
+#include "micro-opd-decode.glsl"
+#include "structure-opd-from-texels.glsl"
+#include "reflectance-lookup.glsl"
+#include "spectral-reflectance.glsl"
+#include "intensity-lookup.glsl"
+#include "structure-colour.glsl"
+#include "env-radiance.glsl"
+#include "point-attenuation.glsl"
+#include "display-gamut.glsl"
+#include "light-lobe.glsl"
+varying vec3 vViewPosition;
+varying vec3 vNormal;
+varying vec4 vTangent;
+varying vec2 vUv;
+#ifdef PER_VERTEX_OPD
+#if NUM_DIR_LIGHTS > 0
+varying vec4 vOpdDir[ NUM_DIR_LIGHTS ];
+#endif
+#if NUM_POINT_LIGHTS > 0
+varying vec4 vOpdPoint[ NUM_POINT_LIGHTS ];
+#endif
+varying vec4 vOpdEnv;
+#endif
+void main() {
+	vec3 N = normalize( vNormal );
+	vec3 E = isOrthographic ? vec3( 0.0, 0.0, 1.0 ) : normalize( - vViewPosition );
+	if ( dot( N, E ) < 0.0 ) N = - N; // two-sided: the side facing the eye reflects
+#ifdef ISOTROPIC_STRUCTURE
+	vec3 T = vec3( 0.0 ), B = vec3( 0.0 ); // D·U does not matter: skip building the frame
+#else
+	vec3 T = surfaceFrame( N, vTangent.xyz );
+	vec3 B = cross( N, T ) * ( vTangent.w < 0.0 ? - 1.0 : 1.0 );
+#endif
+	float g = globalValue( vUv );
+#ifdef SPECTRAL_REFERENCE
+	vec3 lightTint = vec3( 1.0 ); // the weights already hold the light's spectrum
+#else
+	vec3 lightTint = uLightRatio; // texture built under E; exact for a white surface
+#endif
+#ifndef PER_VERTEX_OPD
+	vec4 e0, e1, l0, l1;
+	componentTexels( E, N, T, B, e0, e1 ); // the eye's texels, shared by every light of this pixel
+#endif
+	vec3 Lr = reflect( - E, N );
+#if defined( USE_ENV ) || defined( MIRROR_LIGHTS )
+#ifdef PER_VERTEX_OPD
+	vec4 mirrorOpd = vOpdEnv;
+#else
+#ifdef ISOTROPIC_STRUCTURE
+	vec4 mirrorOpd = structureOpdFromTexels( e0, e1, e0, e1, g ); // Lr·N = E·N and D·U is irrelevant
+#else
+	componentTexels( Lr, N, T, B, l0, l1 );
+	vec4 mirrorOpd = structureOpdFromTexels( l0, l1, e0, e1, g );
+#endif
+#endif
+	vec3 mirrorColour = structureColour( mirrorOpd );
+#endif
+	vec3 direct = vec3( 0.0 );  // Σ R(Δ_light) · light · lobe
+	vec3 lightSum = vec3( 0.0 ); // Σ light · lobe (MIRROR_LIGHTS: R(Δ_mirror) applied once)
+	vec4 opd;
+#if NUM_DIR_LIGHTS > 0
+	for ( int i = 0; i < NUM_DIR_LIGHTS; i ++ ) {
+		vec3 L = directionalLights[ i ].direction;
+		float nl = dot( N, L );
+		if ( nl <= 0.0 ) continue;
+		float lobe = lightLobe( N, L, E, nl );
+#ifdef MIRROR_LIGHTS
+		lightSum += directionalLights[ i ].color * lobe;
+#else
+#ifdef PER_VERTEX_OPD
+		opd = vOpdDir[ i ];
+#else
+		componentTexels( L, N, T, B, l0, l1 );
+		opd = structureOpdFromTexels( l0, l1, e0, e1, g );
+#endif
+		direct += structureColour( opd ) * directionalLights[ i ].color * lobe;
+#endif
+	}
+#endif
+#if NUM_POINT_LIGHTS > 0
+	for ( int i = 0; i < NUM_POINT_LIGHTS; i ++ ) {
+		vec3 toLight = pointLights[ i ].position - vViewPosition;
+		float dist = length( toLight );
+		vec3 L = toLight / dist;
+		float nl = dot( N, L );
+		if ( nl <= 0.0 ) continue;
+		float lobe = lightLobe( N, L, E, nl ) * pointAttenuation( dist, pointLights[ i ].distance, pointLights[ i ].decay );
+#ifdef MIRROR_LIGHTS
+		lightSum += pointLights[ i ].color * lobe;
+#else
+#ifdef PER_VERTEX_OPD
+		opd = vOpdPoint[ i ];
+#else
+		componentTexels( L, N, T, B, l0, l1 );
+		opd = structureOpdFromTexels( l0, l1, e0, e1, g );
+#endif
+		direct += structureColour( opd ) * pointLights[ i ].color * lobe;
+#endif
+	}
+#endif
+#ifdef MIRROR_LIGHTS
+	direct += mirrorColour * lightSum;
+#endif
+	vec3 col = uStrength * lightTint * direct;
+#ifdef USE_ENV
+	// The environment's RGB is its own light: use the reflectance relative to a white reflector
+	// under the texture's light (E; in spectral mode the light itself), so Δ = 0 mirrors it unchanged.
+	vec3 envC = mirrorColour * uWhiteInv;
+	// the procedural room is neutral under D65; under another light spectrum it takes its colour
+	col += uEnvIntensity * uEnvTint * envRadiance( Lr ) * envC;
+#endif
+	gl_FragColor = vec4( displayGamut( col ), uOpacity );
+	#include <tonemapping_fragment>
+	#include <colorspace_fragment>
+}

@@ -1,0 +1,25 @@
+// structureOpdFromTexels — the OPD of every structure component (paper §3.1:
+// Δ = scale · (micro_in(L) + micro_out(E)), the scale from the global texture) from the packed
+// texels of the light direction (l0, l1) and of the eye (e0, e1), see componentTexels.
+// Where a direction does not couple, Δ = 0: R(0, m) = 1 at every λ, the same as one wave.
+// Returns (Δ0 nm, Δ1 nm, intensity argument u = a (D·U_L + D·U_E) / λref, unused).
+vec4 structureOpdFromTexels( vec4 l0, vec4 l1, vec4 e0, vec4 e1, float globalValue ) {
+	vec4 r = vec4( 0.0 );
+	vec2 in0 = microOpdDecode( l0.rg, uOpdInMeta0 );
+	vec2 out0 = microOpdDecode( e0.ba, uOpdOutMeta0 );
+	r.x = uScale0 * mix( 1.0, globalValue, uGlobal0 ) * ( in0.x + out0.x ) * in0.y * out0.y;
+	float perNm = in0.x + out0.x;
+#if NUM_COMPONENTS > 1
+	vec2 in1 = microOpdDecode( l1.rg, uOpdInMeta1 );
+	vec2 out1 = microOpdDecode( e1.ba, uOpdOutMeta1 );
+	r.y = uScale1 * mix( 1.0, globalValue, uGlobal1 ) * ( in1.x + out1.x ) * in1.y * out1.y;
+#ifdef USE_INTENSITY
+	perNm = mix( perNm, in1.x + out1.x, uIntensityComponent );
+#endif
+#endif
+#ifdef USE_INTENSITY
+	// Paper eq. 12 at one wavelength λref (the paper's stated simplification).
+	r.z = uIntensityMeta.z * perNm / uIntensityMeta.w;
+#endif
+	return r;
+}

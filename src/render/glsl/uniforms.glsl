@@ -1,0 +1,44 @@
+// uniforms.glsl — the material's own uniforms, shared by the vertex and fragment stages.
+// Units: OPDs and scales in nm; table meta = (opdPerNmOffset, opdPerNmRange, width, height).
+// ISOTROPIC_STRUCTURE: no component's tables depend on D·U (a film), so the mirror direction
+// reflect(−E, N), which has the eye's D·N, reads the eye's own texels.
+uniform sampler2D uOpd0;       // packed micro OPD tables: (in R, in couples, out R, out couples)
+uniform vec4 uOpdInMeta0;
+uniform vec4 uOpdOutMeta0;
+uniform float uScale0;        // film thickness for a global value 1, or grating pitch (nm)
+uniform float uAxis0;         // 0: structure axis U = tangent, 1: U = bitangent
+uniform float uWaves0;        // interfering waves m (whole number ≥ 1)
+uniform float uGlobal0;       // 1: scale by the global texture, 0: not
+#if NUM_COMPONENTS > 1
+uniform sampler2D uOpd1;
+uniform vec4 uOpdInMeta1;
+uniform vec4 uOpdOutMeta1;
+uniform float uScale1;
+uniform float uAxis1;
+uniform float uWaves1;
+uniform float uGlobal1;
+#endif
+#ifdef USE_GLOBAL_MAP
+uniform sampler2D uGlobalMap; // R = normalised global value (e.g. thickness / thicknessMax)
+#endif
+#ifdef USE_INTENSITY
+uniform sampler2D uIntensity; // sinc² over u = a (sinθi + sinθo) / λref ∈ [0, uIntensityMeta.x]
+uniform vec4 uIntensityMeta;  // (uMax, samples, slit width a in nm, λref in nm)
+uniform float uIntensityComponent; // which component's D·U the slit lies along (0 or 1)
+#endif
+#ifdef SPECTRAL_REFERENCE
+uniform sampler2D uSpectralWeights; // SPECTRAL_SAMPLES × 1: (w_x, w_y, w_z, π / λ in 1/nm)
+#else
+uniform sampler2D uReflectance; // R(Δ, m), linear sRGB under illuminant E
+uniform vec4 uReflectanceMeta;  // (opdMax nm, opd samples, rows m, unused)
+#endif
+uniform vec3 uWhiteInv;       // 1 / linear-sRGB of a white reflector under E (lookup) or the light (spectral)
+uniform vec3 uEnvTint;        // the environment lit by the light spectrum: rgb(light) / rgb(D65), per channel
+uniform vec3 uLightRatio;     // illuminantToLinearSRGB(light) / illuminantToLinearSRGB(E), per channel
+uniform float uStrength;      // scale of the structural reflection (1 = the paper's normalised R)
+uniform float uShininess;     // 0: lights weighted by N·L; n > 0: Blinn-Phong lobe (n + 8)/8 (N·H)^n N·L
+uniform float uEnvIntensity;  // scale of the environment reflection
+uniform float uOpacity;       // alpha of the surface (premultiplied blending)
+#ifdef USE_ENV
+uniform samplerCube uEnvMap;  // three.js PMREM cube texture (world directions)
+#endif

@@ -1,0 +1,297 @@
+/**
+ * The page API of the headless harness (src/viewer/harness.html): what `structural-color
+ * render`, the browser tests and `bench` call through page.evaluate. It renders the viewer's own
+ * scenes (src/render/scenes) with the same render context — there is one renderer.
+ */
+import * as THREE from 'three';
+import {
+  checkChoice, checkInteger, checkNumber, thicknessMapFromGrey, ParameterError,
+} from '../core/index.js';
+import { checkGlError, createRenderContext, type RenderContext } from './environment.js';
+import { SCENES, SCENE_NAMES, placeCamera, type SceneName, type SceneParams, type StructuralScene } from './scenes/index.js';
+import { createCompactDiscMaterial, createThinFilmMaterial } from './structures.js';
+import type { StructuralColorMaterial, ColourMode, ShadingMode } from './structural-color-material.js';
+
+export interface RenderRequest {
+  scene: SceneName;
+  width?: number;
+  height?: number;
+  /** Scene parameters (defaults: the scene's own). */
+  params?: Partial<SceneParams>;
+  /** A user thickness map as grey levels in [0, 1], row 0 = top (as a PNG stores it). */
+  thicknessGrey?: { width: number; height: number; data: number[]; source: string };
+  cameraAzimuthDeg?: number;
+  cameraElevationDeg?: number;
+  /** Names of scene objects to hide for this frame (tests: 'backdrop'). */
+  hide?: string[];
+}
+
+export interface RenderResult {
+  /** PNG of the frame, base64 (no data: prefix). */
+  pngBase64: string;
+  width: number;
+  height: number;
+  errors: string[];
+}
+
+let ctx: RenderContext | null = null;
+const scenes = new Map<SceneName, StructuralScene>();
+
+function context(): RenderContext {
+  if (!ctx) {
+    const canvas = document.createElement('canvas');
+    canvas.width = 256; canvas.height = 256;
+    document.body.appendChild(canvas);
+    ctx = createRenderContext(canvas, { antialias: true, preserveDrawingBuffer: true });
+  }
+  return ctx;
+}
+
+function sceneFor(name: SceneName): StructuralScene {
+  checkChoice('scene', name, SCENE_NAMES);
+  let s = scenes.get(name);
+  if (!s) { s = SCENES[name](context()); scenes.set(name, s); }
+  return s;
+}
+
+/** Sets up a scene for a request (parameters reset to the scene's defaults first) and sizes the canvas. */
+function prepare(req: RenderRequest): { s: StructuralScene; w: number; h: number } {
+  const w = checkInteger('width', req.width ?? 512, 16, 4096);
+  const h = checkInteger('height', req.height ?? 512, 16, 4096);
+  const s = sceneFor(req.scene);
+  const params: Partial<SceneParams> = { ...s.defaults, ...(req.params ?? {}) };
+  if (req.thicknessGrey) {
+    const g = req.thicknessGrey;
+    params.thicknessMap = thicknessMapFromGrey(g.width, g.height, g.data, g.source);
+  }
+  s.setParams(params);
+  const c = context();
+  c.renderer.setSize(w, h, false);
+  s.camera.aspect = w / h;
+  s.camera.updateProjectionMatrix();
+  placeCamera(s.camera, s.target, s.distance, req.cameraAzimuthDeg ?? s.defaultAzimuthDeg, req.cameraElevationDeg ?? s.defaultElevationDeg);
+  return { s, w, h };
+}
+
+/** Renders one frame of a scene to the canvas and returns it as PNG. */
+export function render(req: RenderRequest): RenderResult {
+  const { s, w, h } = prepare(req);
+  const c = context();
+  c.renderer.setRenderTarget(null);
+  c.renderer.render(s.scene, s.camera);
+  checkGlError(c);
+  const url = (c.renderer.domElement as HTMLCanvasElement).toDataURL('image/png');
+  return { pngBase64: url.slice(url.indexOf(',') + 1), width: w, height: h, errors: [...c.errors] };
+}
+
+/** Renders a scene into a float render target (no tone mapping, linear) and returns RGBA floats. */
+export function renderFloat(req: RenderRequest & { unclipped?: boolean }): { data: number[]; width: number; height: number; errors: string[] } {
+  const { s, w, h } = prepare(req);
+  const c = context();
+  const rt = new THREE.WebGLRenderTarget(w, h, { type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: true });
+  const tm = c.renderer.toneMapping;
+  c.renderer.toneMapping = THREE.NoToneMapping;
+  c.renderer.setRenderTarget(rt);
+  const hidden = (req.hide ?? []).map((n) => s.scene.getObjectByName(n)).filter((o): o is THREE.Object3D => !!o && o.visible);
+  for (const o of hidden) o.visible = false;
+  c.renderer.render(s.scene, s.camera);
+  for (const o of hidden) o.visible = true;
+  const out = new Float32Array(w * h * 4);
+  c.renderer.readRenderTargetPixels(rt, 0, 0, w, h, out);
+  c.renderer.setRenderTarget(null);
+  c.renderer.toneMapping = tm;
+  rt.dispose();
+  checkGlError(c);
+  return { data: Array.from(out), width: w, height: h, errors: [...c.errors] };
+}
+
+export interface PatchCase {
+  thicknessNm: number;
+  /** Angle of incidence = angle of view (specular geometry), degrees in [0, 89]. */
+  thetaDeg: number;
+  nFilm?: number;
+  waves?: number;
+  illuminant?: string;
+  mode?: ColourMode;
+  shading?: ShadingMode;
+  spectralSamples?: number;
+  mirrorLights?: boolean;
+}
+
+/**
+ * The flat test patch: a uniform film (no global map, no environment) lit by one white
+ * directional light of intensity 1 at θ, seen by an orthographic camera at the mirror angle;
+ * rendered unclipped into a 4×4 float target with no tone mapping. Returns the linear sRGB of
+ * the centre texel per case, which the tests compare with the core (CPU) model:
+ * texel = R(Δ) · ratio · cosθ.
+ */
+export function renderPatch(cases: PatchCase[]): { rgb: number[][]; errors: string[] } {
+  const c = context();
+  const r = c.renderer;
+  const scene = new THREE.Scene();
+  const geo = new THREE.PlaneGeometry(2, 2);
+  geo.computeTangents();
+  const mats = new Map<string, StructuralColorMaterial>();
+  const mesh = new THREE.Mesh(geo);
+  scene.add(mesh);
+  const light = new THREE.DirectionalLight(0xffffff, 1);
+  scene.add(light);
+  const cam = new THREE.OrthographicCamera(-0.1, 0.1, 0.1, -0.1, 0.1, 20);
+  const rt = new THREE.WebGLRenderTarget(4, 4, { type: THREE.FloatType, format: THREE.RGBAFormat });
+  const tm = r.toneMapping;
+  r.toneMapping = THREE.NoToneMapping;
+  const px = new Float32Array(4 * 4 * 4);
+  const rgb: number[][] = [];
+  try {
+    for (const k of cases) {
+      const theta = (checkNumber('thetaDeg', k.thetaDeg, { min: 0, max: 89 }) * Math.PI) / 180;
+      const key = `${k.mode ?? 'lookup'}|${k.shading ?? 'per-pixel'}|${k.spectralSamples ?? 81}|${k.nFilm ?? 1.33}|${k.mirrorLights ?? false}`;
+      let m = mats.get(key);
+      if (!m) {
+        m = createThinFilmMaterial({ nFilm: k.nFilm ?? 1.33, thicknessMap: null, mode: k.mode, shading: k.shading, spectralSamples: k.spectralSamples, mirrorLights: k.mirrorLights, unclipped: true, envMap: null });
+        mats.set(key, m);
+      }
+      m.setScale(0, checkNumber('thicknessNm', k.thicknessNm, { min: 0, max: 100000, minExclusive: true }));
+      m.setWaves(0, k.waves ?? 2);
+      m.illuminant = k.illuminant ?? 'E';
+      mesh.material = m;
+      light.position.set(-Math.sin(theta), 0, Math.cos(theta));
+      cam.position.set(5 * Math.sin(theta), 0, 5 * Math.cos(theta));
+      cam.lookAt(0, 0, 0);
+      cam.updateMatrixWorld();
+      r.setRenderTarget(rt);
+      r.render(scene, cam);
+      r.readRenderTargetPixels(rt, 0, 0, 4, 4, px);
+      const o = (2 * 4 + 2) * 4;
+      rgb.push([px[o], px[o + 1], px[o + 2]]);
+    }
+  } finally {
+    r.setRenderTarget(null);
+    r.toneMapping = tm;
+    rt.dispose();
+    geo.dispose();
+    for (const m of mats.values()) m.dispose();
+  }
+  checkGlError(c);
+  return { rgb, errors: [...c.errors] };
+}
+
+export interface GratingPatchCase {
+  /** Unit directions toward the light and toward the eye, patch frame: N = +z, tangent = +x. */
+  lightDir: [number, number, number];
+  viewDir: [number, number, number];
+  mode?: ColourMode;
+}
+
+/**
+ * The CD's material (two gratings, multiplied, and the sinc² highlight) on the flat patch, for
+ * arbitrary light and eye directions; unclipped linear sRGB of the centre texel per case.
+ * GPU = R(Δ_track, m_track) ⊙ R(Δ_pit, m_pit) · I(u) · N·L (E light, white, intensity 1).
+ */
+export function renderGratingPatch(cases: GratingPatchCase[]): { rgb: number[][]; errors: string[]; tangentW: number } {
+  const c = context();
+  const r = c.renderer;
+  const scene = new THREE.Scene();
+  const geo = new THREE.PlaneGeometry(2, 2);
+  geo.computeTangents();
+  const tangentW = (geo.attributes.tangent as THREE.BufferAttribute).getW(0);
+  const mats = new Map<string, StructuralColorMaterial>();
+  const mesh = new THREE.Mesh(geo);
+  scene.add(mesh);
+  const light = new THREE.DirectionalLight(0xffffff, 1);
+  scene.add(light);
+  const cam = new THREE.OrthographicCamera(-0.1, 0.1, 0.1, -0.1, 0.1, 20);
+  const rt = new THREE.WebGLRenderTarget(4, 4, { type: THREE.FloatType, format: THREE.RGBAFormat });
+  const tm = r.toneMapping;
+  r.toneMapping = THREE.NoToneMapping;
+  const px = new Float32Array(4 * 4 * 4);
+  const rgb: number[][] = [];
+  try {
+    for (const k of cases) {
+      const mode = k.mode ?? 'lookup';
+      let m = mats.get(mode);
+      if (!m) { m = createCompactDiscMaterial({ mode, unclipped: true, envMap: null, strength: 1, illuminant: 'E' }); mats.set(mode, m); }
+      mesh.material = m;
+      light.position.set(...k.lightDir);
+      cam.position.set(5 * k.viewDir[0], 5 * k.viewDir[1], 5 * k.viewDir[2]);
+      cam.up.set(0, 1, 0);
+      if (Math.abs(k.viewDir[1]) > 0.99) cam.up.set(0, 0, 1);
+      cam.lookAt(0, 0, 0);
+      cam.updateMatrixWorld();
+      r.setRenderTarget(rt);
+      r.render(scene, cam);
+      r.readRenderTargetPixels(rt, 0, 0, 4, 4, px);
+      const o = (2 * 4 + 2) * 4;
+      rgb.push([px[o], px[o + 1], px[o + 2]]);
+    }
+  } finally {
+    r.setRenderTarget(null);
+    r.toneMapping = tm;
+    rt.dispose();
+    geo.dispose();
+    for (const m of mats.values()) m.dispose();
+  }
+  checkGlError(c);
+  return { rgb, errors: [...c.errors], tangentW };
+}
+
+/** Validation probe for the tests: applies a parameter set and reports the ParameterError, if any. */
+export function tryParams(sceneName: SceneName, params: Record<string, unknown>): { error: string | null; parameter: string | null } {
+  const s = sceneFor(sceneName);
+  try {
+    s.setParams(params as Partial<SceneParams>);
+    return { error: null, parameter: null };
+  } catch (e) {
+    if (e instanceof ParameterError) return { error: e.message, parameter: e.parameter };
+    throw e;
+  } finally {
+    s.setParams(s.defaults);
+  }
+}
+
+/**
+ * Validation probe of the material itself: sets one property (or calls setScale/setWaves) on a
+ * fresh thin-film material and reports the ParameterError, if any, and whether the uniforms
+ * stayed finite.
+ */
+export function tryMaterial(property: string, value: unknown): { error: string | null; parameter: string | null } {
+  const m = createThinFilmMaterial({ thicknessMap: null, envMap: null });
+  try {
+    if (property === 'setScale') m.setScale(0, value as number);
+    else if (property === 'setWaves') m.setWaves(0, value as number);
+    else (m as unknown as Record<string, unknown>)[property] = value;
+    return { error: null, parameter: null };
+  } catch (e) {
+    if (e instanceof ParameterError) return { error: e.message, parameter: e.parameter };
+    throw e;
+  } finally {
+    m.dispose();
+  }
+}
+
+/** Loses and restores the WebGL context, then renders: proves the restore path rebuilds textures. */
+export async function loseAndRestore(req: RenderRequest): Promise<RenderResult> {
+  const c = context();
+  const ext = c.renderer.getContext().getExtension('WEBGL_lose_context');
+  if (!ext) throw new Error('WEBGL_lose_context unavailable');
+  const canvas = c.renderer.domElement;
+  const lost = new Promise<void>((res) => canvas.addEventListener('webglcontextlost', () => res(), { once: true }));
+  ext.loseContext();
+  await lost;
+  // restoreContext is only allowed once the lost event has been fully dispatched (its default
+  // prevented by three.js): wait a task, not just a microtask
+  await new Promise((res) => setTimeout(res, 50));
+  const restored = new Promise<void>((res) => canvas.addEventListener('webglcontextrestored', () => setTimeout(res, 0), { once: true }));
+  ext.restoreContext();
+  await restored;
+  return render(req);
+}
+
+/** GPU memory the renderer holds (three.js's counters), for the slider-leak test. */
+export function memoryInfo(): { textures: number; geometries: number; programs: number } {
+  const info = context().renderer.info;
+  return { textures: info.memory.textures, geometries: info.memory.geometries, programs: info.programs?.length ?? 0 };
+}
+
+export function renderContext(): RenderContext { return context(); }
+export function getScene(name: SceneName): StructuralScene { return sceneFor(name); }

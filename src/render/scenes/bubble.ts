@@ -1,0 +1,98 @@
+/**
+ * Soap bubble (paper Fig. 10, 12) and star-shaped bubble (Fig. 11): a thin film (n_f 1.33 in
+ * air) whose thickness comes from a global texture, alpha-blended over a visible backdrop, with
+ * environment reflections and two lights. The thickness map switches live (a texture swap).
+ */
+import * as THREE from 'three';
+import type { RenderContext } from '../environment.js';
+import { createThinFilmMaterial, filmScaleNm, setFilmIndex } from '../structures.js';
+import { checkParams, createBackdrop, DEFAULT_PARAMS, disposeObject, thicknessMapData, type SceneName, type SceneParams, type StructuralScene } from './common.js';
+
+/** A sphere pushed out into a five-pointed star in its equatorial plane (paper Fig. 11), with normals and tangents. */
+export function createStarGeometry(widthSegments = 256, heightSegments = 128): THREE.BufferGeometry {
+  const g = new THREE.SphereGeometry(1, widthSegments, heightSegments);
+  const p = g.attributes.position as THREE.BufferAttribute;
+  const v = new THREE.Vector3();
+  for (let i = 0; i < p.count; i++) {
+    v.fromBufferAttribute(p, i);
+    const phi = Math.atan2(v.x, v.z);
+    const sinTheta = Math.sqrt(Math.max(0, 1 - v.y * v.y));
+    // five smooth points; concave corners between them; flattened toward the poles
+    const spike = Math.pow(Math.abs(Math.cos(2.5 * phi)), 3);
+    const r = 0.62 + 0.62 * spike * sinTheta * sinTheta;
+    v.multiplyScalar(r);
+    v.y *= 0.7;
+    p.setXYZ(i, v.x, v.y, v.z);
+  }
+  g.rotateX(Math.PI / 2); // the star's plane faces the default camera (+Z)
+  g.computeVertexNormals();
+  g.computeTangents();
+  return g;
+}
+
+function createBubbleScene(ctx: RenderContext, name: SceneName, geometry: THREE.BufferGeometry, initial: Partial<SceneParams>): StructuralScene {
+  checkParams(initial);
+  const params: SceneParams = { ...DEFAULT_PARAMS, ...initial };
+  const scene = new THREE.Scene();
+  scene.name = name;
+  scene.background = new THREE.Color(0x202830);
+  scene.add(createBackdrop());
+  scene.environment = ctx.envMap; // for plain three.js materials (the benchmark's)
+  const map = thicknessMapData(params.thicknessMap);
+  const material = createThinFilmMaterial({
+    nFilm: params.nFilm, thicknessMap: map, thicknessScale: params.thicknessScale, waves: params.waves,
+    illuminant: params.illuminant, shading: params.shading, mode: params.mode, envMap: ctx.envMap,
+    transparent: true, opacity: params.opacity, side: THREE.DoubleSide, strength: params.strength, envIntensity: params.envIntensity, shininess: params.shininess,
+    // a film is a mirror and the lights' lobe is narrow (shininess 150): lights share the
+    // mirror direction's OPD (one lookup per pixel; an approximation, see the material)
+    mirrorLights: true,
+  });
+  material.depthWrite = false;
+  const mesh = new THREE.Mesh<THREE.BufferGeometry, THREE.Material>(geometry, material);
+  mesh.name = 'bubble';
+  scene.add(mesh);
+  const sun = new THREE.DirectionalLight(0xffffff, 1.5);
+  sun.position.set(-3, 4, 5);
+  scene.add(sun);
+  const lamp = new THREE.PointLight(0xffffff, 6, 0, 2);
+  lamp.position.set(2.5, 1.5, 2.5);
+  scene.add(lamp);
+  const camera = new THREE.PerspectiveCamera(35, 1, 0.1, 100);
+  const target = new THREE.Vector3(0, 0, 0);
+  const restore = () => { material.rebuildTextures({ afterContextLoss: true }); material.envMap = ctx.envMap; scene.environment = ctx.envMap; };
+  ctx.onRestore.push(restore);
+  const self: StructuralScene = {
+    name, scene, camera, target, distance: 4.6, defaultAzimuthDeg: 0, defaultElevationDeg: 8, materials: [material], params, defaults: { ...params },
+    setParams(p) {
+      checkParams(p);
+      if (p.nFilm !== undefined && p.nFilm !== params.nFilm) setFilmIndex(material, p.nFilm);
+      Object.assign(params, p);
+      if (p.thicknessMap !== undefined) material.globalMap = thicknessMapData(params.thicknessMap);
+      material.setScale(0, filmScaleNm(material.globalMap, params.thicknessScale));
+      material.setWaves(0, params.waves);
+      material.illuminant = params.illuminant;
+      material.shading = params.shading;
+      material.mode = params.mode;
+      material.strength = params.strength;
+      material.envIntensity = params.envIntensity;
+      material.shininess = params.shininess;
+      material.opacity = params.opacity;
+    },
+    setMaterialOverride(m) { mesh.material = m ?? material; },
+    dispose() {
+      const i = ctx.onRestore.indexOf(restore);
+      if (i >= 0) ctx.onRestore.splice(i, 1);
+      mesh.material = material;
+      disposeObject(scene);
+    },
+  };
+  return self;
+}
+
+export function createSoapBubbleScene(ctx: RenderContext, params: Partial<SceneParams> = {}): StructuralScene {
+  return createBubbleScene(ctx, 'soap-bubble', new THREE.SphereGeometry(1, 256, 128), params);
+}
+
+export function createStarBubbleScene(ctx: RenderContext, params: Partial<SceneParams> = {}): StructuralScene {
+  return createBubbleScene(ctx, 'star-bubble', createStarGeometry(), params);
+}

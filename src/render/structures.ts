@@ -1,0 +1,103 @@
+/**
+ * The paper's two structures as StructuralColorMaterial data (paper §4): a thin film (soap
+ * bubble) and a compact disc (two gratings multiplied plus the pits' single-slit highlight).
+ * Only data is chosen here; the material is the same for both.
+ */
+import * as THREE from 'three';
+import {
+  buildGratingOpdTables, buildIntensityTexture, buildThinFilmOpdTables, checkNumber, THICKNESS_MAX_NM,
+  type TextureData,
+} from '../core/index.js';
+import { StructuralColorMaterial, type ColourMode, type ShadingMode } from './structural-color-material.js';
+
+export interface FilmOptions {
+  /** Film index n_f, (0, 10] (default 1.33, soap water). */
+  nFilm?: number;
+  /** Index outside, (0, 10] (default 1, air). */
+  nOutside?: number;
+  /** Thickness distribution (global texture) or null for a uniform film. */
+  thicknessMap?: TextureData | null;
+  /** Multiplier of the map's thicknessMaxNm (default 1), (0, 50]; without a map: thickness = 1400 nm × scale. */
+  thicknessScale?: number;
+  /** Interfering waves m (default 2: the reflections at the film's two faces). */
+  waves?: number;
+  illuminant?: string;
+  shading?: ShadingMode;
+  mode?: ColourMode;
+  spectralSamples?: number;
+  envMap?: THREE.Texture | null;
+  opacity?: number;
+  transparent?: boolean;
+  side?: THREE.Side;
+  unclipped?: boolean;
+  strength?: number;
+  envIntensity?: number;
+  shininess?: number;
+  /** Lights use the mirror direction's OPD (see StructuralColorMaterial). */
+  mirrorLights?: boolean;
+}
+
+/** Film thickness in nm that the global value 1 stands for: map's thicknessMaxNm × scale. */
+export function filmScaleNm(map: TextureData | null | undefined, thicknessScale: number): number {
+  checkNumber('thicknessScale', thicknessScale, { min: 0, max: 50, minExclusive: true });
+  const max = map ? Number(map.meta.thicknessMaxNm ?? THICKNESS_MAX_NM) : THICKNESS_MAX_NM;
+  return max * thicknessScale;
+}
+
+/** A thin film (paper §4.1, eq. 9/10), thickness from the global texture. */
+export function createThinFilmMaterial(o: FilmOptions = {}): StructuralColorMaterial {
+  const map = o.thicknessMap ?? null;
+  return new StructuralColorMaterial({
+    components: [{ tables: buildThinFilmOpdTables(o.nFilm ?? 1.33, o.nOutside ?? 1), scaleNm: filmScaleNm(map, o.thicknessScale ?? 1), axis: 'tangent', waves: o.waves ?? 2, useGlobalMap: true }],
+    globalMap: map,
+    illuminant: o.illuminant, shading: o.shading, mode: o.mode, spectralSamples: o.spectralSamples,
+    envMap: o.envMap, opacity: o.opacity, transparent: o.transparent, side: o.side, unclipped: o.unclipped,
+    strength: o.strength, envIntensity: o.envIntensity, shininess: o.shininess, mirrorLights: o.mirrorLights,
+  });
+}
+
+/** Rebuilds a film material's tables for a new n_f (~4 ms); the old textures are disposed. */
+export function setFilmIndex(m: StructuralColorMaterial, nFilm: number, nOutside = 1): void {
+  m.setTables(0, buildThinFilmOpdTables(nFilm, nOutside));
+}
+
+export interface DiscOptions {
+  /** Track pitch (grating across the tracks), nm (default 1600, the CD standard). */
+  trackPitchNm?: number;
+  /** Pit pitch along the tracks, nm (default 2000: our choice, CD pits are 833–3560 nm long). */
+  pitPitchNm?: number;
+  /** Waves of the track grating (default 12: the tracks a coherent spot covers, our choice). */
+  trackWaves?: number;
+  /** Waves of the pit grating (default 3, our choice). */
+  pitWaves?: number;
+  /** Pit (slit) width for eq. 12's highlight, nm (default 3000, our choice for a visible streak). */
+  slitWidthNm?: number;
+  illuminant?: string;
+  shading?: ShadingMode;
+  mode?: ColourMode;
+  spectralSamples?: number;
+  envMap?: THREE.Texture | null;
+  envIntensity?: number;
+  strength?: number;
+  unclipped?: boolean;
+}
+
+/**
+ * A compact disc (paper §4.2, Fig. 13): the geometry's tangent runs along the tracks.
+ * Component 0, the track grating: τ across the tracks = bitangent, pitch 1600 nm.
+ * Component 1, the pit grating: τ along the tracks = tangent. Their reflectances multiply.
+ * The pits' single-slit highlight (eq. 12) uses the along-track direction (component 1): it is
+ * brightest where T·(L + E) = 0, a streak across the disc that moves with the view.
+ */
+export function createCompactDiscMaterial(o: DiscOptions = {}): StructuralColorMaterial {
+  const grating = buildGratingOpdTables();
+  return new StructuralColorMaterial({
+    components: [
+      { tables: grating, scaleNm: o.trackPitchNm ?? 1600, axis: 'bitangent', waves: o.trackWaves ?? 12, useGlobalMap: false },
+      { tables: grating, scaleNm: o.pitPitchNm ?? 2000, axis: 'tangent', waves: o.pitWaves ?? 3, useGlobalMap: false },
+    ],
+    intensity: { texture: buildIntensityTexture(), slitWidthNm: o.slitWidthNm ?? 3000, component: 1 },
+    illuminant: o.illuminant, shading: o.shading, mode: o.mode, spectralSamples: o.spectralSamples,
+    envMap: o.envMap, envIntensity: o.envIntensity ?? 1, strength: o.strength ?? 1, unclipped: o.unclipped,
+  });
+}

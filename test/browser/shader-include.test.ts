@@ -1,0 +1,43 @@
+/**
+ * The GLSL library and its include mechanism (plain Node, no browser): every file has a header
+ * comment and at most one function, includes resolve once each, unknown names and cycles throw,
+ * and both stages assemble with every include resolved.
+ */
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readdirSync, readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { assembleShaderFrom } from '../../src/render/shader-include.js';
+
+const DIR = fileURLToPath(new URL('../../src/render/glsl/', import.meta.url));
+const LIB: Record<string, string> = Object.fromEntries(readdirSync(DIR).filter((f) => f.endsWith('.glsl')).map((f) => [f, readFileSync(DIR + f, 'utf8')]));
+
+test('every GLSL file starts with a header comment naming it and holds at most one function', () => {
+  for (const [file, text] of Object.entries(LIB)) {
+    assert.match(text, /^\/\/ \S+/, `${file} starts with a comment`);
+    const base = file.replace(/\.glsl$/, '');
+    const firstLine = text.split('\n')[0];
+    const fns = [...text.matchAll(/^(?:float|vec[234]|void|mat3)\s+(\w+)\s*\(/gm)].map((m) => m[1]).filter((n) => n !== 'main');
+    if (file.startsWith('structural.')) { assert.ok(firstLine.includes(file), `${file}'s header names it`); continue; }
+    assert.ok(fns.length <= 1, `${file}: one function, found ${fns.join(', ')}`);
+    if (fns.length) assert.ok(firstLine.includes(fns[fns.length - 1]) || firstLine.includes(base), `${file}'s header names its function`);
+  }
+});
+
+test('both stages assemble: every include resolved, each file once', () => {
+  for (const stage of ['structural.vert.glsl', 'structural.frag.glsl']) {
+    const src = assembleShaderFrom(stage, LIB);
+    assert.doesNotMatch(src, /#include\s+"/, `${stage}: no unresolved include`);
+    assert.equal(src.match(/^void componentTexels\(/gm)?.length ?? 0, 1, `${stage}: componentTexels defined once`);
+    assert.match(src, /#include <tonemapping_fragment>|void main/, 'three.js includes left alone');
+  }
+  const frag = assembleShaderFrom('structural.frag.glsl', LIB);
+  assert.match(frag, /#include <colorspace_fragment>/);
+});
+
+test('include errors: unknown file and cycles throw, repeats are dropped', () => {
+  assert.throws(() => assembleShaderFrom('a', { a: '#include "missing.glsl"' }), /missing\.glsl.*not found/);
+  assert.throws(() => assembleShaderFrom('a', { a: '#include "b"', b: '#include "a"' }), /cycle: a → b → a/);
+  const out = assembleShaderFrom('a', { a: '#include "b"\n#include "b"\nmain', b: 'B' });
+  assert.equal(out.match(/^B$/gm)?.length, 1);
+});

@@ -1,0 +1,50 @@
+/**
+ * The viewer page (the vite build of src/viewer/index.html, what `npm start` serves): it opens
+ * on the soap bubble, draws frames (the FPS readout counts them), has the parameter panel, and
+ * switching scene and parameters from the panel raises no error.
+ */
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { launchBrowser, startStaticServer, type StaticServer } from '../../src/node/browser.js';
+import type { Browser, Page } from 'playwright-core';
+
+let server: StaticServer, browser: Browser, page: Page;
+const errors: string[] = [];
+before(async () => {
+  server = await startStaticServer();
+  browser = await launchBrowser();
+  page = await browser.newPage({ viewport: { width: 320, height: 240 } });
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.setDefaultTimeout(120_000);
+  await page.goto(`${server.url}index.html`);
+});
+after(async () => { await browser?.close(); await server?.close(); });
+
+test('viewer opens on the soap bubble, renders frames and shows the panel', async () => {
+  await page.waitForFunction(() => /\d+(\.\d)? fps/.test(document.getElementById('fps')?.textContent ?? ''));
+  assert.match(await page.textContent('#status') ?? '', /soap-bubble/);
+  const labels = await page.$$eval('.lil-gui .lil-name', (els) => els.map((e) => e.textContent));
+  for (const name of ['scene', 'thickness map', 'thickness scale', 'n_film', 'track pitch (nm)', 'waves m', 'light spectrum', 'OPD', 'screenshot (PNG)']) {
+    assert.ok(labels.includes(name), `panel has "${name}"`);
+  }
+  assert.deepEqual(errors, []);
+});
+
+test('viewer: switching scene, light and shading from the panel raises no error', async () => {
+  const select = async (label: string, value: string) => {
+    const id = await page.$$eval('.lil-gui .lil-name', (els, l) => els.find((e) => e.textContent === l)?.id ?? null, label);
+    assert.ok(id, `panel has "${label}"`);
+    await page.selectOption(`select[aria-labelledby="${id}"]`, value, { timeout: 20_000 });
+  };
+  await select('light spectrum', 'A');
+  await select('OPD', 'per-vertex');
+  await select('thickness map', 'rings');
+  await select('scene', 'cd');
+  await page.waitForFunction(() => /^cd/.test(document.getElementById('status')?.textContent ?? ''));
+  await select('scene', 'star-bubble');
+  await page.waitForFunction(() => /^star-bubble/.test(document.getElementById('status')?.textContent ?? ''));
+  await page.waitForTimeout(500);
+  assert.deepEqual(errors, []);
+  assert.doesNotMatch(await page.getAttribute('#status', 'class') ?? '', /error/);
+});
