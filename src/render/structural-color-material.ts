@@ -13,7 +13,8 @@
  *
  * Continuous parameters are uniforms (scale, waves, strength, opacity, light spectrum…): setting
  * them never recompiles. Defines switch features only: PER_VERTEX_OPD, SPECTRAL_REFERENCE,
- * NUM_COMPONENTS, USE_GLOBAL_MAP, USE_INTENSITY, USE_ENV, UNCLIPPED_OUTPUT.
+ * NUM_COMPONENTS, USE_GLOBAL_MAP, USE_INTENSITY, USE_ENV, UNCLIPPED_OUTPUT, MIRROR_LIGHTS and
+ * ISOTROPIC_STRUCTURE (set from the data: no table varies along D·U, e.g. a film).
  * Invalid values throw ParameterError and leave the material unchanged.
  */
 import * as THREE from 'three';
