@@ -1,6 +1,7 @@
 /**
- * `structural-color render`: renders one of the viewer's scenes (soap-bubble, star-bubble, cd)
- * in headless Chromium with the viewer's own scene code and writes a PNG.
+ * `structural-color render`: renders one of the viewer's scenes (RENDER_SCENES: the paper's
+ * bubbles and CD, DVD, Blu-ray, Morpho wing, jewel beetle, dielectric mirror, oil slick,
+ * anodised titanium) in headless Chromium with the viewer's own scene code and writes a PNG.
  */
 import type { Command } from 'commander';
 import { readFileSync, writeFileSync, existsSync } from 'node:fs';
@@ -11,7 +12,12 @@ import { THICKNESS_MAP_NAMES } from '../core/thickness-maps.js';
 import { openHarness, type HarnessSession } from '../node/browser.js';
 import { action, parseNumberOption, UsageError } from './errors.js';
 
-export const RENDER_SCENES = ['soap-bubble', 'star-bubble', 'cd'] as const;
+// kept in step with src/render/scenes/common.ts SCENE_NAMES (that module imports three.js, which the CLI does not load)
+export const RENDER_SCENES = ['soap-bubble', 'star-bubble', 'cd', 'dvd', 'bluray', 'morpho-wing', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium'] as const;
+/** Scenes without a thickness (the discs). */
+const DISC_SCENES: readonly string[] = ['cd', 'dvd', 'bluray'];
+/** Scenes whose thickness comes from a map. */
+const MAP_SCENES: readonly string[] = ['soap-bubble', 'star-bubble', 'oil-slick', 'anodised-titanium'];
 export const SHADINGS = ['per-pixel', 'per-vertex'] as const;
 
 export interface RenderOptions {
@@ -60,11 +66,11 @@ export function renderRequest(o: RenderOptions): PageRenderRequest {
   if (o.shading !== undefined) params.shading = checkChoice('--shading', o.shading, SHADINGS);
   const ts = parseNumberOption('--thickness-scale', o.thicknessScale);
   if (ts !== undefined) {
-    if (scene === 'cd') throw new ParameterError('--thickness-scale', 'applies to the bubbles (soap-bubble, star-bubble), not to cd');
+    if (DISC_SCENES.includes(scene)) throw new ParameterError('--thickness-scale', `applies to the films and multilayers, not to ${scene}`);
     params.thicknessScale = checkNumber('--thickness-scale', ts, { min: 0, max: 50, minExclusive: true });
   }
   const req: PageRenderRequest = { scene, width, height, params };
-  if (o.thicknessMap !== undefined && scene === 'cd') throw new ParameterError('--thickness-map', 'applies to the bubbles (soap-bubble, star-bubble), not to cd');
+  if (o.thicknessMap !== undefined && !MAP_SCENES.includes(scene)) throw new ParameterError('--thickness-map', `applies to ${MAP_SCENES.join(', ')}, not to ${scene}`);
   if (o.thicknessMap !== undefined) {
     if ((THICKNESS_MAP_NAMES as readonly string[]).includes(o.thicknessMap)) params.thicknessMap = o.thicknessMap;
     else if (/\.png$/i.test(o.thicknessMap)) req.thicknessGrey = readGreyPng(o.thicknessMap);

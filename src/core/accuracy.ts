@@ -7,7 +7,8 @@
  *  (c) the physical mode's texture lookup (fresnel-texture.ts) against the exact reference;
  *  (d) three.js's iridescence against the same reference — needs a browser render, so it is a
  *      hook: pass `threeIridescence` (a function returning the rendered linear-sRGB colour of a
- *      film case); without it the column is null and the report says why;
+ *      film case; the browser read-back is src/node/three-iridescence-probe.ts, used by the CLI
+ *      by default); without it the column is null and the report says why;
  *  (d') as a stand-in until the render exists, a line-by-line CPU port of three.js's shader
  *      function (threeJsEvalIridescence) against the same reference.
  * The exact reference is computed by a code path independent of the one the tested table uses:
@@ -183,6 +184,8 @@ export interface AccuracyOptions {
   caseIds?: readonly string[];
   /** The three.js render hook (default none: column null). */
   threeIridescence?: ThreeIridescenceProbe;
+  /** How the hook's colours were made, for the report's notes (default: 'colours from the supplied render hook'). */
+  threeIridescenceSource?: string;
 }
 
 export interface AccuracyRow {
@@ -294,7 +297,7 @@ export async function runAccuracy(options: AccuracyOptions = {}): Promise<Accura
     'physical texture: film R(Δ, cosθi) 1024 × 32, stack R(scale, cosθi) 1024 × 64 (fresnel-texture.ts defaults), bilinear lookup',
     'three.js CPU port: threeJsEvalIridescence, a line-by-line port of three.js r187 evalIridescence (Belcour & Barla 2017), Fresnel colour × the light\'s RGB; dielectric base F0 from n_s, metal base F0 from |r|² at normal incidence',
     options.threeIridescence
-      ? 'three.js iridescence: colours from the supplied render hook'
+      ? `three.js iridescence: ${options.threeIridescenceSource ?? 'colours from the supplied render hook'}`
       : 'three.js iridescence: not measured — it needs a browser render read back; supply AccuracyOptions.threeIridescence (src/core/accuracy.ts, type ThreeIridescenceProbe). It models single films only (KHR_materials_iridescence), so stacks have no column.',
   ];
   return { illuminant: illuminant.name, rows, notes, buildMs: performance.now() - t0 };

@@ -26,3 +26,4 @@ export * from './fresnel-texture.js';
 export * from './light-spectrum-error.js';
 export * from './accuracy.js';
 export * from './combined.js';
+export * from './multilayer-paper.js';

@@ -1,18 +1,21 @@
 /**
- * The benchmark's page side: the soap bubble at each size with four materials interleaved in
- * one page — structural-color (lookup), spectral-reference, three-iridescence
+ * The benchmark's page side: the soap bubble at each size with five materials interleaved in
+ * one page — structural-color (lookup), structural-color-physical (Fresnel film), spectral-reference, three-iridescence
  * (MeshPhysicalMaterial with iridescence) and three-physical (the same without).
  * Every program is compiled first; frames are synchronised by a 1-pixel readPixels (gl.finish()
  * returns at once in Chromium); modes are interleaved round by round; medians are reported.
  */
 import * as THREE from 'three';
-import { checkInteger } from '../core/index.js';
+import { buildReflectanceTexture, checkInteger, deltaE2000, linearSRGBToXYZ, xyzToLab, type TextureData } from '../core/index.js';
+import { createPhysicalFilmMaterial } from './physical-structures.js';
+import { StructuralColorMaterial } from './structural-color-material.js';
+import { buildThinFilmOpdTables } from '../core/index.js';
 import { getScene, renderContext } from './harness.js';
 import { placeCamera } from './scenes/index.js';
 import { createThinFilmMaterial } from './structures.js';
 import { thicknessMapData } from './scenes/common.js';
 
-export const BENCH_MODES = ['structural-color', 'spectral-reference', 'three-iridescence', 'three-physical'] as const;
+export const BENCH_MODES = ['structural-color', 'spectral-reference', 'three-iridescence', 'three-physical', 'structural-color-physical'] as const;
 export type BenchMode = (typeof BENCH_MODES)[number];
 
 export interface BenchResult { mode: BenchMode; size: number; median_ms: number; ratio_to_three_physical: number; frames: number }
@@ -46,8 +49,12 @@ export async function runBench(options: { sizes?: number[]; frames?: number; war
     }
     return m;
   };
+  // physical amplitudes on the same bubble (reflection pass only: the same one draw as the other
+  // modes; the scene's separate transmission pass is not timed here)
+  const ourPhysical = createPhysicalFilmMaterial({ nFilm: s.params.nFilm, thicknessMap: map, thicknessMaxNm: 1400 * s.params.thicknessScale, illuminant: s.params.illuminant, envMap: ctx.envMap, transparent: true, opacity: s.params.opacity, side: THREE.DoubleSide, shininess: s.params.shininess, mirrorLights: true, strength: s.params.strength, envIntensity: s.params.envIntensity, opdMaxNm: 5000 });
+  ourPhysical.depthWrite = false;
   const materials: Record<BenchMode, THREE.Material> = {
-    'structural-color': ours, 'spectral-reference': spectral, 'three-iridescence': physical(true), 'three-physical': physical(false),
+    'structural-color': ours, 'spectral-reference': spectral, 'three-iridescence': physical(true), 'three-physical': physical(false), 'structural-color-physical': ourPhysical,
   };
   const gl = r.getContext();
   const px = new Uint8Array(4);
@@ -84,9 +91,106 @@ export async function runBench(options: { sizes?: number[]; frames?: number; war
   } finally {
     s.setMaterialOverride(null);
     spectral.dispose();
+    ourPhysical.dispose();
     materials['three-iridescence'].dispose();
     materials['three-physical'].dispose();
     thicknessTex.dispose();
+  }
+  return results;
+}
+
+export interface AliasingResult {
+  /** 'thick-film-sphere' or 'cd'. */
+  case: string;
+  size: number;
+  /** Mean ΔE2000 (CIELAB relative to the E white) against the 16-spp reference, plain lookup. */
+  mean_de_unfiltered: number;
+  /** The same with the footprint filter (FILTER_OPD). */
+  mean_de_filtered: number;
+  /** Pixels compared (fully covered by the object in the reference). */
+  pixels: number;
+}
+
+let thickTexture: TextureData | null = null;
+
+/**
+ * Anti-aliasing measurement (issue 4 item 5): each case rendered at size² with and without the
+ * footprint filter and at (4·size)² without it, box-downsampled 4×4 (16 samples per pixel) as
+ * the reference; mean ΔE2000 over the pixels the object fully covers. Cases: a thick soap film
+ * sphere (the 'rings' thickness map × 4 µm, m = 2; Δ up to ~13 µm: a 20 µm, 8192-texel
+ * reflectance texture for it) lit by the environment, and the CD scene at its default view.
+ */
+export function runAliasing(options: { size?: number } = {}): AliasingResult[] {
+  const size = checkInteger('size', options.size ?? 96, 16, 256);
+  const ctx = renderContext();
+  const r = ctx.renderer;
+  if (!thickTexture) thickTexture = buildReflectanceTexture({ illuminant: 'E', opdMaxNm: 20000, opdSamples: 8192, maxWaves: 2 });
+  const sphereScene = new THREE.Scene();
+  const sphereMat = new StructuralColorMaterial({
+    components: [{ tables: buildThinFilmOpdTables(1.33, 1), scaleNm: 4000, axis: 'tangent', waves: 2, useGlobalMap: true }],
+    globalMap: thicknessMapData('rings'), reflectance: thickTexture, envMap: ctx.envMap, envIntensity: 1, strength: 0, unclipped: true,
+  });
+  const sphere = new THREE.Mesh(new THREE.SphereGeometry(1, 128, 64), sphereMat);
+  sphereScene.add(sphere);
+  const sphereCam = new THREE.PerspectiveCamera(35, 1, 0.1, 100);
+  sphereCam.position.set(0, 0, 3.6); sphereCam.lookAt(0, 0, 0); sphereCam.updateMatrixWorld();
+  const cd = getScene('cd');
+  cd.setParams(cd.defaults);
+  placeCamera(cd.camera, cd.target, cd.distance, cd.defaultAzimuthDeg, cd.defaultElevationDeg);
+  cd.camera.aspect = 1; cd.camera.updateProjectionMatrix();
+  const cases: { name: string; scene: THREE.Scene; camera: THREE.Camera; material: StructuralColorMaterial }[] = [
+    { name: 'thick-film-sphere', scene: sphereScene, camera: sphereCam, material: sphereMat },
+    { name: 'cd', scene: cd.scene, camera: cd.camera, material: cd.materials[0] },
+  ];
+  const white = linearSRGBToXYZ([1, 1, 1]);
+  const tm = r.toneMapping;
+  r.toneMapping = THREE.NoToneMapping;
+  const grab = (c: (typeof cases)[number], n: number): Float32Array => {
+    const rt = new THREE.WebGLRenderTarget(n, n, { type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: true });
+    const bg = c.scene.background;
+    c.scene.background = null;
+    r.setClearColor(0x000000, 0);
+    r.setRenderTarget(rt);
+    r.clear();
+    r.render(c.scene, c.camera);
+    const out = new Float32Array(n * n * 4);
+    r.readRenderTargetPixels(rt, 0, 0, n, n, out);
+    r.setRenderTarget(null);
+    c.scene.background = bg;
+    rt.dispose();
+    return out;
+  };
+  const lab = (d: Float32Array | Float64Array, o: number) => xyzToLab(linearSRGBToXYZ([Math.max(0, d[o]), Math.max(0, d[o + 1]), Math.max(0, d[o + 2])]), white);
+  const results: AliasingResult[] = [];
+  try {
+    for (const c of cases) {
+      const was = c.material.filterOpd;
+      c.material.filterOpd = false;
+      const big = grab(c, size * 4);
+      const plain = grab(c, size);
+      c.material.filterOpd = true;
+      const filtered = grab(c, size);
+      c.material.filterOpd = was;
+      const ref = new Float64Array(size * size * 4);
+      for (let y = 0; y < size; y++) for (let x = 0; x < size; x++) for (let j = 0; j < 4; j++) for (let i = 0; i < 4; i++) {
+        const src = ((4 * y + j) * 4 * size + (4 * x + i)) * 4, dst = (y * size + x) * 4;
+        for (let k = 0; k < 4; k++) ref[dst + k] += big[src + k] / 16;
+      }
+      let a = 0, b = 0, n = 0;
+      for (let p = 0; p < size * size; p++) {
+        const o = 4 * p;
+        // fully covered in the reference and in both test renders: interior pixels only
+        if (ref[o + 3] < 0.999 || plain[o + 3] < 0.999 || filtered[o + 3] < 0.999) continue;
+        const L = lab(ref, o);
+        a += deltaE2000(lab(plain, o), L); b += deltaE2000(lab(filtered, o), L); n++;
+      }
+      results.push({ case: c.name, size, mean_de_unfiltered: Math.round((a / n) * 1000) / 1000, mean_de_filtered: Math.round((b / n) * 1000) / 1000, pixels: n });
+    }
+  } finally {
+    r.toneMapping = tm;
+    r.setClearColor(0x000000, 1);
+    sphere.geometry.dispose();
+    sphereMat.dispose();
   }
   return results;
 }

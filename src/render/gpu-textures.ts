@@ -82,6 +82,20 @@ export function sharedReflectanceData(): TextureData {
   return reflectanceCache;
 }
 
+const reflectanceByLight = new Map<string, TextureData>();
+/**
+ * The paper's reflectance texture R(Δ, m) built under a light spectrum (the 'exact' light path,
+ * issue 4 item 4), ~0.4–0.7 s on first use per light, then cached for the page: switching the
+ * light back is free. 'E' is the shared texture above.
+ */
+export function sharedReflectanceFor(illuminant: string): TextureData {
+  const name = parseIlluminant(illuminant, 'illuminant').name;
+  if (name === 'E') return sharedReflectanceData();
+  let t = reflectanceByLight.get(name);
+  if (!t) { t = buildReflectanceTexture({ illuminant: name }); reflectanceByLight.set(name, t); }
+  return t;
+}
+
 /**
  * illuminantToLinearSRGB(light) / illuminantToLinearSRGB(E), per channel: multiplying a texel
  * built under E by it is exact for a white (spectrally flat) reflectance and an approximation

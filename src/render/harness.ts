@@ -10,7 +10,9 @@ import {
 import { checkGlError, createRenderContext, type RenderContext } from './environment.js';
 import { SCENES, SCENE_NAMES, placeCamera, type SceneName, type SceneParams, type StructuralScene } from './scenes/index.js';
 import { createCompactDiscMaterial, createThinFilmMaterial } from './structures.js';
-import type { StructuralColorMaterial, ColourMode, ShadingMode } from './structural-color-material.js';
+import type { StructuralColorMaterial, ColourMode, ShadingMode, LightPath } from './structural-color-material.js';
+import { createPhysicalFilmMaterial, createPhysicalFilmTransmissionMaterial } from './physical-structures.js';
+import type { ComplexIndex } from '../core/index.js';
 
 export interface RenderRequest {
   scene: SceneName;
@@ -116,6 +118,10 @@ export interface PatchCase {
   shading?: ShadingMode;
   spectralSamples?: number;
   mirrorLights?: boolean;
+  /** 'paper' (default) or 'exact' light path. */
+  lightPath?: LightPath;
+  /** Physical amplitudes (Fresnel/Airy, cosθi rows) with this substrate; omitted = the paper's equal waves. */
+  physical?: { nSubstrate?: ComplexIndex };
 }
 
 /**
@@ -145,15 +151,19 @@ export function renderPatch(cases: PatchCase[]): { rgb: number[][]; errors: stri
   try {
     for (const k of cases) {
       const theta = (checkNumber('thetaDeg', k.thetaDeg, { min: 0, max: 89 }) * Math.PI) / 180;
-      const key = `${k.mode ?? 'lookup'}|${k.shading ?? 'per-pixel'}|${k.spectralSamples ?? 81}|${k.nFilm ?? 1.33}|${k.mirrorLights ?? false}`;
+      const key = `${k.mode ?? 'lookup'}|${k.shading ?? 'per-pixel'}|${k.spectralSamples ?? 81}|${k.nFilm ?? 1.33}|${k.mirrorLights ?? false}|${JSON.stringify(k.physical ?? null)}`;
       let m = mats.get(key);
       if (!m) {
-        m = createThinFilmMaterial({ nFilm: k.nFilm ?? 1.33, thicknessMap: null, mode: k.mode, shading: k.shading, spectralSamples: k.spectralSamples, mirrorLights: k.mirrorLights, unclipped: true, envMap: null });
+        m = k.physical
+          ? createPhysicalFilmMaterial({ nFilm: k.nFilm ?? 1.33, nSubstrate: k.physical.nSubstrate ?? 1, thicknessMap: null, thicknessMaxNm: 100, shading: k.shading, mirrorLights: k.mirrorLights, unclipped: true, envMap: null, illuminant: 'E', lightPath: 'paper', opdMaxNm: 5000 })
+          : createThinFilmMaterial({ nFilm: k.nFilm ?? 1.33, thicknessMap: null, thicknessScale: 0.05, mode: k.mode, shading: k.shading, spectralSamples: k.spectralSamples, mirrorLights: k.mirrorLights, unclipped: true, envMap: null });
         mats.set(key, m);
       }
       m.setScale(0, checkNumber('thicknessNm', k.thicknessNm, { min: 0, max: 100000, minExclusive: true }));
-      m.setWaves(0, k.waves ?? 2);
+      if (!k.physical) m.setWaves(0, k.waves ?? 2);
+      m.lightPath = 'paper';
       m.illuminant = k.illuminant ?? 'E';
+      m.lightPath = k.lightPath ?? 'paper';
       mesh.material = m;
       light.position.set(-Math.sin(theta), 0, Math.cos(theta));
       cam.position.set(5 * Math.sin(theta), 0, 5 * Math.cos(theta));
@@ -181,6 +191,8 @@ export interface GratingPatchCase {
   lightDir: [number, number, number];
   viewDir: [number, number, number];
   mode?: ColourMode;
+  /** Track pitch, nm (default 1600, the CD; 740 DVD, 320 Blu-ray). */
+  trackPitchNm?: number;
 }
 
 /**
@@ -209,8 +221,9 @@ export function renderGratingPatch(cases: GratingPatchCase[]): { rgb: number[][]
   try {
     for (const k of cases) {
       const mode = k.mode ?? 'lookup';
-      let m = mats.get(mode);
-      if (!m) { m = createCompactDiscMaterial({ mode, unclipped: true, envMap: null, strength: 1, illuminant: 'E' }); mats.set(mode, m); }
+      const key = `${mode}|${k.trackPitchNm ?? 1600}`;
+      let m = mats.get(key);
+      if (!m) { m = createCompactDiscMaterial({ mode, unclipped: true, envMap: null, strength: 1, illuminant: 'E', trackPitchNm: k.trackPitchNm ?? 1600 }); mats.set(key, m); }
       mesh.material = m;
       light.position.set(...k.lightDir);
       cam.position.set(5 * k.viewDir[0], 5 * k.viewDir[1], 5 * k.viewDir[2]);
@@ -233,6 +246,81 @@ export function renderGratingPatch(cases: GratingPatchCase[]): { rgb: number[][]
   }
   checkGlError(c);
   return { rgb, errors: [...c.errors], tangentW };
+}
+
+export interface TransmissionCase { thicknessNm: number; thetaDeg: number; nFilm?: number; illuminant?: string }
+
+/**
+ * A physical film patch's transmission pass over a grey backdrop: the backdrop's linear colour
+ * seen through the film divided by the one seen without it, per channel (= the colour of 1 − R
+ * relative to white), centre texel, float target.
+ */
+export function renderTransmissionPatch(cases: TransmissionCase[]): { ratio: number[][]; errors: string[] } {
+  const c = context();
+  const r = c.renderer;
+  const scene = new THREE.Scene();
+  const geo = new THREE.PlaneGeometry(2, 2);
+  geo.computeTangents();
+  const back = new THREE.Mesh(new THREE.PlaneGeometry(50, 50), new THREE.MeshBasicMaterial({ color: new THREE.Color(0.5, 0.5, 0.5) }));
+  const film = new THREE.Mesh(geo);
+  scene.add(back, film);
+  const cam = new THREE.OrthographicCamera(-0.1, 0.1, 0.1, -0.1, 0.1, 20);
+  const rt = new THREE.WebGLRenderTarget(4, 4, { type: THREE.FloatType, format: THREE.RGBAFormat });
+  const tm = r.toneMapping;
+  r.toneMapping = THREE.NoToneMapping;
+  const px = new Float32Array(4 * 4 * 4);
+  const ratio: number[][] = [];
+  const mats = new Map<string, StructuralColorMaterial>();
+  const centre = () => { r.setRenderTarget(rt); r.render(scene, cam); r.readRenderTargetPixels(rt, 0, 0, 4, 4, px); const o = (2 * 4 + 2) * 4; return [px[o], px[o + 1], px[o + 2]]; };
+  try {
+    for (const k of cases) {
+      const theta = (checkNumber('thetaDeg', k.thetaDeg, { min: 0, max: 89 }) * Math.PI) / 180;
+      const key = `${k.nFilm ?? 1.33}`;
+      let m = mats.get(key);
+      if (!m) { m = createPhysicalFilmTransmissionMaterial({ nFilm: k.nFilm ?? 1.33, thicknessMap: null, thicknessMaxNm: 100, side: THREE.DoubleSide, opdMaxNm: 5000 }); mats.set(key, m); }
+      m.setScale(0, checkNumber('thicknessNm', k.thicknessNm, { min: 0, max: 100000, minExclusive: true }));
+      m.illuminant = k.illuminant ?? 'D65';
+      film.material = m;
+      // the backdrop sits behind the patch along the view axis
+      cam.position.set(5 * Math.sin(theta), 0, 5 * Math.cos(theta));
+      cam.lookAt(0, 0, 0);
+      cam.updateMatrixWorld();
+      back.position.set(-3 * Math.sin(theta), 0, -3 * Math.cos(theta));
+      back.lookAt(cam.position);
+      film.visible = false;
+      const without = centre();
+      film.visible = true;
+      const withFilm = centre();
+      ratio.push(withFilm.map((v, i) => v / without[i]));
+    }
+  } finally {
+    r.setRenderTarget(null);
+    r.toneMapping = tm;
+    rt.dispose();
+    geo.dispose();
+    back.geometry.dispose();
+    (back.material as THREE.Material).dispose();
+    for (const m of mats.values()) m.dispose();
+  }
+  checkGlError(c);
+  return { ratio, errors: [...c.errors] };
+}
+
+/** Validation probe of the physical film material: constructs one with these options and reports the ParameterError, if any. */
+export function tryPhysical(options: Record<string, unknown>, after?: { setScale?: number; lightPath?: string; mode?: string }): { error: string | null; parameter: string | null } {
+  let m: StructuralColorMaterial | null = null;
+  try {
+    m = createPhysicalFilmMaterial({ thicknessMap: null, envMap: null, ...options });
+    if (after?.setScale !== undefined) m.setScale(0, after.setScale);
+    if (after?.lightPath !== undefined) m.lightPath = after.lightPath as LightPath;
+    if (after?.mode !== undefined) m.mode = after.mode as ColourMode;
+    return { error: null, parameter: null };
+  } catch (e) {
+    if (e instanceof ParameterError) return { error: e.message, parameter: e.parameter };
+    throw e;
+  } finally {
+    m?.dispose();
+  }
 }
 
 /** Validation probe for the tests: applies a parameter set and reports the ParameterError, if any. */

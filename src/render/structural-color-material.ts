@@ -13,14 +13,23 @@
  *
  * Continuous parameters are uniforms (scale, waves, strength, opacity, light spectrum…): setting
  * them never recompiles. Defines switch features only: PER_VERTEX_OPD, SPECTRAL_REFERENCE,
- * NUM_COMPONENTS, USE_GLOBAL_MAP, USE_INTENSITY, USE_ENV, UNCLIPPED_OUTPUT, MIRROR_LIGHTS and
- * ISOTROPIC_STRUCTURE (set from the data: no table varies along D·U, e.g. a film).
+ * NUM_COMPONENTS, USE_GLOBAL_MAP, USE_INTENSITY, USE_ENV, UNCLIPPED_OUTPUT, MIRROR_LIGHTS,
+ * ISOTROPIC_STRUCTURE (set from the data: no table varies along D·U, e.g. a film),
+ * REFLECTANCE_COS_AXIS (the texture's rows are cosθi: physical amplitudes, issue 4 item 1),
+ * FILTER_OPD (footprint filtering along Δ, item 5; on by default) and TRANSMISSION_PASS (the
+ * 1 − R tint of what is behind a film).
+ *
+ * Issue 4 additions: the light path (item 4) — 'paper' (texture under E × light RGB) or
+ * 'exact' (a texture built under the light, from `reflectanceSource`, cached per light);
+ * the OPD range check — scale × largest (in + out) micro factor × largest global value must fit
+ * the reflectance texture's Δmax, else ParameterError at set time (no silent clamp).
  * Invalid values throw ParameterError and leave the material unchanged.
  */
 import * as THREE from 'three';
 import { checkChoice, checkInteger, checkNumber, illuminantToLinearSRGB, parseIlluminant, ParameterError, type MicroOpdTables, type TextureData } from '../core/index.js';
 import { assembleShader } from './shader-assembly.js';
-import { constantTexture, illuminantRatio, opdTableMeta, packedOpdTexture, isIsotropic, sharedReflectanceData, spectralWeightsTexture, toDataTexture } from './gpu-textures.js';
+import { buildReflectanceIntegralTexture } from '../core/index.js';
+import { constantTexture, illuminantRatio, opdTableMeta, packedOpdTexture, isIsotropic, sharedReflectanceFor, spectralWeightsTexture, toDataTexture } from './gpu-textures.js';
 
 export type ShadingMode = 'per-pixel' | 'per-vertex';
 export type ColourMode = 'lookup' | 'spectral';
@@ -28,6 +37,19 @@ export type StructureAxis = 'tangent' | 'bitangent';
 export const SHADING_MODES: readonly ShadingMode[] = ['per-pixel', 'per-vertex'];
 export const COLOUR_MODES: readonly ColourMode[] = ['lookup', 'spectral'];
 export const STRUCTURE_AXES: readonly StructureAxis[] = ['tangent', 'bitangent'];
+/**
+ * How the light's spectrum enters (issue 4 item 4). 'paper': the reflectance texture built under
+ * E times the light's RGB (paper §3.2; exact only for spectrally flat R). 'exact': a reflectance
+ * texture built under the light's own spectrum (one per light, cached), white-balanced like the
+ * spectral reference.
+ */
+export type LightPath = 'paper' | 'exact';
+export const LIGHT_PATHS: readonly LightPath[] = ['paper', 'exact'];
+/** What the reflectance texture's second axis holds: m (the paper's equal waves) or cosθi (physical amplitudes). */
+export type ReflectanceAxis = 'waves' | 'cos';
+export const REFLECTANCE_AXES: readonly ReflectanceAxis[] = ['waves', 'cos'];
+/** Builds (or returns from a cache) the reflectance texture for a light spectrum name. Must be cheap on repeat calls. */
+export type ReflectanceSource = (illuminant: string) => TextureData;
 
 /** One structure component: Δ = scaleNm · (global value if useGlobalMap) · (table_in(L) + table_out(E)). */
 export interface StructureComponent {
@@ -54,7 +76,25 @@ export interface IntensitySpec {
 export interface StructuralColorMaterialOptions {
   components: StructureComponent[];
   globalMap?: TextureData | null;
+  /** A fixed reflectance texture (then lightPath must be 'paper'); default: reflectanceSource. */
   reflectance?: TextureData;
+  /** Reflectance textures per light spectrum (default: the paper's R(Δ, m), cached per light). */
+  reflectanceSource?: ReflectanceSource;
+  /** Second axis of the reflectance texture: 'waves' (default, rows m) or 'cos' (rows cosθi ∈ [0, 1]). */
+  reflectanceAxis?: ReflectanceAxis;
+  /** 'paper' (default) or 'exact', see LightPath. */
+  lightPath?: LightPath;
+  /**
+   * Footprint filtering of the reflectance lookup along Δ (anti-aliasing, issue 4 item 5;
+   * default true): the mean of R over the pixel's Δ range from the running-integral texture.
+   */
+  filterOpd?: boolean;
+  /**
+   * Transmission pass (default false): the material outputs the colour of the light passing
+   * straight through (its reflectance texture then holds 1 − R) and multiplies what is behind
+   * by it (custom blending dst × src); see createTransmissionPass.
+   */
+  transmissionPass?: boolean;
   intensity?: IntensitySpec | null;
   /** Light spectrum: E | D65 | A | F11 | blackbody:<K> (default E). */
   illuminant?: string;
@@ -88,6 +128,32 @@ function checkComponent(c: StructureComponent, i: number, maxWaves: number): voi
   checkInteger(`components[${i}].waves`, c.waves, 1, maxWaves);
 }
 
+const factorCache = new WeakMap<TextureData, number>();
+/** Largest |Δ/scale| of a micro OPD table over the texels where the direction couples (nm of OPD per nm of scale). */
+export function maxMicroFactor(t: TextureData): number {
+  let f = factorCache.get(t);
+  if (f === undefined) {
+    const off = Number(t.meta.opdPerNmOffset), range = Number(t.meta.opdPerNmRange);
+    f = 0;
+    for (let i = 0; i < t.width * t.height; i++) if (t.data[4 * i + 1] >= 0.5) f = Math.max(f, Math.abs(off + range * t.data[4 * i]));
+    factorCache.set(t, f);
+  }
+  return f;
+}
+const mapMaxCache = new WeakMap<TextureData, number>();
+/** Largest value of a global map's R channel (the factor it can multiply a scale by). */
+function mapMax(t: TextureData): number {
+  let m = mapMaxCache.get(t);
+  if (m === undefined) { m = 0; for (let i = 0; i < t.width * t.height; i++) m = Math.max(m, t.data[4 * i]); mapMaxCache.set(t, m); }
+  return m;
+}
+const integralCache = new WeakMap<TextureData, TextureData>();
+function integralOf(t: TextureData): TextureData {
+  let i = integralCache.get(t);
+  if (!i) { i = buildReflectanceIntegralTexture(t); integralCache.set(t, i); }
+  return i;
+}
+
 export class StructuralColorMaterial extends THREE.ShaderMaterial {
   readonly isStructuralColorMaterial = true;
   private _components: StructureComponent[];
@@ -100,20 +166,41 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   private _spectralSamples: number;
   private _mirrorLights: boolean;
   private _owned = new Map<string, THREE.Texture>();
+  private _source: ReflectanceSource | null;
+  private _fixedReflectance: TextureData | null;
+  private _axis: ReflectanceAxis;
+  private _lightPath: LightPath;
+  private _filterOpd: boolean;
+  private _transmission: boolean;
+  /** GPU copies of the reflectance (and integral) textures, per TextureData: switching the light back is free. */
+  private _reflectanceGpu = new Map<TextureData, { r: THREE.DataTexture; i: THREE.DataTexture }>();
 
   constructor(o: StructuralColorMaterialOptions) {
     super();
     this.type = 'StructuralColorMaterial';
     if (!o || !Array.isArray(o.components) || o.components.length < 1 || o.components.length > 2) throw new ParameterError('components', 'must be an array of 1 or 2 structure components');
-    this._reflectance = o.reflectance ?? sharedReflectanceData();
-    o.components.forEach((c, i) => checkComponent(c, i, this._reflectance.height));
+    this._axis = checkChoice('reflectanceAxis', o.reflectanceAxis ?? 'waves', REFLECTANCE_AXES);
+    this._lightPath = checkChoice('lightPath', o.lightPath ?? 'paper', LIGHT_PATHS);
+    if (o.reflectance && o.reflectanceSource) throw new ParameterError('reflectance', 'give either reflectance or reflectanceSource, not both');
+    if (o.reflectance && this._lightPath === 'exact') throw new ParameterError('lightPath', "'exact' needs a reflectanceSource (a fixed reflectance texture has one light)");
+    this._fixedReflectance = o.reflectance ?? null;
+    this._source = o.reflectance ? null : (o.reflectanceSource ?? sharedReflectanceFor);
+    if (o.filterOpd !== undefined && typeof o.filterOpd !== 'boolean') throw new ParameterError('filterOpd', `must be true or false, got ${String(o.filterOpd)}`);
+    this._filterOpd = o.filterOpd ?? true;
+    this._transmission = o.transmissionPass === true;
+    this._illuminant = parseIlluminant(o.illuminant ?? 'E').name;
+    this._reflectance = this.reflectanceData(this._lightPath, this._illuminant);
+    // the physical mode's rows are cosθi, not waves: m is unused there (any whole m ≥ 1 is accepted)
+    const maxWaves = this._axis === 'waves' ? this._reflectance.height : 256;
+    o.components.forEach((c, i) => checkComponent(c, i, maxWaves));
     this._components = o.components.map((c) => ({ ...c }));
     this._globalMap = o.globalMap ?? null;
     this._intensity = o.intensity ?? null;
     if (this._intensity) this.checkIntensity(this._intensity);
-    this._illuminant = parseIlluminant(o.illuminant ?? 'E').name;
+    this._components.forEach((c, i) => this.checkFits(i, c.scaleNm, c.useGlobalMap ? this._globalMap : null, c.tables));
     this._shading = checkChoice('shading', o.shading ?? 'per-pixel', SHADING_MODES);
     this._mode = checkChoice('mode', o.mode ?? 'lookup', COLOUR_MODES);
+    if (this._mode === 'spectral' && this._axis === 'cos') throw new ParameterError('mode', "'spectral' (the equal-wave reference) is not available for a physical (cosθi-axis) material");
     this._spectralSamples = checkInteger('spectralSamples', o.spectralSamples ?? 81, 2, 471);
     if (o.mirrorLights !== undefined && typeof o.mirrorLights !== 'boolean') throw new ParameterError('mirrorLights', `must be true or false, got ${String(o.mirrorLights)}`);
     this._mirrorLights = o.mirrorLights ?? false;
@@ -132,6 +219,8 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
       uEnvMap: { value: null },
       uReflectance: { value: null },
       uReflectanceMeta: { value: new THREE.Vector4() },
+      uReflectanceIntegral: { value: null },
+      uEncodeTint: { value: 0 },
       uSpectralWeights: { value: null },
       uGlobalMap: { value: null },
       uIntensity: { value: null },
@@ -149,6 +238,17 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     if (o.unclipped) this.defines.UNCLIPPED_OUTPUT = '';
     this.transparent = o.transparent ?? false;
     this.premultipliedAlpha = true;
+    if (this._transmission) {
+      // what is behind × the transmitted colour (src factor 0, dst factor src colour); alpha kept
+      this.transparent = true;
+      this.blending = THREE.CustomBlending;
+      this.blendEquation = THREE.AddEquation;
+      this.blendSrc = THREE.ZeroFactor;
+      this.blendDst = THREE.SrcColorFactor;
+      this.blendSrcAlpha = THREE.ZeroFactor;
+      this.blendDstAlpha = THREE.OneFactor;
+      this.depthWrite = false;
+    }
     this.side = o.side ?? THREE.FrontSide;
     this.strength = o.strength ?? 1;
     this.envIntensity = o.envIntensity ?? 1;
@@ -184,8 +284,10 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   private rebuildAll(): void {
     const u = this.uniforms;
     this._components.forEach((_c, i) => this.uploadComponent(i));
-    u.uReflectance.value = this.own('reflectance', toDataTexture(this._reflectance));
-    u.uReflectanceMeta.value.set(this._reflectance.uAxis.max, this._reflectance.width, this._reflectance.height, 0);
+    // after a context loss every cached GPU copy is dead: forget them (no dispose, see own())
+    if (this._dropWithoutDispose) this._reflectanceGpu.clear();
+    else { for (const g of this._reflectanceGpu.values()) { g.r.dispose(); g.i.dispose(); } this._reflectanceGpu.clear(); }
+    this.bindReflectance();
     u.uGlobalMap.value = this.own('global', this._globalMap ? toDataTexture(this._globalMap, THREE.LinearFilter, THREE.RepeatWrapping, 1) : constantTexture(1));
     if (this._intensity) this.uploadIntensity(); else this.own('intensity', null);
     this.uploadLight();
@@ -209,9 +311,64 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     u.uIntensityComponent.value = s.component;
   }
 
+  /** The reflectance texture for a light path and light (the fixed one, or the source's: E for 'paper'). */
+  private reflectanceData(path: LightPath, illuminant: string): TextureData {
+    if (this._fixedReflectance) return this._fixedReflectance;
+    return this._source!(path === 'exact' ? illuminant : 'E');
+  }
+
+  /** Binds the current reflectance texture and its integral (GPU copies cached per texture). */
+  private bindReflectance(): void {
+    const t = this._reflectance, u = this.uniforms;
+    let g = this._reflectanceGpu.get(t);
+    if (!g) {
+      const r = toDataTexture(t);
+      // the integral only exists for an OPD axis from 0 (every reflectance texture the renderer builds)
+      const i = t.uAxis.quantity === 'opd_nm' && t.uAxis.min === 0 ? toDataTexture(integralOf(t)) : r;
+      g = { r, i };
+      this._reflectanceGpu.set(t, g);
+    }
+    u.uReflectance.value = g.r;
+    u.uReflectanceIntegral.value = g.i;
+    u.uReflectanceMeta.value.set(t.uAxis.max, t.width, t.height, 0);
+  }
+
+  /**
+   * Δ must stay inside the reflectance texture (no silent clamp in the shader): scale × largest
+   * (in + out) micro factor × largest global value ≤ the texture's Δmax.
+   */
+  private _batch = false;
+
+  /**
+   * Applies several changes that are only valid together (e.g. new tables and a new scale, a new
+   * map and a new scale): the OPD-range check is skipped inside fn and run on the final state.
+   * Validate first (checkScale) so that this final check cannot fail.
+   */
+  batch(fn: () => void): void {
+    if (this._batch) { fn(); return; }
+    this._batch = true;
+    try { fn(); } finally { this._batch = false; }
+    this.checkAllFit(this._reflectance);
+  }
+
+  private checkFits(i: number, scaleNm: number, map: TextureData | null, tables: MicroOpdTables, reflectance: TextureData = this._reflectance): void {
+    if (this._batch) return;
+    const factor = maxMicroFactor(tables.opdIn) + maxMicroFactor(tables.opdOut);
+    const g = map ? mapMax(map) : 1;
+    const opdMax = reflectance.uAxis.max;
+    if (scaleNm * factor * g > opdMax * (1 + 1e-9)) {
+      const allowed = opdMax / (factor * g);
+      throw new ParameterError(`components[${i}].scaleNm`, `must be at most ${allowed.toFixed(1)} nm: the largest OPD ${(scaleNm * factor * g).toFixed(0)} nm (scale × largest micro factor ${factor.toFixed(3)}${map ? ` × global map max ${g.toFixed(3)}` : ''}) exceeds the reflectance texture's Δmax ${opdMax} nm, got ${scaleNm}`);
+    }
+  }
+
   private uploadLight(): void {
-    this.uniforms.uLightRatio.value = illuminantRatio(this._illuminant);
-    const white = illuminantToLinearSRGB(parseIlluminant(this._mode === 'spectral' ? this._illuminant : 'E'));
+    const exact = this._lightPath === 'exact';
+    const next = this.reflectanceData(this._lightPath, this._illuminant);
+    if (next !== this._reflectance) { this._reflectance = next; this.bindReflectance(); }
+    // exact: the texture already holds the light (tint 1, white-balanced to the light's white like the spectral reference)
+    this.uniforms.uLightRatio.value = exact ? new THREE.Vector3(1, 1, 1) : illuminantRatio(this._illuminant);
+    const white = illuminantToLinearSRGB(parseIlluminant(this._mode === 'spectral' || exact ? this._illuminant : 'E'));
     this.uniforms.uWhiteInv.value = new THREE.Vector3(1 / white[0], 1 / white[1], 1 / white[2]);
     // the environment (neutral under D65) as lit by the chosen spectrum: rgb(S) / rgb(D65)
     const s = illuminantToLinearSRGB(parseIlluminant(this._illuminant)), d = illuminantToLinearSRGB(parseIlluminant('D65'));
@@ -235,6 +392,9 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
       USE_ENV: this.uniforms.uEnvMap.value !== null,
       MIRROR_LIGHTS: this._mirrorLights,
       ISOTROPIC_STRUCTURE: this._components.every((c) => isIsotropic(c.tables.opdIn) && isIsotropic(c.tables.opdOut)),
+      REFLECTANCE_COS_AXIS: this._axis === 'cos',
+      FILTER_OPD: this._filterOpd && this._reflectance.uAxis.quantity === 'opd_nm',
+      TRANSMISSION_PASS: this._transmission,
     };
     let changed = false;
     for (const [k, on] of Object.entries(want)) {
@@ -246,6 +406,14 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     if (changed) this.needsUpdate = true;
   }
 
+  /**
+   * The transmission pass multiplies the framebuffer; on the sRGB canvas that holds encoded
+   * values, so the factor is encoded too (T^(1/2.2), an approximation of the sRGB curve).
+   */
+  override onBeforeRender(renderer: THREE.WebGLRenderer): void {
+    if (this._transmission) this.uniforms.uEncodeTint.value = renderer.getRenderTarget() === null && renderer.outputColorSpace === THREE.SRGBColorSpace ? 1 : 0;
+  }
+
   // ---- parameters (uniforms: no recompilation) --------------------------------------------
 
   get components(): readonly Readonly<StructureComponent>[] { return this._components; }
@@ -254,14 +422,27 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   setScale(i: number, nm: number): void {
     checkInteger('component', i, 0, this._components.length - 1);
     checkNumber(`components[${i}].scaleNm`, nm, { min: 0, max: MAX_SCALE_NM, minExclusive: true, unit: 'nm' });
-    this._components[i].scaleNm = nm;
+    const c = this._components[i];
+    this.checkFits(i, nm, c.useGlobalMap ? this._globalMap : null, c.tables);
+    c.scaleNm = nm;
     this.uniforms[`uScale${i}`].value = nm;
+  }
+
+  /**
+   * Throws the ParameterError setScale(i, nm) would throw (with the given global map, default
+   * the current one) without changing anything: lets a scene validate a whole parameter set first.
+   */
+  checkScale(i: number, nm: number, map: TextureData | null = this._globalMap, tables?: MicroOpdTables): void {
+    checkInteger('component', i, 0, this._components.length - 1);
+    checkNumber(`components[${i}].scaleNm`, nm, { min: 0, max: MAX_SCALE_NM, minExclusive: true, unit: 'nm' });
+    const c = this._components[i];
+    this.checkFits(i, nm, c.useGlobalMap ? map : null, tables ?? c.tables);
   }
 
   /** Waves m of component i, integer in [1, rows of the reflectance texture]. */
   setWaves(i: number, m: number): void {
     checkInteger('component', i, 0, this._components.length - 1);
-    checkInteger(`components[${i}].waves`, m, 1, this._reflectance.height);
+    checkInteger(`components[${i}].waves`, m, 1, this._axis === 'waves' ? this._reflectance.height : 256);
     this._components[i].waves = m;
     this.uniforms[`uWaves${i}`].value = m;
   }
@@ -270,6 +451,8 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   setTables(i: number, tables: MicroOpdTables): void {
     checkInteger('component', i, 0, this._components.length - 1);
     if (!tables || !tables.opdIn || !tables.opdOut) throw new ParameterError('tables', 'must be {opdIn, opdOut} micro OPD tables');
+    const c = this._components[i];
+    this.checkFits(i, c.scaleNm, c.useGlobalMap ? this._globalMap : null, tables);
     this._components[i].tables = tables;
     this.uploadComponent(i);
     this.applyDefines();
@@ -279,6 +462,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   get globalMap(): TextureData | null { return this._globalMap; }
   set globalMap(map: TextureData | null) {
     if (map !== null && (!map || !(map.data instanceof Float32Array))) throw new ParameterError('globalMap', 'must be a TextureData or null');
+    this._components.forEach((c, i) => { if (c.useGlobalMap) this.checkFits(i, c.scaleNm, map, c.tables); });
     this._globalMap = map;
     this.uniforms.uGlobalMap.value = this.own('global', map ? toDataTexture(map, THREE.LinearFilter, THREE.RepeatWrapping, 1) : constantTexture(1));
     this.applyDefines();
@@ -296,9 +480,39 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   /** Light spectrum for every light: E | D65 | A | F11 | blackbody:<K>. A uniform (and, in spectral mode, an 81×1 texture). */
   get illuminant(): string { return this._illuminant; }
   set illuminant(name: string) {
-    this._illuminant = parseIlluminant(name, 'illuminant').name;
+    const n = parseIlluminant(name, 'illuminant').name;
+    if (this._lightPath === 'exact') this.checkAllFit(this.reflectanceData('exact', n));
+    this._illuminant = n;
     this.uploadLight();
   }
+
+  private checkAllFit(t: TextureData): void {
+    this._components.forEach((c, i) => this.checkFits(i, c.scaleNm, c.useGlobalMap ? this._globalMap : null, c.tables, t));
+  }
+
+  /** 'paper' (texture under E × light RGB) or 'exact' (texture under the light's spectrum, built once per light and cached). */
+  get lightPath(): LightPath { return this._lightPath; }
+  set lightPath(p: LightPath) {
+    const v = checkChoice('lightPath', p, LIGHT_PATHS);
+    if (v === 'exact' && this._fixedReflectance) throw new ParameterError('lightPath', "'exact' needs a reflectanceSource (a fixed reflectance texture has one light)");
+    this.checkAllFit(this.reflectanceData(v, this._illuminant));
+    this._lightPath = v;
+    this.uploadLight();
+  }
+
+  /** What the reflectance texture's rows are: 'waves' (m) or 'cos' (cosθi, physical amplitudes). */
+  get reflectanceAxis(): ReflectanceAxis { return this._axis; }
+
+  /** Footprint filtering of the lookup along Δ (a define: switching recompiles). */
+  get filterOpd(): boolean { return this._filterOpd; }
+  set filterOpd(on: boolean) {
+    if (typeof on !== 'boolean') throw new ParameterError('filterOpd', `must be true or false, got ${String(on)}`);
+    this._filterOpd = on;
+    this.applyDefines();
+  }
+
+  /** The reflectance texture in use (plain data). */
+  get reflectanceTexture(): TextureData { return this._reflectance; }
 
   /** per-pixel (default) or per-vertex OPD; a define: switching recompiles. */
   get shading(): ShadingMode { return this._shading; }
@@ -318,7 +532,9 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   /** lookup (the paper's reflectance texture) or spectral (per-pixel integration, the reference). */
   get mode(): ColourMode { return this._mode; }
   set mode(m: ColourMode) {
-    this._mode = checkChoice('mode', m, COLOUR_MODES);
+    const v = checkChoice('mode', m, COLOUR_MODES);
+    if (v === 'spectral' && this._axis === 'cos') throw new ParameterError('mode', "'spectral' (the equal-wave reference) is not available for a physical (cosθi-axis) material");
+    this._mode = v;
     this.uploadLight();
     this.applyDefines();
   }
@@ -354,6 +570,8 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   override dispose(): void {
     for (const t of this._owned.values()) t.dispose();
     this._owned.clear();
+    for (const g of this._reflectanceGpu.values()) { g.r.dispose(); g.i.dispose(); }
+    this._reflectanceGpu.clear();
     super.dispose();
   }
 }

@@ -3,7 +3,9 @@
  * benchmark as `window.structuralColor` for `render`, the browser tests and `bench`.
  */
 import * as harness from '../render/harness.js';
-import { runBench } from '../render/bench.js';
+import { runAliasing, runBench } from '../render/bench.js';
+import * as pageExtras from '../render/three-iridescence-readback.js';
+import * as gltfPage from '../render/gltf-harness.js';
 
-const api = { ...harness, runBench, ready: true };
+const api = { ...harness, ...pageExtras, ...gltfPage, runBench, runAliasing, ready: true };
 (window as unknown as { structuralColor: typeof api }).structuralColor = api;

@@ -34,6 +34,21 @@ test('render writes a PNG of the requested size (CD, per-vertex, other camera)',
   assert.ok(lit > 100, 'the disc is visible');
 });
 
+test('render --scene renders the new structure scenes (Morpho wing, anodised titanium with a thickness map)', async () => {
+  for (const [scene, extra] of [['morpho-wing', []], ['anodised-titanium', ['--thickness-map', 'swirl']]] as const) {
+    const out = join(dir, `${scene}.png`);
+    const r = await run(['render', '--scene', scene, '--out', out, '--width', '48', '--height', '48', ...extra]);
+    assert.equal(r.code, 0, r.stderr);
+    const png = PNG.sync.read(readFileSync(out));
+    let lit = 0;
+    for (let i = 0; i < png.data.length; i += 4) if (png.data[i] + png.data[i + 1] + png.data[i + 2] > 120) lit++;
+    assert.ok(lit > 30, `${scene} is visible`);
+  }
+  const bad = await run(['render', '--scene', 'dvd', '--out', join(dir, 'x.png'), '--thickness-map', 'swirl']);
+  assert.equal(bad.code, 2);
+  assert.match(bad.stderr, /--thickness-map/);
+});
+
 test('render takes a thickness map from a PNG: a uniform grey map gives a uniform film colour', async () => {
   const map = new PNG({ width: 8, height: 8 });
   for (let i = 0; i < 64; i++) { map.data[4 * i] = map.data[4 * i + 1] = map.data[4 * i + 2] = 60; map.data[4 * i + 3] = 255; }
@@ -65,11 +80,14 @@ test('render rejects bad input with a one-line error and exit code 2', async () 
   }
 });
 
-test('bench --json prints the four modes with medians and ratios', async () => {
+test('bench --json prints the five modes with medians and ratios, and the anti-aliasing errors under their own key', async () => {
   const r = await run(['bench', '--json', '--frames', '3', '--sizes', '64']);
   assert.equal(r.code, 0, r.stderr);
   const j = JSON.parse(r.stdout) as { results: { mode: string; size: number; median_ms: number; ratio_to_three_physical: number }[] };
-  assert.deepEqual(j.results.map((x) => x.mode).sort(), ['spectral-reference', 'structural-color', 'three-iridescence', 'three-physical']);
+  assert.deepEqual(j.results.map((x) => x.mode).sort(), ['spectral-reference', 'structural-color', 'structural-color-physical', 'three-iridescence', 'three-physical']);
+  const aa = (JSON.parse(r.stdout) as { aliasing: { case: string; mean_de_unfiltered: number; mean_de_filtered: number; pixels: number }[] }).aliasing;
+  assert.deepEqual(aa.map((a) => a.case), ['thick-film-sphere', 'cd']);
+  for (const a of aa) assert.ok(a.pixels > 100 && Number.isFinite(a.mean_de_filtered) && Number.isFinite(a.mean_de_unfiltered), JSON.stringify(a));
   for (const x of j.results) {
     assert.equal(x.size, 64);
     assert.ok(x.median_ms > 0 && Number.isFinite(x.ratio_to_three_physical));

@@ -170,10 +170,14 @@ test('bad material parameters throw ParameterError naming the parameter; valid e
     const r = await call<{ error: string | null; parameter: string | null }>(s, 'tryMaterial', prop, value);
     assert.equal(r.parameter, name, `${prop} = ${String(value)} → ${r.error}`);
   }
-  const f = await call<{ data: number[]; errors: string[] }>(s, 'renderFloat', { scene: 'soap-bubble', width: 48, height: 48, params: { nFilm: 1.0, thicknessScale: 50, waves: 32, illuminant: 'blackbody:1000' } });
+  // Δ beyond the reflectance texture is refused at set time (no silent clamp in the shader)
+  const tooThick = await call<{ error: string | null; parameter: string | null }>(s, 'tryParams', 'soap-bubble', { nFilm: 1.0, thicknessScale: 50 });
+  assert.equal(tooThick.parameter, 'components[0].scaleNm');
+  assert.match(tooThick.error!, /at most [\d.]+ nm/);
+  const f = await call<{ data: number[]; errors: string[] }>(s, 'renderFloat', { scene: 'soap-bubble', width: 48, height: 48, params: { nFilm: 1.05, thicknessScale: 0.5, waves: 32, illuminant: 'blackbody:1000' } });
   assert.deepEqual(f.errors, []);
   assert.ok(f.data.every(Number.isFinite), 'no NaN or Inf pixels');
-  const g = await call<{ data: number[] }>(s, 'renderFloat', { scene: 'cd', width: 48, height: 48, params: { trackPitchNm: 100000, pitPitchNm: 1, slitWidthNm: 1 } });
+  const g = await call<{ data: number[] }>(s, 'renderFloat', { scene: 'cd', width: 48, height: 48, params: { trackPitchNm: 2500, pitPitchNm: 1, slitWidthNm: 1 } });
   assert.ok(g.data.every(Number.isFinite), 'no NaN or Inf pixels on the CD');
 });
 

@@ -48,3 +48,29 @@ test('viewer: switching scene, light and shading from the panel raises no error'
   assert.deepEqual(errors, []);
   assert.doesNotMatch(await page.getAttribute('#status', 'class') ?? '', /error/);
 });
+
+test('viewer: physical amplitudes, the exact light path, the D65 | F11 split view and the new scenes raise no error', async () => {
+  const idOf = (label: string) => page.$$eval('.lil-gui .lil-name', (els, l) => els.find((e) => e.textContent === l)?.id ?? null, label);
+  const select = async (label: string, value: string) => {
+    const id = await idOf(label);
+    assert.ok(id, `panel has "${label}"`);
+    await page.selectOption(`select[aria-labelledby="${id}"]`, value, { timeout: 20_000 });
+  };
+  await select('scene', 'soap-bubble');
+  await page.waitForFunction(() => /^soap-bubble/.test(document.getElementById('status')?.textContent ?? ''));
+  await select('amplitudes (bubbles)', 'fresnel');
+  await select('light path', 'exact');
+  const split = await idOf('split: D65 | F11');
+  assert.ok(split, 'panel has the split-view toggle');
+  await page.check(`input[aria-labelledby="${split}"]`);
+  await page.waitForTimeout(1500);
+  await page.waitForFunction(() => /exact|fresnel|soap-bubble/.test(document.getElementById('status')?.textContent ?? ''));
+  for (const scene of ['morpho-wing', 'oil-slick', 'dvd']) {
+    await select('scene', scene);
+    await page.waitForFunction((n) => (document.getElementById('status')?.textContent ?? '').startsWith(n), scene);
+  }
+  await page.uncheck(`input[aria-labelledby="${split}"]`);
+  await page.waitForTimeout(300);
+  assert.deepEqual(errors, []);
+  assert.doesNotMatch(await page.getAttribute('#status', 'class') ?? '', /error/);
+});

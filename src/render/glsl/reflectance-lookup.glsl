@@ -1,12 +1,35 @@
-// reflectanceLookup — R(|Δ|, m) from the reflectance texture (paper §3.2, Fig. 7): the linear
-// sRGB colour of m equal waves with successive OPD Δ (nm), built under illuminant E.
-// m is a whole number: sample the centre of row m (never interpolate between rows).
-// Beyond opdMax the texture's last column is used (clamp; the default opdMax covers the scenes).
+// reflectanceLookup — R(|Δ|, v) from the reflectance texture (paper §3.2, Fig. 7): the linear
+// sRGB colour of the structure at OPD Δ (nm). v is the row: m equal waves (whole number: the
+// centre of row m, never interpolated), or with REFLECTANCE_COS_AXIS cosθi ∈ [0, 1] (physical
+// amplitudes, rows interpolated). The material validates at set time that Δ stays within the
+// texture's Δmax, so the clamp below only guards rounding.
+// FILTER_OPD (anti-aliasing): with the pixel's Δ footprint w above a threshold, the box mean
+// (I(|Δ| + w/2) − I(|Δ| − w/2)) / w from the running integral; below it the plain lookup.
+// Threshold (our choice): 2 texels (the integral is linear between texels, a narrower box adds
+// nothing) and, for m equal waves, λmin / (8 m) = 47.5 nm / m — an eighth of the narrowest
+// feature of R(Δ) (its peaks are ~λ/m wide), below which a box changes the colour by ≪ 1 ΔE
+// but would cost a second fetch (the paper's 6144-texel table has 0.8 nm texels).
 #ifndef SPECTRAL_REFERENCE
-vec3 reflectanceLookup( float opdNm, float waves ) {
+#include "reflectance-integral.glsl"
+vec3 reflectanceLookup( float opdNm, float v, float footprintNm ) {
 	float n = uReflectanceMeta.y;
-	float x = clamp( abs( opdNm ) / uReflectanceMeta.x, 0.0, 1.0 );
-	vec2 uv = vec2( ( x * ( n - 1.0 ) + 0.5 ) / n, ( waves - 0.5 ) / uReflectanceMeta.z );
-	return texture( uReflectance, uv ).rgb;
+#ifdef REFLECTANCE_COS_AXIS
+	float y = ( clamp( v, 0.0, 1.0 ) * ( uReflectanceMeta.z - 1.0 ) + 0.5 ) / uReflectanceMeta.z;
+#else
+	float y = ( v - 0.5 ) / uReflectanceMeta.z;
+#endif
+	float a = abs( opdNm );
+#ifdef FILTER_OPD
+#ifdef REFLECTANCE_COS_AXIS
+	float minFootprint = 2.0 * uReflectanceMeta.x / ( n - 1.0 );
+#else
+	float minFootprint = max( 2.0 * uReflectanceMeta.x / ( n - 1.0 ), 47.5 / v );
+#endif
+	if ( footprintNm > minFootprint ) {
+		return ( reflectanceIntegral( a + 0.5 * footprintNm, y ) - reflectanceIntegral( a - 0.5 * footprintNm, y ) ) / footprintNm;
+	}
+#endif
+	float x = clamp( a / uReflectanceMeta.x, 0.0, 1.0 );
+	return texture( uReflectance, vec2( ( x * ( n - 1.0 ) + 0.5 ) / n, y ) ).rgb;
 }
 #endif

@@ -7,6 +7,12 @@
 // MIRROR_LIGHTS (an approximation, for mirror-like structures with a narrow lobe): every light
 // uses the OPD of the mirror direction reflect(−E, N) — inside a narrow highlight L is close to
 // it — so a pixel does one OPD + reflectance lookup in all instead of one per light.
+// REFLECTANCE_COS_AXIS (physical amplitudes): the texture's rows are cosθi — N·E for the mirror
+// direction, L·H for a light (the incidence angle on the facet H that mirrors L into E).
+// FILTER_OPD: the Δ footprint of the pixel is fwidth of each lookup's own Δ (the mirror
+// direction's for the environment and MIRROR_LIGHTS), taken before any per-pixel branch.
+// TRANSMISSION_PASS: outputs only the colour of light passing straight through (1 − R texture at
+// the eye's Δ and N·E), which the blending multiplies into what is behind.
 #include "uniforms.glsl"
 #include "lights.glsl"
 #include "surface-frame.glsl"
@@ -56,7 +62,11 @@ void main() {
 	componentTexels( E, N, T, B, e0, e1 ); // the eye's texels, shared by every light of this pixel
 #endif
 	vec3 Lr = reflect( - E, N );
-#if defined( USE_ENV ) || defined( MIRROR_LIGHTS )
+#if defined( USE_ENV ) || defined( MIRROR_LIGHTS ) || defined( FILTER_OPD ) || defined( TRANSMISSION_PASS )
+#define NEED_MIRROR_OPD
+#endif
+	float cosE = clamp( dot( N, E ), 0.0, 1.0 );
+#ifdef NEED_MIRROR_OPD
 #ifdef PER_VERTEX_OPD
 	vec4 mirrorOpd = vOpdEnv;
 #else
@@ -67,7 +77,21 @@ void main() {
 	vec4 mirrorOpd = structureOpdFromTexels( l0, l1, e0, e1, g );
 #endif
 #endif
-	vec3 mirrorColour = structureColour( mirrorOpd );
+#ifdef FILTER_OPD
+	vec2 footprint = fwidth( mirrorOpd.xy );
+#else
+	vec2 footprint = vec2( 0.0 );
+#endif
+#ifdef TRANSMISSION_PASS
+	// straight through along −E: Δ and cosθi of the eye direction (a film: isotropic, Lr's Δ = E's)
+	vec3 t = max( structureColour( mirrorOpd, cosE, footprint ) * uWhiteInv, 0.0 );
+	if ( uEncodeTint > 0.5 ) t = pow( t, vec3( 1.0 / 2.2 ) );
+	gl_FragColor = vec4( t, 1.0 );
+	return;
+#endif
+	vec3 mirrorColour = structureColour( mirrorOpd, cosE, footprint );
+#else
+	vec2 footprint = vec2( 0.0 );
 #endif
 	vec3 direct = vec3( 0.0 );  // Σ R(Δ_light) · light · lobe
 	vec3 lightSum = vec3( 0.0 ); // Σ light · lobe (MIRROR_LIGHTS: R(Δ_mirror) applied once)
@@ -76,18 +100,25 @@ void main() {
 	for ( int i = 0; i < NUM_DIR_LIGHTS; i ++ ) {
 		vec3 L = directionalLights[ i ].direction;
 		float nl = dot( N, L );
-		if ( nl <= 0.0 ) continue;
-		float lobe = lightLobe( N, L, E, nl );
 #ifdef MIRROR_LIGHTS
-		lightSum += directionalLights[ i ].color * lobe;
+		if ( nl <= 0.0 ) continue;
+		lightSum += directionalLights[ i ].color * lightLobe( N, L, E, nl );
 #else
+		// the OPD and its footprint before any per-pixel branch (derivatives need uniform control flow)
 #ifdef PER_VERTEX_OPD
 		opd = vOpdDir[ i ];
 #else
 		componentTexels( L, N, T, B, l0, l1 );
 		opd = structureOpdFromTexels( l0, l1, e0, e1, g );
 #endif
-		direct += structureColour( opd ) * directionalLights[ i ].color * lobe;
+#ifdef FILTER_OPD
+		vec2 fp = fwidth( opd.xy );
+#else
+		vec2 fp = footprint;
+#endif
+		if ( nl <= 0.0 ) continue;
+		float lobe = lightLobe( N, L, E, nl );
+		direct += structureColour( opd, clamp( dot( L, normalize( L + E ) ), 0.0, 1.0 ), fp ) * directionalLights[ i ].color * lobe;
 #endif
 	}
 #endif
@@ -97,10 +128,9 @@ void main() {
 		float dist = length( toLight );
 		vec3 L = toLight / dist;
 		float nl = dot( N, L );
-		if ( nl <= 0.0 ) continue;
-		float lobe = lightLobe( N, L, E, nl ) * pointAttenuation( dist, pointLights[ i ].distance, pointLights[ i ].decay );
 #ifdef MIRROR_LIGHTS
-		lightSum += pointLights[ i ].color * lobe;
+		if ( nl <= 0.0 ) continue;
+		lightSum += pointLights[ i ].color * lightLobe( N, L, E, nl ) * pointAttenuation( dist, pointLights[ i ].distance, pointLights[ i ].decay );
 #else
 #ifdef PER_VERTEX_OPD
 		opd = vOpdPoint[ i ];
@@ -108,7 +138,14 @@ void main() {
 		componentTexels( L, N, T, B, l0, l1 );
 		opd = structureOpdFromTexels( l0, l1, e0, e1, g );
 #endif
-		direct += structureColour( opd ) * pointLights[ i ].color * lobe;
+#ifdef FILTER_OPD
+		vec2 fp = fwidth( opd.xy );
+#else
+		vec2 fp = footprint;
+#endif
+		if ( nl <= 0.0 ) continue;
+		float lobe = lightLobe( N, L, E, nl ) * pointAttenuation( dist, pointLights[ i ].distance, pointLights[ i ].decay );
+		direct += structureColour( opd, clamp( dot( L, normalize( L + E ) ), 0.0, 1.0 ), fp ) * pointLights[ i ].color * lobe;
 #endif
 	}
 #endif

@@ -1,14 +1,23 @@
 // structureColour — the reflected colour for one light (paper §3.2 and §5): the reflectance of
 // every component at its OPD, multiplied (the CD's two gratings, after Sun et al.), times the
 // slit intensity when the structure has one. Linear sRGB, for a white light of Y = 1 under E
-// (lookup path) or under the light spectrum itself (SPECTRAL_REFERENCE).
-vec3 structureColour( vec4 opd ) {
+// (paper light path), under the light spectrum itself (exact path, SPECTRAL_REFERENCE).
+// cosI = cosθi for a physical (REFLECTANCE_COS_AXIS) texture; footprint = the pixel's Δ range
+// per component (nm) for FILTER_OPD.
+vec3 structureColour( vec4 opd, float cosI, vec2 footprint ) {
 #ifdef SPECTRAL_REFERENCE
 	vec3 c = spectralReflectance( opd );
 #else
-	vec3 c = reflectanceLookup( opd.x, uWaves0 );
+#ifdef REFLECTANCE_COS_AXIS
+	vec3 c = reflectanceLookup( opd.x, cosI, footprint.x );
 #if NUM_COMPONENTS > 1
-	c *= reflectanceLookup( opd.y, uWaves1 );
+	c *= reflectanceLookup( opd.y, cosI, footprint.y );
+#endif
+#else
+	vec3 c = reflectanceLookup( opd.x, uWaves0, footprint.x );
+#if NUM_COMPONENTS > 1
+	c *= reflectanceLookup( opd.y, uWaves1, footprint.y );
+#endif
 #endif
 #endif
 #ifdef USE_INTENSITY

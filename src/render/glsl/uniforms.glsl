@@ -30,7 +30,13 @@ uniform float uIntensityComponent; // which component's D·U the slit lies along
 uniform sampler2D uSpectralWeights; // SPECTRAL_SAMPLES × 1: (w_x, w_y, w_z, π / λ in 1/nm)
 #else
 uniform sampler2D uReflectance; // R(Δ, m), linear sRGB under illuminant E
-uniform vec4 uReflectanceMeta;  // (opdMax nm, opd samples, rows m, unused)
+uniform vec4 uReflectanceMeta;  // (opdMax nm, opd samples, rows (m or cosθi), unused)
+#ifdef FILTER_OPD
+uniform sampler2D uReflectanceIntegral; // I(Δ, row) = ∫_0^Δ R dΔ' (colour·nm), same layout
+#endif
+#endif
+#ifdef TRANSMISSION_PASS
+uniform float uEncodeTint;    // 1: the target holds sRGB-encoded values (the canvas), encode the factor
 #endif
 uniform vec3 uWhiteInv;       // 1 / linear-sRGB of a white reflector under E (lookup) or the light (spectral)
 uniform vec3 uEnvTint;        // the environment lit by the light spectrum: rgb(light) / rgb(D65), per channel

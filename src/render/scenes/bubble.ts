@@ -6,6 +6,9 @@
 import * as THREE from 'three';
 import type { RenderContext } from '../environment.js';
 import { createThinFilmMaterial, filmScaleNm, setFilmIndex } from '../structures.js';
+import { createPhysicalFilmMaterial, createPhysicalFilmTransmissionMaterial, physicalThicknessMap } from '../physical-structures.js';
+import type { StructuralColorMaterial } from '../structural-color-material.js';
+import { buildThinFilmOpdTables, type TextureData } from '../../core/index.js';
 import { checkParams, createBackdrop, DEFAULT_PARAMS, disposeObject, thicknessMapData, type SceneName, type SceneParams, type StructuralScene } from './common.js';
 
 /** A sphere pushed out into a five-pointed star in its equatorial plane (paper Fig. 11), with normals and tangents. */
@@ -30,6 +33,14 @@ export function createStarGeometry(widthSegments = 256, heightSegments = 128): T
   return g;
 }
 
+const derived = new WeakMap<TextureData, TextureData>();
+/** The physical material's global map (d / dmax from the G channel; min 0, so independent of the scale), cached per map. */
+function derivedMap(map: TextureData): TextureData {
+  let d = derived.get(map);
+  if (!d) { d = physicalThicknessMap(map, 0, 1); derived.set(map, d); }
+  return d;
+}
+
 function createBubbleScene(ctx: RenderContext, name: SceneName, geometry: THREE.BufferGeometry, initial: Partial<SceneParams>): StructuralScene {
   checkParams(initial);
   const params: SceneParams = { ...DEFAULT_PARAMS, ...initial };
@@ -51,6 +62,25 @@ function createBubbleScene(ctx: RenderContext, name: SceneName, geometry: THREE.
   const mesh = new THREE.Mesh<THREE.BufferGeometry, THREE.Material>(geometry, material);
   mesh.name = 'bubble';
   scene.add(mesh);
+  // Physical amplitudes (built on first use, ~1 s: reflectance and transmittance textures):
+  // the reflection material replaces the paper's, and a transmission pass on the same geometry,
+  // drawn first, tints what is seen through the bubble by 1 − R (both faces: two films).
+  let physical: { refl: StructuralColorMaterial; trans: StructuralColorMaterial; tint: THREE.Mesh } | null = null;
+  const physicalMaterials = () => {
+    if (!physical) {
+      const o = { nFilm: params.nFilm, thicknessMap: null, thicknessMaxNm: filmScaleNm(thicknessMapData(params.thicknessMap), params.thicknessScale), illuminant: params.illuminant, envMap: ctx.envMap, side: THREE.DoubleSide, transparent: true, opacity: params.opacity, strength: params.strength, envIntensity: params.envIntensity, shininess: params.shininess, mirrorLights: true, opdMaxNm: 5000 };
+      const refl = createPhysicalFilmMaterial(o), trans = createPhysicalFilmTransmissionMaterial(o);
+      refl.depthWrite = false;
+      const tint = new THREE.Mesh(geometry, trans);
+      tint.name = 'bubble-transmission';
+      tint.renderOrder = -1;
+      tint.visible = false;
+      scene.add(tint);
+      physical = { refl, trans, tint };
+      self.materials.push(refl, trans);
+    }
+    return physical;
+  };
   const sun = new THREE.DirectionalLight(0xffffff, 1.5);
   sun.position.set(-3, 4, 5);
   scene.add(sun);
@@ -59,18 +89,52 @@ function createBubbleScene(ctx: RenderContext, name: SceneName, geometry: THREE.
   scene.add(lamp);
   const camera = new THREE.PerspectiveCamera(35, 1, 0.1, 100);
   const target = new THREE.Vector3(0, 0, 0);
-  const restore = () => { material.rebuildTextures({ afterContextLoss: true }); material.envMap = ctx.envMap; scene.environment = ctx.envMap; };
+  const restore = () => {
+    material.rebuildTextures({ afterContextLoss: true }); material.envMap = ctx.envMap; scene.environment = ctx.envMap;
+    if (physical) { physical.refl.rebuildTextures({ afterContextLoss: true }); physical.trans.rebuildTextures({ afterContextLoss: true }); physical.refl.envMap = ctx.envMap; }
+  };
   ctx.onRestore.push(restore);
   const self: StructuralScene = {
     name, scene, camera, target, distance: 4.6, defaultAzimuthDeg: 0, defaultElevationDeg: 8, materials: [material], params, defaults: { ...params },
     setParams(p) {
       checkParams(p);
-      if (p.nFilm !== undefined && p.nFilm !== params.nFilm) setFilmIndex(material, p.nFilm);
-      Object.assign(params, p);
-      if (p.thicknessMap !== undefined) material.globalMap = thicknessMapData(params.thicknessMap);
-      material.setScale(0, filmScaleNm(material.globalMap, params.thicknessScale));
+      // validate the resulting OPD range before changing anything (the texture's Δmax)
+      const next = { ...params, ...p };
+      const nextMap = thicknessMapData(next.thicknessMap);
+      const nextScale = filmScaleNm(nextMap, next.thicknessScale);
+      const nextTables = next.nFilm !== params.nFilm ? buildThinFilmOpdTables(next.nFilm, 1) : undefined; // ~4 ms
+      material.checkScale(0, nextScale, nextMap, nextTables);
+      if (next.amplitudes === 'fresnel') physicalMaterials().refl.checkScale(0, nextScale, derivedMap(nextMap), nextTables);
+      // validated above: apply the tables, map and scale together (each alone may not fit)
+      material.batch(() => {
+        if (p.nFilm !== undefined && p.nFilm !== params.nFilm) {
+          setFilmIndex(material, p.nFilm);
+          if (physical) { self.materials.splice(self.materials.indexOf(physical.refl), 2); scene.remove(physical.tint); physical.refl.dispose(); physical.trans.dispose(); physical = null; }
+        }
+        Object.assign(params, p);
+        if (p.thicknessMap !== undefined) material.globalMap = thicknessMapData(params.thicknessMap);
+        material.setScale(0, filmScaleNm(material.globalMap, params.thicknessScale));
+      });
       material.setWaves(0, params.waves);
+      material.lightPath = params.lightPath;
       material.illuminant = params.illuminant;
+      if (params.amplitudes === 'fresnel') {
+        const pm = physicalMaterials();
+        const scale = filmScaleNm(material.globalMap, params.thicknessScale);
+        for (const m of [pm.refl, pm.trans]) {
+          const dm = derivedMap(material.globalMap!);
+          m.batch(() => { if (m.globalMap !== dm) m.globalMap = dm; m.setScale(0, scale); });
+          m.lightPath = params.lightPath;
+          m.illuminant = params.illuminant;
+          m.shading = params.shading;
+        }
+        pm.refl.strength = params.strength; pm.refl.envIntensity = params.envIntensity; pm.refl.shininess = params.shininess; pm.refl.opacity = params.opacity;
+        if (mesh.material === material) mesh.material = pm.refl;
+        pm.tint.visible = true;
+      } else {
+        if (physical && mesh.material === physical.refl) mesh.material = material;
+        if (physical) physical.tint.visible = false;
+      }
       material.shading = params.shading;
       material.mode = params.mode;
       material.strength = params.strength;
@@ -78,11 +142,15 @@ function createBubbleScene(ctx: RenderContext, name: SceneName, geometry: THREE.
       material.shininess = params.shininess;
       material.opacity = params.opacity;
     },
-    setMaterialOverride(m) { mesh.material = m ?? material; },
+    setMaterialOverride(m) {
+      mesh.material = m ?? (params.amplitudes === 'fresnel' && physical ? physical.refl : material);
+      if (physical) physical.tint.visible = !m && params.amplitudes === 'fresnel';
+    },
     dispose() {
       const i = ctx.onRestore.indexOf(restore);
       if (i >= 0) ctx.onRestore.splice(i, 1);
       mesh.material = material;
+      if (physical) { scene.remove(physical.tint); physical.refl.dispose(); physical.trans.dispose(); }
       disposeObject(scene);
     },
   };

@@ -28,10 +28,24 @@ export function createDiscGeometry(thetaSegments = 256, radialSegments = 48, inn
 }
 
 export function createCdScene(ctx: RenderContext, initial: Partial<SceneParams> = {}): StructuralScene {
+  return createDiscScene(ctx, 'cd', {}, initial);
+}
+
+/** DVD: 740 nm track pitch (ECMA-267); pits 400–1870 nm long: pit pitch 1000 nm (our choice); slit 600 nm. */
+export function createDvdScene(ctx: RenderContext, initial: Partial<SceneParams> = {}): StructuralScene {
+  return createDiscScene(ctx, 'dvd', { trackPitchNm: 740, pitPitchNm: 1000, slitWidthNm: 600 }, initial);
+}
+
+/** Blu-ray: 320 nm track pitch (λ/d > 1 for visible light at normal incidence: colour only at grazing angles); pit pitch 450 nm, slit 300 nm (our choices). */
+export function createBlurayScene(ctx: RenderContext, initial: Partial<SceneParams> = {}): StructuralScene {
+  return createDiscScene(ctx, 'bluray', { trackPitchNm: 320, pitPitchNm: 450, slitWidthNm: 300 }, initial);
+}
+
+function createDiscScene(ctx: RenderContext, name: 'cd' | 'dvd' | 'bluray', discDefaults: Partial<SceneParams>, initial: Partial<SceneParams>): StructuralScene {
   checkParams(initial);
-  const params: SceneParams = { ...DEFAULT_PARAMS, waves: 12, strength: 5, envIntensity: 0.12, shininess: 0, ...initial };
+  const params: SceneParams = { ...DEFAULT_PARAMS, waves: 12, strength: 5, envIntensity: 0.12, shininess: 0, ...discDefaults, ...initial };
   const scene = new THREE.Scene();
-  scene.name = 'cd';
+  scene.name = name;
   scene.background = new THREE.Color(0x0c0d10);
   scene.environment = ctx.envMap;
   const material = createCompactDiscMaterial({
@@ -58,10 +72,14 @@ export function createCdScene(ctx: RenderContext, initial: Partial<SceneParams> 
   const restore = () => { material.rebuildTextures({ afterContextLoss: true }); material.envMap = ctx.envMap; scene.environment = ctx.envMap; };
   ctx.onRestore.push(restore);
   return {
-    name: 'cd', scene, camera, target, distance: 3.4, defaultAzimuthDeg: 0, defaultElevationDeg: 40, materials: [material], params, defaults: { ...params },
+    name, scene, camera, target, distance: 3.4, defaultAzimuthDeg: 0, defaultElevationDeg: 40, materials: [material], params, defaults: { ...params },
     setParams(p) {
       checkParams(p);
+      const next = { ...params, ...p };
+      material.checkScale(0, next.trackPitchNm);
+      material.checkScale(1, next.pitPitchNm);
       Object.assign(params, p);
+      material.lightPath = params.lightPath;
       material.setScale(0, params.trackPitchNm);
       material.setScale(1, params.pitPitchNm);
       material.slitWidthNm = params.slitWidthNm;

@@ -5,9 +5,13 @@
 import * as THREE from 'three';
 import { buildThicknessMap, checkChoice, checkInteger, checkNumber, parseIlluminant, THICKNESS_MAP_NAMES, ParameterError, type TextureData, type ThicknessMapName } from '../../core/index.js';
 import type { RenderContext } from '../environment.js';
-import { SHADING_MODES, COLOUR_MODES, type ColourMode, type ShadingMode, type StructuralColorMaterial } from '../structural-color-material.js';
+import { SHADING_MODES, COLOUR_MODES, LIGHT_PATHS, type ColourMode, type LightPath, type ShadingMode, type StructuralColorMaterial } from '../structural-color-material.js';
 
-export const SCENE_NAMES = ['soap-bubble', 'star-bubble', 'cd'] as const;
+/** The film's amplitude model: the paper's equal waves, or Fresnel/Airy (physical, issue 4 item 1). */
+export type Amplitudes = 'paper' | 'fresnel';
+export const AMPLITUDES: readonly Amplitudes[] = ['paper', 'fresnel'];
+
+export const SCENE_NAMES = ['soap-bubble', 'star-bubble', 'cd', 'dvd', 'bluray', 'morpho-wing', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium'] as const;
 export type SceneName = (typeof SCENE_NAMES)[number];
 
 /** Every parameter of the scenes (the viewer's panel, the CLI's options). */
@@ -36,11 +40,16 @@ export interface SceneParams {
   shininess: number;
   /** Bubble opacity. */
   opacity: number;
+  /** Film amplitudes (bubbles): 'paper' (equal waves) or 'fresnel' (physical, transmitted light tinted by 1 − R). */
+  amplitudes: Amplitudes;
+  /** How the light spectrum enters: 'paper' (texture under E × light RGB) or 'exact' (texture under the light). */
+  lightPath: LightPath;
 }
 
 export const DEFAULT_PARAMS: SceneParams = {
   thicknessMap: 'drainage', thicknessScale: 0.6, nFilm: 1.33, waves: 2, trackPitchNm: 1600, pitPitchNm: 2000, slitWidthNm: 3000,
   illuminant: 'D65', shading: 'per-pixel', mode: 'lookup', strength: 0.25, envIntensity: 0.2, shininess: 150, opacity: 0.1,
+  amplitudes: 'paper', lightPath: 'paper',
 };
 
 /** Validates a partial parameter set (ParameterError names the bad one). */
@@ -60,6 +69,8 @@ export function checkParams(p: Partial<SceneParams>): void {
   if (p.envIntensity !== undefined) checkNumber('envIntensity', p.envIntensity, { min: 0, max: 100 });
   if (p.shininess !== undefined) checkNumber('shininess', p.shininess, { min: 0, max: 10000 });
   if (p.opacity !== undefined) checkNumber('opacity', p.opacity, { min: 0, max: 1 });
+  if (p.amplitudes !== undefined) checkChoice('amplitudes', p.amplitudes, AMPLITUDES);
+  if (p.lightPath !== undefined) checkChoice('lightPath', p.lightPath, LIGHT_PATHS);
 }
 
 /** A scene of the viewer: the objects, its camera, its structural materials. */

@@ -1,13 +1,22 @@
 /** The viewer's scenes by name (shared by the viewer, `render`, the tests and `bench`). */
 import { createSoapBubbleScene, createStarBubbleScene } from './bubble.js';
-import { createCdScene } from './cd.js';
+import { createBlurayScene, createCdScene, createDvdScene } from './cd.js';
+import { createStructureScene } from './structure-scenes.js';
 import type { SceneFactory, SceneName } from './common.js';
 export * from './common.js';
 export { createSoapBubbleScene, createStarBubbleScene, createStarGeometry } from './bubble.js';
-export { createCdScene, createDiscGeometry } from './cd.js';
+export { createBlurayScene, createCdScene, createDiscGeometry, createDvdScene } from './cd.js';
+export * from './structure-scenes.js';
 
 export const SCENES: Record<SceneName, SceneFactory> = {
   'soap-bubble': createSoapBubbleScene,
   'star-bubble': createStarBubbleScene,
   cd: createCdScene,
+  dvd: createDvdScene,
+  bluray: createBlurayScene,
+  'morpho-wing': createStructureScene('morpho-wing'),
+  'jewel-beetle': createStructureScene('jewel-beetle'),
+  'dielectric-mirror': createStructureScene('dielectric-mirror'),
+  'oil-slick': createStructureScene('oil-slick'),
+  'anodised-titanium': createStructureScene('anodised-titanium'),
 };

@@ -1,0 +1,136 @@
+/**
+ * Physical-amplitude structures (issue 4 item 1) as StructuralColorMaterial data: the same
+ * generic material, with a reflectance texture whose second axis is cosθi instead of m —
+ * R(Δ, cosθi) from the core's exact Airy sum (Fresnel amplitudes at both interfaces, s and p
+ * averaged, phase shifts, every multiple reflection, any substrate). The OPD is the paper's own
+ * (Δ = 2 n_f d cosθ_f = d · (micro_in + micro_out) at the mirror angle), so the shader differs
+ * from the paper's mode only in the row coordinate (the REFLECTANCE_COS_AXIS define).
+ *
+ * Thickness follows glTF KHR_materials_iridescence: d = mix(thicknessMinNm, thicknessMaxNm, t)
+ * with t the thickness map's G channel (the core's procedural maps hold t in R, G and B alike);
+ * without a map, d = thicknessMaxNm.
+ */
+import * as THREE from 'three';
+import {
+  buildFresnelFilmReflectanceTexture, buildThinFilmOpdTables, checkComplexIndex, checkNumber, formatComplexIndex, parseIlluminant,
+  DEFAULT_FRESNEL_OPD_MAX_NM, ParameterError, type ComplexIndex, type TextureData, type TextureQuantity,
+} from '../core/index.js';
+import { maxMicroFactor, StructuralColorMaterial, type LightPath, type ShadingMode } from './structural-color-material.js';
+
+export interface PhysicalFilmOptions {
+  /** Film index, real, [nOutside, 10] (default 1.33, soap water). */
+  nFilm?: number;
+  /** Outside medium, real, (0, 10] (default 1, air). */
+  nOutside?: number;
+  /** Substrate: a number or {re, im} (n + iκ, κ ≥ 0) (default 1: air, a free film / bubble). */
+  nSubstrate?: ComplexIndex;
+  /** Thickness map (t in the G channel, [0, 1]) or null for a uniform film of thicknessMaxNm. */
+  thicknessMap?: TextureData | null;
+  /** Thickness at t = 0, nm, [0, thicknessMaxNm] (default 0). */
+  thicknessMinNm?: number;
+  /** Thickness at t = 1 (and without a map), nm, (0, 100000] (default 400, glTF's default maximum). */
+  thicknessMaxNm?: number;
+  /** Light spectrum: E | D65 | A | F11 | blackbody:<K> (default D65). */
+  illuminant?: string;
+  /** 'exact' (default: the texture built under the light) or 'paper' (under E × light RGB). */
+  lightPath?: LightPath;
+  /** Largest Δ of the texture, nm (default max(5000, thicknessMaxNm × the film's largest in + out micro factor)). */
+  opdMaxNm?: number;
+  envMap?: THREE.Texture | null;
+  envIntensity?: number;
+  strength?: number;
+  shininess?: number;
+  opacity?: number;
+  transparent?: boolean;
+  side?: THREE.Side;
+  shading?: ShadingMode;
+  mirrorLights?: boolean;
+  filterOpd?: boolean;
+  unclipped?: boolean;
+}
+
+const filmTextures = new Map<string, TextureData>();
+/**
+ * A cached Fresnel film texture (~0.5 s to build, once per film, light and quantity per page):
+ * the light-path switch and repeated materials never rebuild it.
+ */
+export function physicalFilmTexture(o: { nFilm: number; nOutside: number; nSubstrate: ComplexIndex; opdMaxNm: number; illuminant: string; quantity: TextureQuantity }): TextureData {
+  const sub = checkComplexIndex('nSubstrate', o.nSubstrate);
+  const ill = parseIlluminant(o.illuminant, 'illuminant').name;
+  const key = `${o.nFilm}|${o.nOutside}|${formatComplexIndex(sub)}|${o.opdMaxNm}|${ill}|${o.quantity}`;
+  let t = filmTextures.get(key);
+  if (!t) {
+    t = buildFresnelFilmReflectanceTexture({ nFilm: o.nFilm, nOutside: o.nOutside, nSubstrate: sub, opdMaxNm: o.opdMaxNm, illuminant: ill, quantity: o.quantity });
+    filmTextures.set(key, t);
+  }
+  return t;
+}
+
+/** d(t)/thicknessMax = mix(min, max, t)/max as a global map (R channel), from the source map's G channel. */
+export function physicalThicknessMap(map: TextureData, minNm: number, maxNm: number): TextureData {
+  const data = new Float32Array(map.width * map.height * 4);
+  const a = minNm / maxNm;
+  for (let i = 0; i < map.width * map.height; i++) {
+    const t = Math.min(1, Math.max(0, map.data[4 * i + 1]));
+    const v = a + (1 - a) * t;
+    data[4 * i] = v; data[4 * i + 1] = v; data[4 * i + 2] = v; data[4 * i + 3] = 1;
+  }
+  return { ...map, name: `${map.name}-thickness`, data, meta: { ...map.meta, thicknessMinNm: minNm, thicknessMaxNm: maxNm, value: 'd / thicknessMaxNm' } };
+}
+
+interface CheckedFilm { nFilm: number; nOutside: number; nSubstrate: ComplexIndex; minNm: number; maxNm: number; opdMaxNm: number; map: TextureData | null }
+
+function checkFilm(o: PhysicalFilmOptions): CheckedFilm {
+  const nOutside = checkNumber('nOutside', o.nOutside ?? 1, { min: 0, max: 10, minExclusive: true });
+  const nFilm = checkNumber('nFilm', o.nFilm ?? 1.33, { min: nOutside, max: 10 });
+  const nSubstrate = checkComplexIndex('nSubstrate', o.nSubstrate ?? 1);
+  const maxNm = checkNumber('thicknessMaxNm', o.thicknessMaxNm ?? 400, { min: 0, max: 100000, minExclusive: true, unit: 'nm' });
+  const minNm = checkNumber('thicknessMinNm', o.thicknessMinNm ?? 0, { min: 0, max: maxNm, unit: 'nm' });
+  // every (L, E) pair's Δ must fit: the bound is the sum of the largest in and out factors
+  const t = buildThinFilmOpdTables(nFilm, nOutside);
+  const factor = maxMicroFactor(t.opdIn) + maxMicroFactor(t.opdOut);
+  const opdMaxNm = checkNumber('opdMaxNm', o.opdMaxNm ?? Math.max(DEFAULT_FRESNEL_OPD_MAX_NM, Math.ceil(factor * maxNm)), { min: 0, max: 1e6, minExclusive: true, unit: 'nm' });
+  const map = o.thicknessMap ?? null;
+  if (map !== null && !(map && map.data instanceof Float32Array)) throw new ParameterError('thicknessMap', 'must be a TextureData or null');
+  return { nFilm, nOutside, nSubstrate, minNm, maxNm, opdMaxNm, map: map ? physicalThicknessMap(map, minNm, maxNm) : null };
+}
+
+function filmMaterial(o: PhysicalFilmOptions, quantity: TextureQuantity): StructuralColorMaterial {
+  const c = checkFilm(o);
+  return new StructuralColorMaterial({
+    components: [{ tables: buildThinFilmOpdTables(c.nFilm, c.nOutside), scaleNm: c.maxNm, axis: 'tangent', waves: 1, useGlobalMap: true }],
+    globalMap: c.map,
+    reflectanceSource: (illuminant) => physicalFilmTexture({ nFilm: c.nFilm, nOutside: c.nOutside, nSubstrate: c.nSubstrate, opdMaxNm: c.opdMaxNm, illuminant, quantity }),
+    reflectanceAxis: 'cos',
+    lightPath: o.lightPath ?? 'exact',
+    illuminant: o.illuminant ?? 'D65',
+    shading: o.shading, envMap: o.envMap, envIntensity: o.envIntensity, strength: o.strength, shininess: o.shininess,
+    opacity: o.opacity, transparent: o.transparent, side: o.side, mirrorLights: o.mirrorLights, filterOpd: o.filterOpd, unclipped: o.unclipped,
+    transmissionPass: quantity === 'transmittance',
+  });
+}
+
+/**
+ * A thin film with physical amplitudes (issue 4 item 1): reflection R(Δ, cosθi) of the film on
+ * its substrate. Stable signature (the glTF KHR_materials_iridescence loader uses it).
+ * Throws ParameterError on a bad option (nFilm < nOutside, thickness out of range, …).
+ */
+export function createPhysicalFilmMaterial(options: PhysicalFilmOptions = {}): StructuralColorMaterial {
+  return filmMaterial(options, 'reflectance');
+}
+
+/**
+ * The film's transmission pass: a material that multiplies what is behind by the colour of
+ * 1 − R (the light a non-absorbing film lets through, at the eye's angle). Draw it on the same
+ * geometry before the reflection (lower renderOrder); on a two-sided bubble both faces tint,
+ * as light crossing a bubble passes two films. Meaningful for a transparent substrate.
+ */
+export function createPhysicalFilmTransmissionMaterial(options: PhysicalFilmOptions = {}): StructuralColorMaterial {
+  return filmMaterial({ ...options, envMap: null }, 'transmittance');
+}
+
+/** Sets a physical film's thickness range (d = mix(min, max, t)) on its material(s), validated first. */
+export function setPhysicalFilmThickness(materials: StructuralColorMaterial[], map: TextureData | null, minNm: number, maxNm: number): void {
+  const c = checkFilm({ thicknessMap: map, thicknessMinNm: minNm, thicknessMaxNm: maxNm, opdMaxNm: 1e6 });
+  for (const m of materials) { m.globalMap = c.map; m.setScale(0, c.maxNm); }
+}

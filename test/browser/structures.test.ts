@@ -1,0 +1,108 @@
+/**
+ * The multilayer, combined and physical-film scenes (issue 4 items 2–3) and the anti-aliasing
+ * filter (item 5) in headless Chromium: every scene renders without WebGL error and shows its
+ * colour; the Bragg mirror's hue at normal incidence is the CPU transfer-matrix colour's; the
+ * DVD's first diffraction order sits at a larger angle than the CD's and the Blu-ray has none
+ * at normal incidence; the footprint filter lowers the error against a 16-spp reference.
+ */
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import type { HarnessSession } from '../../src/node/browser.js';
+import { call, decodePng, hsv, pixel, session } from './helpers.js';
+import { equalWavePeriod, multilayerSpectra, parseIlluminant, SAMPLE_COUNT, spectrumToXYZ, xyzToLinearSRGB } from '../../src/core/index.js';
+// the scene's quarter-wave stack (src/render/scenes/structure-scenes.ts; not imported: it loads the vite-only shader library)
+const BRAGG_LAYERS = [{ n: 2.35, thicknessNm: 550 / (4 * 2.35) }, { n: 1.46, thicknessNm: 550 / (4 * 1.46) }];
+const BRAGG_PERIODS = 8;
+
+let s: HarnessSession;
+before(async () => { s = await session(); });
+after(async () => { await s?.close(); });
+
+const NEW_SCENES = ['dvd', 'bluray', 'morpho-wing', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium'] as const;
+
+test('every new scene renders with no WebGL or page error and shows saturated structural colour', async () => {
+  for (const scene of NEW_SCENES) {
+    const r = await call<{ pngBase64: string; errors: string[] }>(s, 'render', { scene, width: 64, height: 64, ...(scene === 'bluray' ? { cameraElevationDeg: 12 } : {}) });
+    assert.deepEqual(r.errors, [], scene);
+    assert.deepEqual(s.pageErrors, [], scene);
+    const img = decodePng(r.pngBase64);
+    let coloured = 0;
+    const hues = new Set<number>();
+    for (let y = 0; y < 64; y++) for (let x = 0; x < 64; x++) {
+      const [h, sat, v] = hsv(...pixel(img, x, y));
+      if (sat > 0.35 && v > 0.2) { coloured++; hues.add(Math.floor(h / 30)); }
+    }
+    console.log(`# ${scene}: ${coloured} saturated pixels, ${hues.size} hue bins`);
+    assert.ok(coloured >= 20, `${scene} shows structural colour (${coloured} saturated pixels)`);
+  }
+});
+
+test("dielectric mirror at normal incidence: the material's hue is the hue of the CPU transfer-matrix peak wavelength", async () => {
+  const scene = await call<{ data: number[]; errors: string[] }>(s, 'renderFloat', { scene: 'dielectric-mirror', width: 32, height: 32, cameraElevationDeg: 0, cameraAzimuthDeg: 0 });
+  assert.deepEqual(scene.errors, []);
+  // the scene's material is the paper's m equal waves per period on an effective-index layer
+  // (core equalWavePeriod): the same material on the flat patch, light and eye at the normal
+  const per = equalWavePeriod(BRAGG_LAYERS);
+  const r = await call<{ rgb: number[][]; errors: string[] }>(s, 'renderPatch', [{ thicknessNm: per.periodNm, nFilm: per.nEffective, waves: BRAGG_PERIODS, thetaDeg: 0, illuminant: 'D65', lightPath: 'exact' }]);
+  assert.deepEqual(r.errors, []);
+  const gpu = r.rgb[0];
+  const spec = multilayerSpectra({ nOutside: 1, layers: BRAGG_LAYERS, repeat: BRAGG_PERIODS, nSubstrate: 1.52 }, 1);
+  let peak = 0;
+  for (let k = 1; k < spec.reflectance.length; k++) if (spec.reflectance[k] > spec.reflectance[peak]) peak = k;
+  // the peak wavelength's colour: a 20 nm band around it
+  const band = new Float64Array(SAMPLE_COUNT).map((_v, k) => (Math.abs(k - peak) <= 10 ? 1 : 0));
+  const peakRgb = xyzToLinearSRGB(spectrumToXYZ(band, parseIlluminant('D65')));
+  const hue = (c: number[]) => { const m = Math.max(...c); return hsv(...(c.map((v) => (Math.max(0, v) * 255) / m) as [number, number, number]))[0]; };
+  const d = Math.abs(((hue(gpu) - hue(peakRgb) + 540) % 360) - 180);
+  console.log(`# Bragg mirror: CPU TMM peak ${360 + peak} nm (hue ${hue(peakRgb).toFixed(1)}°), GPU at normal incidence hue ${hue(gpu).toFixed(1)}° (Δ ${d.toFixed(1)}°)`);
+  assert.ok(Math.abs(360 + peak - 550) <= 10, 'the quarter-wave stack peaks at its design wavelength');
+  assert.ok(d < 20, `hue difference ${d}°`);
+});
+
+test("DVD's first diffraction order sits at a larger angle than the CD's; Blu-ray has none at normal incidence", async () => {
+  const angles = Array.from({ length: 33 }, (_v, i) => 2 + i * 2.5); // 2 … 82°
+  const firstGreenPeak = async (pitch: number) => {
+    const cases = angles.map((a) => { const t = (a * Math.PI) / 180; return { lightDir: [0, 0, 1], viewDir: [0, Math.sin(t), Math.cos(t)], trackPitchNm: pitch }; });
+    const r = await call<{ rgb: number[][]; errors: string[] }>(s, 'renderGratingPatch', cases);
+    assert.deepEqual(r.errors, []);
+    const g = r.rgb.map((c) => c[1]);
+    const max = Math.max(...g);
+    for (let i = 1; i < g.length - 1; i++) if (g[i] >= g[i - 1] && g[i] >= g[i + 1] && g[i] > 0.5 * max) return { angle: angles[i], max };
+    return { angle: NaN, max };
+  };
+  // largest green away from the specular zeroth order (view ≥ 10° from the light)
+  const offSpecular = async (pitch: number) => {
+    const cases = angles.filter((a) => a >= 10).map((a) => { const t = (a * Math.PI) / 180; return { lightDir: [0, 0, 1], viewDir: [0, Math.sin(t), Math.cos(t)], trackPitchNm: pitch }; });
+    const r = await call<{ rgb: number[][] }>(s, 'renderGratingPatch', cases);
+    return Math.max(...r.rgb.map((c) => c[1]));
+  };
+  const cd = await firstGreenPeak(1600), dvd = await firstGreenPeak(740), br = { max: await offSpecular(320) };
+  console.log(`# first green order: CD ${cd.angle}° (sin⁻¹(550/1600) = 20.1°), DVD ${dvd.angle}° (sin⁻¹(550/740) = 48.0°); Blu-ray max green ≥ 10° off specular ${br.max.toExponential(2)} (CD ${cd.max.toExponential(2)})`);
+  assert.ok(Math.abs(cd.angle - 20.1) <= 3);
+  assert.ok(Math.abs(dvd.angle - 48.0) <= 3);
+  assert.ok(dvd.angle > cd.angle);
+  assert.ok(br.max < 0.15 * cd.max, 'Blu-ray: no first order at normal incidence (λ/d > 1), only the m-wave side lobes');
+});
+
+test('anti-aliasing: the footprint filter lowers the mean error against a 16-spp reference (thick-film sphere, CD)', async () => {
+  const r = await call<{ case: string; mean_de_unfiltered: number; mean_de_filtered: number; pixels: number }[]>(s, 'runAliasing', { size: 64 });
+  for (const a of r) console.log(`# ${a.case} 64²: mean ΔE2000 vs 16 spp: unfiltered ${a.mean_de_unfiltered}, filtered ${a.mean_de_filtered} (${a.pixels} px)`);
+  const sphere = r.find((a) => a.case === 'thick-film-sphere')!;
+  assert.ok(sphere.pixels > 500);
+  assert.ok(sphere.mean_de_filtered < 0.7 * sphere.mean_de_unfiltered, 'filtering removes a good part of the aliasing error');
+  const cd = r.find((a) => a.case === 'cd')!;
+  assert.ok(cd.mean_de_filtered <= cd.mean_de_unfiltered);
+});
+
+test('structure scenes reject bad parameters with ParameterError', async () => {
+  for (const [scene, params, name] of [
+    ['morpho-wing', { lightPath: 'exact' }, 'lightPath'],
+    ['dielectric-mirror', { thicknessScale: 40 }, 'components[0].scaleNm'],
+    ['oil-slick', { thicknessScale: 20 }, 'components[0].scaleNm'],
+    ['jewel-beetle', { waves: 0 }, 'waves'],
+    ['dvd', { trackPitchNm: 9000 }, 'components[0].scaleNm'],
+  ] as const) {
+    const r = await call<{ error: string | null; parameter: string | null }>(s, 'tryParams', scene, params);
+    assert.equal(r.parameter, name, `${scene} ${JSON.stringify(params)} → ${r.error}`);
+  }
+});
