@@ -121,3 +121,13 @@ test('texture builders reject bad sizes and ranges', () => {
   rejects(() => buildThicknessMap('nope' as never), /thicknessMap.*drainage, swirl, rings/);
   rejects(() => buildIntensityTexture({ lambdaRefNm: 900 }), /lambdaRefNm/);
 });
+
+test('constant micro tables: Δ/scale is the same for every direction', async () => {
+  const { buildConstantOpdTables } = await import('../src/core/index.js');
+  const { opdIn, opdOut } = buildConstantOpdTables(0.5, 0.25);
+  for (const [dn, du] of [[0, -1], [0.3, 0.2], [1, 1]]) {
+    assert.ok(Math.abs(microOpdPerNm(opdIn, sampleBilinear(opdIn, dn, du)[0]) - 0.5) < 1e-7);
+    assert.ok(Math.abs(microOpdPerNm(opdOut, sampleBilinear(opdOut, dn, du)[0]) - 0.25) < 1e-7);
+  }
+  assert.throws(() => buildConstantOpdTables(NaN, 0), /opdPerNmIn/);
+});

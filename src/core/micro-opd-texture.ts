@@ -100,3 +100,20 @@ export function microOpdPerNm(table: TextureData, texel: number): number {
   const range = checkNumber('opdPerNmRange', table.meta.opdPerNmRange);
   return offset + range * texel;
 }
+
+/**
+ * Direction-independent tables: Δ/scale = opdPerNmIn (light) + opdPerNmOut (eye) everywhere.
+ * For structures whose reflectance texture is indexed by a structure scale instead of an OPD
+ * (the multilayer table R(s, cosθi) of fresnel-texture.ts: the angle dependence is inside that
+ * texture), so that Δ = scale · (in + out) carries s through the generic material unchanged.
+ */
+export function buildConstantOpdTables(opdPerNmIn: number, opdPerNmOut: number, s: MicroTableSize = { cosSamples: 2, tangentSamples: 2 }): MicroOpdTables {
+  checkNumber('opdPerNmIn', opdPerNmIn);
+  checkNumber('opdPerNmOut', opdPerNmOut);
+  const { w, h } = size(s);
+  const meta = { structure: 'constant', scale: 'structure scale (the reflectance texture’s u axis)' };
+  return {
+    opdIn: tabulate('constant-opd-in', 'Direction-independent Δin/scale', 'L', w, h, () => opdPerNmIn, meta),
+    opdOut: tabulate('constant-opd-out', 'Direction-independent Δout/scale', 'E', w, h, () => opdPerNmOut, meta),
+  };
+}

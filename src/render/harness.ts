@@ -11,8 +11,8 @@ import { checkGlError, createRenderContext, type RenderContext } from './environ
 import { SCENES, SCENE_NAMES, placeCamera, type SceneName, type SceneParams, type StructuralScene } from './scenes/index.js';
 import { createCompactDiscMaterial, createThinFilmMaterial } from './structures.js';
 import type { StructuralColorMaterial, ColourMode, ShadingMode, LightPath } from './structural-color-material.js';
-import { createPhysicalFilmMaterial, createPhysicalFilmTransmissionMaterial } from './physical-structures.js';
-import type { ComplexIndex } from '../core/index.js';
+import { createPhysicalFilmMaterial, createPhysicalFilmTransmissionMaterial, createPhysicalMultilayerMaterial } from './physical-structures.js';
+import type { ComplexIndex, MultilayerStack } from '../core/index.js';
 
 export interface RenderRequest {
   scene: SceneName;
@@ -122,6 +122,8 @@ export interface PatchCase {
   lightPath?: LightPath;
   /** Physical amplitudes (Fresnel/Airy, cosθi rows) with this substrate; omitted = the paper's equal waves. */
   physical?: { nSubstrate?: ComplexIndex };
+  /** A physical multilayer (transfer-matrix table); thicknessNm is then its thickness scale s, (0, 2]. */
+  multilayer?: MultilayerStack;
 }
 
 /**
@@ -151,16 +153,18 @@ export function renderPatch(cases: PatchCase[]): { rgb: number[][]; errors: stri
   try {
     for (const k of cases) {
       const theta = (checkNumber('thetaDeg', k.thetaDeg, { min: 0, max: 89 }) * Math.PI) / 180;
-      const key = `${k.mode ?? 'lookup'}|${k.shading ?? 'per-pixel'}|${k.spectralSamples ?? 81}|${k.nFilm ?? 1.33}|${k.mirrorLights ?? false}|${JSON.stringify(k.physical ?? null)}`;
+      const key = `${k.mode ?? 'lookup'}|${k.shading ?? 'per-pixel'}|${k.spectralSamples ?? 81}|${k.nFilm ?? 1.33}|${k.mirrorLights ?? false}|${JSON.stringify(k.physical ?? null)}|${JSON.stringify(k.multilayer ?? null)}`;
       let m = mats.get(key);
       if (!m) {
-        m = k.physical
+        m = k.multilayer
+          ? createPhysicalMultilayerMaterial({ stack: k.multilayer, shading: k.shading, unclipped: true, envMap: null, illuminant: 'E', lightPath: 'paper' })
+          : k.physical
           ? createPhysicalFilmMaterial({ nFilm: k.nFilm ?? 1.33, nSubstrate: k.physical.nSubstrate ?? 1, thicknessMap: null, thicknessMaxNm: 100, shading: k.shading, mirrorLights: k.mirrorLights, unclipped: true, envMap: null, illuminant: 'E', lightPath: 'paper', opdMaxNm: 5000 })
           : createThinFilmMaterial({ nFilm: k.nFilm ?? 1.33, thicknessMap: null, thicknessScale: 0.05, mode: k.mode, shading: k.shading, spectralSamples: k.spectralSamples, mirrorLights: k.mirrorLights, unclipped: true, envMap: null });
         mats.set(key, m);
       }
       m.setScale(0, checkNumber('thicknessNm', k.thicknessNm, { min: 0, max: 100000, minExclusive: true }));
-      if (!k.physical) m.setWaves(0, k.waves ?? 2);
+      if (!k.physical && !k.multilayer) m.setWaves(0, k.waves ?? 2);
       m.lightPath = 'paper';
       m.illuminant = k.illuminant ?? 'E';
       m.lightPath = k.lightPath ?? 'paper';

@@ -12,6 +12,7 @@
  */
 import * as THREE from 'three';
 import {
+  buildConstantOpdTables, buildMultilayerReflectanceTexture, type MultilayerStack,
   buildFresnelFilmReflectanceTexture, buildThinFilmOpdTables, checkComplexIndex, checkNumber, formatComplexIndex, parseIlluminant,
   DEFAULT_FRESNEL_OPD_MAX_NM, ParameterError, type ComplexIndex, type TextureData, type TextureQuantity,
 } from '../core/index.js';
@@ -133,4 +134,62 @@ export function createPhysicalFilmTransmissionMaterial(options: PhysicalFilmOpti
 export function setPhysicalFilmThickness(materials: StructuralColorMaterial[], map: TextureData | null, minNm: number, maxNm: number): void {
   const c = checkFilm({ thicknessMap: map, thicknessMinNm: minNm, thicknessMaxNm: maxNm, opdMaxNm: 1e6 });
   for (const m of materials) { m.globalMap = c.map; m.setScale(0, c.maxNm); }
+}
+
+export interface PhysicalMultilayerOptions {
+  /** The stack: one period of layers, repeat, substrate, outside medium (see core multilayer.ts). */
+  stack: MultilayerStack;
+  /** Every layer's thickness × s, (0, 2] (default 1: the stack as given). */
+  thicknessScale?: number;
+  /** Light spectrum: E | D65 | A | F11 | blackbody:<K> (default D65). */
+  illuminant?: string;
+  /** 'exact' (default: the table built under the light) or 'paper' (under E × light RGB). */
+  lightPath?: LightPath;
+  envMap?: THREE.Texture | null;
+  envIntensity?: number;
+  strength?: number;
+  shininess?: number;
+  side?: THREE.Side;
+  shading?: ShadingMode;
+  unclipped?: boolean;
+}
+
+/** Largest thickness scale s of the multilayer tables, and their size (s = 1 falls on a texel). */
+export const MULTILAYER_SCALE_MAX = 2;
+const MULTILAYER_SCALE_SAMPLES = 129;
+const MULTILAYER_COS_SAMPLES = 128;
+
+const multilayerTextures = new Map<string, TextureData>();
+/** The stack's R(s, cosθi) by the transfer-matrix method, cached per stack and light (~0.5 s to build). */
+export function physicalMultilayerTexture(stack: MultilayerStack, illuminant: string): TextureData {
+  const ill = parseIlluminant(illuminant, 'illuminant').name;
+  const key = `${JSON.stringify(stack)}|${ill}`;
+  let t = multilayerTextures.get(key);
+  if (!t) {
+    t = buildMultilayerReflectanceTexture({ stack, scaleMax: MULTILAYER_SCALE_MAX, scaleSamples: MULTILAYER_SCALE_SAMPLES, cosSamples: MULTILAYER_COS_SAMPLES, illuminant: ill });
+    multilayerTextures.set(key, t);
+  }
+  return t;
+}
+
+/**
+ * A multilayer (Bragg stack, beetle cuticle) with physical amplitudes (issue 4 item 2): the
+ * transfer-matrix table R(s, cosθi) sampled by the generic material. The micro tables are
+ * direction-independent (Δ = scale · (½ + ½) = s): the angle enters through the table's cosθi
+ * rows (N·E for the environment, L·H for lights), as for the physical film.
+ * Throws ParameterError on a bad stack or scale.
+ */
+export function createPhysicalMultilayerMaterial(o: PhysicalMultilayerOptions): StructuralColorMaterial {
+  if (!o || !o.stack || !Array.isArray(o.stack.layers)) throw new ParameterError('stack', 'must be a multilayer stack {layers: [{n, thicknessNm}, …], repeat, nSubstrate, nOutside}');
+  const s = checkNumber('thicknessScale', o.thicknessScale ?? 1, { min: 0, max: MULTILAYER_SCALE_MAX, minExclusive: true });
+  physicalMultilayerTexture(o.stack, 'E'); // validates the stack before a material exists
+  return new StructuralColorMaterial({
+    components: [{ tables: buildConstantOpdTables(0.5, 0.5), scaleNm: s, axis: 'tangent', waves: 1, useGlobalMap: false }],
+    reflectanceSource: (illuminant) => physicalMultilayerTexture(o.stack, illuminant),
+    reflectanceAxis: 'cos',
+    lightPath: o.lightPath ?? 'exact',
+    illuminant: o.illuminant ?? 'D65',
+    shading: o.shading, envMap: o.envMap, envIntensity: o.envIntensity, strength: o.strength, shininess: o.shininess,
+    side: o.side, unclipped: o.unclipped,
+  });
 }

@@ -8,7 +8,7 @@
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { HarnessSession } from '../../src/node/browser.js';
-import { call, decodePng, hsv, pixel, session } from './helpers.js';
+import { call, decodePng, deltaE, hsv, pixel, session } from './helpers.js';
 import { equalWavePeriod, multilayerSpectra, parseIlluminant, SAMPLE_COUNT, spectrumToXYZ, xyzToLinearSRGB } from '../../src/core/index.js';
 // the scene's quarter-wave stack (src/render/scenes/structure-scenes.ts; not imported: it loads the vite-only shader library)
 const BRAGG_LAYERS = [{ n: 2.35, thicknessNm: 550 / (4 * 2.35) }, { n: 1.46, thicknessNm: 550 / (4 * 1.46) }];
@@ -105,4 +105,23 @@ test('structure scenes reject bad parameters with ParameterError', async () => {
     const r = await call<{ error: string | null; parameter: string | null }>(s, 'tryParams', scene, params);
     assert.equal(r.parameter, name, `${scene} ${JSON.stringify(params)} → ${r.error}`);
   }
+});
+
+test('dielectric mirror, physical mode: GPU read-back matches the CPU transfer-matrix colour within ΔE2000 1 (D65, 0–60°)', async () => {
+  const stack = { nOutside: 1, layers: BRAGG_LAYERS, repeat: BRAGG_PERIODS, nSubstrate: 1.52 };
+  const angles = [0, 20, 40, 60];
+  const r = await call<{ rgb: number[][]; errors: string[] }>(s, 'renderPatch', angles.map((thetaDeg) => ({ thicknessNm: 1, thetaDeg, illuminant: 'D65', lightPath: 'exact', multilayer: stack })));
+  assert.deepEqual(r.errors, []);
+  let worst = 0;
+  angles.forEach((thetaDeg, i) => {
+    const cos = Math.cos((thetaDeg * Math.PI) / 180);
+    const gpu = r.rgb[i].map((v) => v / cos);
+    const cpu = xyzToLinearSRGB(spectrumToXYZ(multilayerSpectra(stack, cos).reflectance, parseIlluminant('D65')));
+    const d = deltaE(gpu, cpu, 'D65');
+    worst = Math.max(worst, d);
+    assert.ok(d < 1, `θ = ${thetaDeg}°: ΔE ${d.toFixed(3)} (gpu ${gpu.map((v) => v.toFixed(4))}, cpu ${cpu.map((v) => v.toFixed(4))})`);
+  });
+  console.log(`# physical dielectric mirror: max ΔE2000 ${worst.toFixed(3)} over ${angles.length} angles`);
+  // the stop band moves to shorter wavelengths off normal: the 60° colour differs from the 0° one
+  assert.ok(deltaE(r.rgb[0], r.rgb[3].map((v) => v / 0.5), 'D65') > 5);
 });

@@ -1,8 +1,8 @@
 /**
  * Multilayer, combined and physical-film scenes (issue 4 items 2–3), all on the same generic
  * StructuralColorMaterial: a Morpho wing (chitin/air multilayer × ridge grating, physical:
- * combined.ts's product texture), a jewel beetle and a dielectric mirror (the paper's mode: m
- * equal waves per period), an oil slick on wet asphalt and anodised titanium (physical films on
+ * combined.ts's product texture), a jewel beetle (the paper's mode: m equal waves per period), a
+ * dielectric mirror (physical: the transfer-matrix table R(s, cosθi)), an oil slick on wet asphalt and anodised titanium (physical films on
  * water / on a metal), and the DVD / Blu-ray discs (cd.ts). Scene parameters used here:
  * illuminant, lightPath, strength, envIntensity, shininess, shading, waves (periods, paper
  * multilayers), thicknessScale (period or film thickness multiplier).
@@ -13,7 +13,7 @@ import {
   buildCombinedTexture, buildGratingOpdTables, buildThinFilmOpdTables, equalWavePeriod, parseIlluminant, type MultilayerStack, type TextureData,
 } from '../../core/index.js';
 import { StructuralColorMaterial } from '../structural-color-material.js';
-import { createPhysicalFilmMaterial, physicalThicknessMap } from '../physical-structures.js';
+import { createPhysicalFilmMaterial, createPhysicalMultilayerMaterial, physicalThicknessMap } from '../physical-structures.js';
 import { checkParams, DEFAULT_PARAMS, disposeObject, thicknessMapData, type SceneName, type SceneParams, type StructuralScene } from './common.js';
 
 /** Morpho lamellae (issue 4's example; after Vukusic et al. 1999, Kinoshita 2008): chitin 1.56 × 80 nm / air × 120 nm, 10 periods. */
@@ -32,6 +32,8 @@ export const JEWEL_BEETLE_PERIODS = 12;
 export const BRAGG_LAMBDA0_NM = 550;
 export const BRAGG_LAYERS = [{ n: 2.35, thicknessNm: 550 / (4 * 2.35) }, { n: 1.46, thicknessNm: 550 / (4 * 1.46) }] as const;
 export const BRAGG_PERIODS = 8;
+/** The mirror as a stack: TiO2/SiO2 quarter-wave pairs on glass (n 1.52), in air. */
+export const BRAGG_STACK: MultilayerStack = { nOutside: 1, layers: BRAGG_LAYERS, repeat: BRAGG_PERIODS, nSubstrate: 1.52 };
 /** Titanium at 550 nm (Johnson & Christy 1974): n ≈ 2.16 + 2.92i; anodic TiO2 n ≈ 2.4 (our values, constant over λ). */
 export const TITANIUM_INDEX = { re: 2.16, im: 2.92 };
 export const ANODIC_TIO2_INDEX = 2.4;
@@ -181,7 +183,16 @@ const SPECS: Record<string, SceneSpec> = {
     apply: (m, p) => m.setScale(0, MORPHO_RIDGE_PITCH_NM * p.thicknessScale),
   },
   'jewel-beetle': paperMultilayerSpec('jewel-beetle', JEWEL_BEETLE_LAYERS, JEWEL_BEETLE_PERIODS, sphere(0.7, 0.55, 1.2), { distance: 4.4, azimuthDeg: 30, elevationDeg: 30 }),
-  'dielectric-mirror': paperMultilayerSpec('dielectric-mirror', BRAGG_LAYERS, BRAGG_PERIODS, () => { const g = new THREE.CircleGeometry(1, 96); g.computeTangents(); return g; }, { distance: 3.6, azimuthDeg: 0, elevationDeg: 0 }),
+  // the dielectric mirror in the physical mode: the transfer-matrix table R(s, cosθi) of the
+  // quarter-wave stack on glass (the jewel beetle shows the paper's mode for multilayers)
+  'dielectric-mirror': {
+    name: 'dielectric-mirror', background: 0x101418, distance: 3.6, azimuthDeg: 0, elevationDeg: 0,
+    initial: { thicknessScale: 1, strength: 1, envIntensity: 0.6, shininess: 40 },
+    geometry: () => { const g = new THREE.CircleGeometry(1, 96); g.computeTangents(); return g; },
+    material: (ctx, p) => createPhysicalMultilayerMaterial({ stack: BRAGG_STACK, thicknessScale: p.thicknessScale, illuminant: p.illuminant, lightPath: p.lightPath, envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess }),
+    check: (m, p) => m.checkScale(0, p.thicknessScale),
+    apply: (m, p) => m.setScale(0, p.thicknessScale),
+  },
   'oil-slick': {
     name: 'oil-slick', background: 0x1a1d22, distance: 3.6, azimuthDeg: 0, elevationDeg: 35,
     initial: { thicknessMap: 'swirl', thicknessScale: 1, strength: 1, envIntensity: 1, shininess: 150 },
