@@ -23,7 +23,15 @@ export function toDataTexture(tex: TextureData, filter: THREE.MagnificationTextu
     for (let i = 0; i < n; i++) for (let c = 0; c < channels; c++) data[i * channels + c] = tex.data[4 * i + c];
   }
   const format = channels === 1 ? THREE.RedFormat : channels === 2 ? THREE.RGFormat : THREE.RGBAFormat;
-  const t = new THREE.DataTexture(data, tex.width, tex.height, format, THREE.FloatType);
+  return floatTexture(data, tex.width, tex.height, format, filter, wrapS, tex.name);
+}
+
+/**
+ * The module's float DataTexture: `filter` for magnification and minification, wrapS as given
+ * (clamp to edge by default), wrapT clamp to edge, no mipmaps, no colour space, no flip.
+ */
+function floatTexture(data: Float32Array, width: number, height: number, format: THREE.PixelFormat, filter: THREE.MagnificationTextureFilter, wrapS: THREE.Wrapping = THREE.ClampToEdgeWrapping, name = ''): THREE.DataTexture {
+  const t = new THREE.DataTexture(data, width, height, format, THREE.FloatType);
   t.magFilter = filter;
   t.minFilter = filter;
   t.wrapS = wrapS;
@@ -31,7 +39,7 @@ export function toDataTexture(tex: TextureData, filter: THREE.MagnificationTextu
   t.generateMipmaps = false;
   t.colorSpace = THREE.NoColorSpace;
   t.flipY = false;
-  t.name = tex.name;
+  t.name = name;
   t.needsUpdate = true;
   return t;
 }
@@ -49,13 +57,7 @@ export function packedOpdTexture(tables: MicroOpdTables): THREE.DataTexture {
   const n = a.width * a.height;
   const data = new Float32Array(n * 4);
   for (let i = 0; i < n; i++) { data[4 * i] = a.data[4 * i]; data[4 * i + 1] = a.data[4 * i + 1]; data[4 * i + 2] = b.data[4 * i]; data[4 * i + 3] = b.data[4 * i + 1]; }
-  const t = new THREE.DataTexture(data, a.width, a.height, THREE.RGBAFormat, THREE.FloatType);
-  t.magFilter = THREE.LinearFilter; t.minFilter = THREE.LinearFilter;
-  t.wrapS = THREE.ClampToEdgeWrapping; t.wrapT = THREE.ClampToEdgeWrapping;
-  t.generateMipmaps = false; t.colorSpace = THREE.NoColorSpace; t.flipY = false;
-  t.name = `${a.name}+${b.name}`;
-  t.needsUpdate = true;
-  return t;
+  return floatTexture(data, a.width, a.height, THREE.RGBAFormat, THREE.LinearFilter, THREE.ClampToEdgeWrapping, `${a.name}+${b.name}`);
 }
 
 /** True when a table does not vary along D·U (every row equal): an isotropic structure (a film). */
@@ -143,13 +145,7 @@ export function spectralWeightsData(light: Illuminant | string, samples: number)
 
 /** The spectral weights as a NEAREST-filtered float texture (read with texelFetch). */
 export function spectralWeightsTexture(light: Illuminant | string, samples: number): THREE.DataTexture {
-  const t = new THREE.DataTexture(spectralWeightsData(light, samples), samples, 1, THREE.RGBAFormat, THREE.FloatType);
-  t.magFilter = THREE.NearestFilter;
-  t.minFilter = THREE.NearestFilter;
-  t.generateMipmaps = false;
-  t.colorSpace = THREE.NoColorSpace;
-  t.needsUpdate = true;
-  return t;
+  return floatTexture(spectralWeightsData(light, samples), samples, 1, THREE.RGBAFormat, THREE.NearestFilter);
 }
 
 /** A 1×1 texture holding `value` in every channel (a constant global texture). */

@@ -107,6 +107,81 @@ export function renderFloat(req: RenderRequest & { unclipped?: boolean }): { dat
   return { data: Array.from(out), width: w, height: h, errors: [...c.errors] };
 }
 
+/**
+ * The flat test patch that the read-back probes share (here and three-iridescence-readback.ts):
+ * a 2 × 2 plane in the scene (N = +z, tangent = +x), an orthographic camera, a 4×4 float render
+ * target; tone mapping is off until dispose().
+ */
+export interface PatchRig<M extends THREE.Material = THREE.Material> {
+  readonly scene: THREE.Scene;
+  readonly geo: THREE.PlaneGeometry;
+  readonly mesh: THREE.Mesh;
+  readonly cam: THREE.OrthographicCamera;
+  /** Adds one white directional light of intensity 1 to the scene. */
+  addLight(): THREE.DirectionalLight;
+  /** The material cached under key, made on first use; disposed with the rig. */
+  material(key: string, make: () => M): M;
+  /** Places the camera 5 units out along the unit direction toward the eye, looking at the patch centre. */
+  look(dir: readonly [number, number, number]): void;
+  /** Renders the scene into the float target and returns the centre texel's linear RGB. */
+  centre(): number[];
+  /** Restores the renderer (canvas target, tone mapping) and frees the target, the plane and the cached materials. */
+  dispose(): void;
+}
+
+/** Sets up the patch on the page's renderer; `tangents`: give the plane a tangent attribute (default true). */
+export function createPatchRig<M extends THREE.Material = THREE.Material>(options: { tangents?: boolean } = {}): PatchRig<M> {
+  const r = context().renderer;
+  const scene = new THREE.Scene();
+  const geo = new THREE.PlaneGeometry(2, 2);
+  if (options.tangents ?? true) geo.computeTangents();
+  const mesh = new THREE.Mesh(geo);
+  scene.add(mesh);
+  const cam = new THREE.OrthographicCamera(-0.1, 0.1, 0.1, -0.1, 0.1, 20);
+  const rt = new THREE.WebGLRenderTarget(4, 4, { type: THREE.FloatType, format: THREE.RGBAFormat });
+  const tm = r.toneMapping;
+  r.toneMapping = THREE.NoToneMapping;
+  const px = new Float32Array(4 * 4 * 4);
+  const mats = new Map<string, M>();
+  return {
+    scene, geo, mesh, cam,
+    addLight() {
+      const light = new THREE.DirectionalLight(0xffffff, 1);
+      scene.add(light);
+      return light;
+    },
+    material(key, make) {
+      let m = mats.get(key);
+      if (!m) { m = make(); mats.set(key, m); }
+      return m;
+    },
+    look(dir) {
+      cam.position.set(5 * dir[0], 5 * dir[1], 5 * dir[2]);
+      cam.lookAt(0, 0, 0);
+      cam.updateMatrixWorld();
+    },
+    centre() {
+      r.setRenderTarget(rt);
+      r.render(scene, cam);
+      r.readRenderTargetPixels(rt, 0, 0, 4, 4, px);
+      const o = (2 * 4 + 2) * 4;
+      return [px[o], px[o + 1], px[o + 2]];
+    },
+    dispose() {
+      r.setRenderTarget(null);
+      r.toneMapping = tm;
+      rt.dispose();
+      geo.dispose();
+      for (const m of mats.values()) m.dispose();
+    },
+  };
+}
+
+/** Angle of a patch case in radians, from degrees validated to [0, maxDeg]. */
+function patchTheta(deg: number, maxDeg = 89): number {
+  return (checkNumber('thetaDeg', deg, { min: 0, max: maxDeg }) * Math.PI) / 180;
+}
+
 export interface PatchCase {
   thicknessNm: number;
   /** Angle of incidence = angle of view (specular geometry), degrees in [0, 89]. */
@@ -135,56 +210,30 @@ export interface PatchCase {
  */
 export function renderPatch(cases: PatchCase[]): { rgb: number[][]; errors: string[] } {
   const c = context();
-  const r = c.renderer;
-  const scene = new THREE.Scene();
-  const geo = new THREE.PlaneGeometry(2, 2);
-  geo.computeTangents();
-  const mats = new Map<string, StructuralColorMaterial>();
-  const mesh = new THREE.Mesh(geo);
-  scene.add(mesh);
-  const light = new THREE.DirectionalLight(0xffffff, 1);
-  scene.add(light);
-  const cam = new THREE.OrthographicCamera(-0.1, 0.1, 0.1, -0.1, 0.1, 20);
-  const rt = new THREE.WebGLRenderTarget(4, 4, { type: THREE.FloatType, format: THREE.RGBAFormat });
-  const tm = r.toneMapping;
-  r.toneMapping = THREE.NoToneMapping;
-  const px = new Float32Array(4 * 4 * 4);
+  const rig = createPatchRig<StructuralColorMaterial>();
+  const light = rig.addLight();
   const rgb: number[][] = [];
   try {
     for (const k of cases) {
-      const theta = (checkNumber('thetaDeg', k.thetaDeg, { min: 0, max: 89 }) * Math.PI) / 180;
+      const theta = patchTheta(k.thetaDeg);
       const key = `${k.mode ?? 'lookup'}|${k.shading ?? 'per-pixel'}|${k.spectralSamples ?? 81}|${k.nFilm ?? 1.33}|${k.mirrorLights ?? false}|${JSON.stringify(k.physical ?? null)}|${JSON.stringify(k.multilayer ?? null)}`;
-      let m = mats.get(key);
-      if (!m) {
-        m = k.multilayer
-          ? createPhysicalMultilayerMaterial({ stack: k.multilayer, shading: k.shading, unclipped: true, envMap: null, illuminant: 'E', lightPath: 'paper' })
-          : k.physical
-          ? createPhysicalFilmMaterial({ nFilm: k.nFilm ?? 1.33, nSubstrate: k.physical.nSubstrate ?? 1, thicknessMap: null, thicknessMaxNm: 100, shading: k.shading, mirrorLights: k.mirrorLights, unclipped: true, envMap: null, illuminant: 'E', lightPath: 'paper', opdMaxNm: 5000 })
-          : createThinFilmMaterial({ nFilm: k.nFilm ?? 1.33, thicknessMap: null, thicknessScale: 0.05, mode: k.mode, shading: k.shading, spectralSamples: k.spectralSamples, mirrorLights: k.mirrorLights, unclipped: true, envMap: null });
-        mats.set(key, m);
-      }
+      const m = rig.material(key, () => k.multilayer
+        ? createPhysicalMultilayerMaterial({ stack: k.multilayer, shading: k.shading, unclipped: true, envMap: null, illuminant: 'E', lightPath: 'paper' })
+        : k.physical
+        ? createPhysicalFilmMaterial({ nFilm: k.nFilm ?? 1.33, nSubstrate: k.physical.nSubstrate ?? 1, thicknessMap: null, thicknessMaxNm: 100, shading: k.shading, mirrorLights: k.mirrorLights, unclipped: true, envMap: null, illuminant: 'E', lightPath: 'paper', opdMaxNm: 5000 })
+        : createThinFilmMaterial({ nFilm: k.nFilm ?? 1.33, thicknessMap: null, thicknessScale: 0.05, mode: k.mode, shading: k.shading, spectralSamples: k.spectralSamples, mirrorLights: k.mirrorLights, unclipped: true, envMap: null }));
       m.setScale(0, checkNumber('thicknessNm', k.thicknessNm, { min: 0, max: 100000, minExclusive: true }));
       if (!k.physical && !k.multilayer) m.setWaves(0, k.waves ?? 2);
       m.lightPath = 'paper';
       m.illuminant = k.illuminant ?? 'E';
       m.lightPath = k.lightPath ?? 'paper';
-      mesh.material = m;
+      rig.mesh.material = m;
       light.position.set(-Math.sin(theta), 0, Math.cos(theta));
-      cam.position.set(5 * Math.sin(theta), 0, 5 * Math.cos(theta));
-      cam.lookAt(0, 0, 0);
-      cam.updateMatrixWorld();
-      r.setRenderTarget(rt);
-      r.render(scene, cam);
-      r.readRenderTargetPixels(rt, 0, 0, 4, 4, px);
-      const o = (2 * 4 + 2) * 4;
-      rgb.push([px[o], px[o + 1], px[o + 2]]);
+      rig.look([Math.sin(theta), 0, Math.cos(theta)]);
+      rgb.push(rig.centre());
     }
   } finally {
-    r.setRenderTarget(null);
-    r.toneMapping = tm;
-    rt.dispose();
-    geo.dispose();
-    for (const m of mats.values()) m.dispose();
+    rig.dispose();
   }
   checkGlError(c);
   return { rgb, errors: [...c.errors] };
@@ -206,47 +255,22 @@ export interface GratingPatchCase {
  */
 export function renderGratingPatch(cases: GratingPatchCase[]): { rgb: number[][]; errors: string[]; tangentW: number } {
   const c = context();
-  const r = c.renderer;
-  const scene = new THREE.Scene();
-  const geo = new THREE.PlaneGeometry(2, 2);
-  geo.computeTangents();
-  const tangentW = (geo.attributes.tangent as THREE.BufferAttribute).getW(0);
-  const mats = new Map<string, StructuralColorMaterial>();
-  const mesh = new THREE.Mesh(geo);
-  scene.add(mesh);
-  const light = new THREE.DirectionalLight(0xffffff, 1);
-  scene.add(light);
-  const cam = new THREE.OrthographicCamera(-0.1, 0.1, 0.1, -0.1, 0.1, 20);
-  const rt = new THREE.WebGLRenderTarget(4, 4, { type: THREE.FloatType, format: THREE.RGBAFormat });
-  const tm = r.toneMapping;
-  r.toneMapping = THREE.NoToneMapping;
-  const px = new Float32Array(4 * 4 * 4);
+  const rig = createPatchRig<StructuralColorMaterial>();
+  const tangentW = (rig.geo.attributes.tangent as THREE.BufferAttribute).getW(0);
+  const light = rig.addLight();
   const rgb: number[][] = [];
   try {
     for (const k of cases) {
       const mode = k.mode ?? 'lookup';
-      const key = `${mode}|${k.trackPitchNm ?? 1600}`;
-      let m = mats.get(key);
-      if (!m) { m = createCompactDiscMaterial({ mode, unclipped: true, envMap: null, strength: 1, illuminant: 'E', trackPitchNm: k.trackPitchNm ?? 1600 }); mats.set(key, m); }
-      mesh.material = m;
+      rig.mesh.material = rig.material(`${mode}|${k.trackPitchNm ?? 1600}`, () => createCompactDiscMaterial({ mode, unclipped: true, envMap: null, strength: 1, illuminant: 'E', trackPitchNm: k.trackPitchNm ?? 1600 }));
       light.position.set(...k.lightDir);
-      cam.position.set(5 * k.viewDir[0], 5 * k.viewDir[1], 5 * k.viewDir[2]);
-      cam.up.set(0, 1, 0);
-      if (Math.abs(k.viewDir[1]) > 0.99) cam.up.set(0, 0, 1);
-      cam.lookAt(0, 0, 0);
-      cam.updateMatrixWorld();
-      r.setRenderTarget(rt);
-      r.render(scene, cam);
-      r.readRenderTargetPixels(rt, 0, 0, 4, 4, px);
-      const o = (2 * 4 + 2) * 4;
-      rgb.push([px[o], px[o + 1], px[o + 2]]);
+      rig.cam.up.set(0, 1, 0);
+      if (Math.abs(k.viewDir[1]) > 0.99) rig.cam.up.set(0, 0, 1);
+      rig.look(k.viewDir);
+      rgb.push(rig.centre());
     }
   } finally {
-    r.setRenderTarget(null);
-    r.toneMapping = tm;
-    rt.dispose();
-    geo.dispose();
-    for (const m of mats.values()) m.dispose();
+    rig.dispose();
   }
   checkGlError(c);
   return { rgb, errors: [...c.errors], tangentW };
@@ -261,84 +285,65 @@ export interface TransmissionCase { thicknessNm: number; thetaDeg: number; nFilm
  */
 export function renderTransmissionPatch(cases: TransmissionCase[]): { ratio: number[][]; errors: string[] } {
   const c = context();
-  const r = c.renderer;
-  const scene = new THREE.Scene();
-  const geo = new THREE.PlaneGeometry(2, 2);
-  geo.computeTangents();
+  const rig = createPatchRig<StructuralColorMaterial>();
+  const film = rig.mesh;
   const back = new THREE.Mesh(new THREE.PlaneGeometry(50, 50), new THREE.MeshBasicMaterial({ color: new THREE.Color(0.5, 0.5, 0.5) }));
-  const film = new THREE.Mesh(geo);
-  scene.add(back, film);
-  const cam = new THREE.OrthographicCamera(-0.1, 0.1, 0.1, -0.1, 0.1, 20);
-  const rt = new THREE.WebGLRenderTarget(4, 4, { type: THREE.FloatType, format: THREE.RGBAFormat });
-  const tm = r.toneMapping;
-  r.toneMapping = THREE.NoToneMapping;
-  const px = new Float32Array(4 * 4 * 4);
+  rig.scene.add(back);
   const ratio: number[][] = [];
-  const mats = new Map<string, StructuralColorMaterial>();
-  const centre = () => { r.setRenderTarget(rt); r.render(scene, cam); r.readRenderTargetPixels(rt, 0, 0, 4, 4, px); const o = (2 * 4 + 2) * 4; return [px[o], px[o + 1], px[o + 2]]; };
   try {
     for (const k of cases) {
-      const theta = (checkNumber('thetaDeg', k.thetaDeg, { min: 0, max: 89 }) * Math.PI) / 180;
-      const key = `${k.nFilm ?? 1.33}`;
-      let m = mats.get(key);
-      if (!m) { m = createPhysicalFilmTransmissionMaterial({ nFilm: k.nFilm ?? 1.33, thicknessMap: null, thicknessMaxNm: 100, side: THREE.DoubleSide, opdMaxNm: 5000 }); mats.set(key, m); }
+      const theta = patchTheta(k.thetaDeg);
+      const m = rig.material(`${k.nFilm ?? 1.33}`, () => createPhysicalFilmTransmissionMaterial({ nFilm: k.nFilm ?? 1.33, thicknessMap: null, thicknessMaxNm: 100, side: THREE.DoubleSide, opdMaxNm: 5000 }));
       m.setScale(0, checkNumber('thicknessNm', k.thicknessNm, { min: 0, max: 100000, minExclusive: true }));
       m.illuminant = k.illuminant ?? 'D65';
       film.material = m;
       // the backdrop sits behind the patch along the view axis
-      cam.position.set(5 * Math.sin(theta), 0, 5 * Math.cos(theta));
-      cam.lookAt(0, 0, 0);
-      cam.updateMatrixWorld();
+      rig.look([Math.sin(theta), 0, Math.cos(theta)]);
       back.position.set(-3 * Math.sin(theta), 0, -3 * Math.cos(theta));
-      back.lookAt(cam.position);
+      back.lookAt(rig.cam.position);
       film.visible = false;
-      const without = centre();
+      const without = rig.centre();
       film.visible = true;
-      const withFilm = centre();
+      const withFilm = rig.centre();
       ratio.push(withFilm.map((v, i) => v / without[i]));
     }
   } finally {
-    r.setRenderTarget(null);
-    r.toneMapping = tm;
-    rt.dispose();
-    geo.dispose();
+    rig.dispose();
     back.geometry.dispose();
     (back.material as THREE.Material).dispose();
-    for (const m of mats.values()) m.dispose();
   }
   checkGlError(c);
   return { ratio, errors: [...c.errors] };
 }
 
-/** Validation probe of the physical film material: constructs one with these options and reports the ParameterError, if any. */
-export function tryPhysical(options: Record<string, unknown>, after?: { setScale?: number; lightPath?: string; mode?: string }): { error: string | null; parameter: string | null } {
-  let m: StructuralColorMaterial | null = null;
+/** Runs a validation probe and reports the ParameterError it throws, if any; cleanup runs either way. */
+function probe(run: () => void, cleanup: () => void): { error: string | null; parameter: string | null } {
   try {
-    m = createPhysicalFilmMaterial({ thicknessMap: null, envMap: null, ...options });
-    if (after?.setScale !== undefined) m.setScale(0, after.setScale);
-    if (after?.lightPath !== undefined) m.lightPath = after.lightPath as LightPath;
-    if (after?.mode !== undefined) m.mode = after.mode as ColourMode;
+    run();
     return { error: null, parameter: null };
   } catch (e) {
     if (e instanceof ParameterError) return { error: e.message, parameter: e.parameter };
     throw e;
   } finally {
-    m?.dispose();
+    cleanup();
   }
+}
+
+/** Validation probe of the physical film material: constructs one with these options and reports the ParameterError, if any. */
+export function tryPhysical(options: Record<string, unknown>, after?: { setScale?: number; lightPath?: string; mode?: string }): { error: string | null; parameter: string | null } {
+  let m: StructuralColorMaterial | null = null;
+  return probe(() => {
+    m = createPhysicalFilmMaterial({ thicknessMap: null, envMap: null, ...options });
+    if (after?.setScale !== undefined) m.setScale(0, after.setScale);
+    if (after?.lightPath !== undefined) m.lightPath = after.lightPath as LightPath;
+    if (after?.mode !== undefined) m.mode = after.mode as ColourMode;
+  }, () => m?.dispose());
 }
 
 /** Validation probe for the tests: applies a parameter set and reports the ParameterError, if any. */
 export function tryParams(sceneName: SceneName, params: Record<string, unknown>): { error: string | null; parameter: string | null } {
   const s = sceneFor(sceneName);
-  try {
-    s.setParams(params as Partial<SceneParams>);
-    return { error: null, parameter: null };
-  } catch (e) {
-    if (e instanceof ParameterError) return { error: e.message, parameter: e.parameter };
-    throw e;
-  } finally {
-    s.setParams(s.defaults);
-  }
+  return probe(() => s.setParams(params as Partial<SceneParams>), () => s.setParams(s.defaults));
 }
 
 /**
@@ -348,17 +353,11 @@ export function tryParams(sceneName: SceneName, params: Record<string, unknown>)
  */
 export function tryMaterial(property: string, value: unknown): { error: string | null; parameter: string | null } {
   const m = createThinFilmMaterial({ thicknessMap: null, envMap: null });
-  try {
+  return probe(() => {
     if (property === 'setScale') m.setScale(0, value as number);
     else if (property === 'setWaves') m.setWaves(0, value as number);
     else (m as unknown as Record<string, unknown>)[property] = value;
-    return { error: null, parameter: null };
-  } catch (e) {
-    if (e instanceof ParameterError) return { error: e.message, parameter: e.parameter };
-    throw e;
-  } finally {
-    m.dispose();
-  }
+  }, () => m.dispose());
 }
 
 /** Loses and restores the WebGL context, then renders: proves the restore path rebuilds textures. */

@@ -10,15 +10,18 @@
  * with t the thickness map's G channel (the core's procedural maps hold t in R, G and B alike);
  * without a map, d = thicknessMaxNm.
  */
-import * as THREE from 'three';
 import {
   buildConstantOpdTables, buildMultilayerReflectanceTexture, type MultilayerStack,
   buildFresnelFilmReflectanceTexture, buildThinFilmOpdTables, checkComplexIndex, checkNumber, formatComplexIndex, parseIlluminant,
   DEFAULT_FRESNEL_OPD_MAX_NM, ParameterError, type ComplexIndex, type TextureData, type TextureQuantity,
 } from '../core/index.js';
-import { maxMicroFactor, StructuralColorMaterial, type LightPath, type ShadingMode } from './structural-color-material.js';
+import { maxMicroFactor, StructuralColorMaterial, type LightPath, type StructuralColorMaterialOptions } from './structural-color-material.js';
 
-export interface PhysicalFilmOptions {
+/** The material's own options a physical film passes through unchanged (see StructuralColorMaterialOptions). */
+type PhysicalFilmMaterialOptions = Pick<StructuralColorMaterialOptions,
+  'envMap' | 'envIntensity' | 'strength' | 'shininess' | 'opacity' | 'transparent' | 'side' | 'shading' | 'mirrorLights' | 'filterOpd' | 'unclipped'>;
+
+export interface PhysicalFilmOptions extends PhysicalFilmMaterialOptions {
   /** Film index, real, [nOutside, 10] (default 1.33, soap water). */
   nFilm?: number;
   /** Outside medium, real, (0, 10] (default 1, air). */
@@ -37,17 +40,6 @@ export interface PhysicalFilmOptions {
   lightPath?: LightPath;
   /** Largest Δ of the texture, nm (default max(5000, thicknessMaxNm × the film's largest in + out micro factor)). */
   opdMaxNm?: number;
-  envMap?: THREE.Texture | null;
-  envIntensity?: number;
-  strength?: number;
-  shininess?: number;
-  opacity?: number;
-  transparent?: boolean;
-  side?: THREE.Side;
-  shading?: ShadingMode;
-  mirrorLights?: boolean;
-  filterOpd?: boolean;
-  unclipped?: boolean;
 }
 
 const filmTextures = new Map<string, TextureData>();
@@ -136,7 +128,11 @@ export function setPhysicalFilmThickness(materials: StructuralColorMaterial[], m
   for (const m of materials) { m.globalMap = c.map; m.setScale(0, c.maxNm); }
 }
 
-export interface PhysicalMultilayerOptions {
+/** The material's own options a physical multilayer passes through unchanged (see StructuralColorMaterialOptions). */
+type PhysicalMultilayerMaterialOptions = Pick<StructuralColorMaterialOptions,
+  'envMap' | 'envIntensity' | 'strength' | 'shininess' | 'side' | 'shading' | 'unclipped'>;
+
+export interface PhysicalMultilayerOptions extends PhysicalMultilayerMaterialOptions {
   /** The stack: one period of layers, repeat, substrate, outside medium (see core multilayer.ts). */
   stack: MultilayerStack;
   /** Every layer's thickness × s, (0, 2] (default 1: the stack as given). */
@@ -145,13 +141,6 @@ export interface PhysicalMultilayerOptions {
   illuminant?: string;
   /** 'exact' (default: the table built under the light) or 'paper' (under E × light RGB). */
   lightPath?: LightPath;
-  envMap?: THREE.Texture | null;
-  envIntensity?: number;
-  strength?: number;
-  shininess?: number;
-  side?: THREE.Side;
-  shading?: ShadingMode;
-  unclipped?: boolean;
 }
 
 /** Largest thickness scale s of the multilayer tables, and their size (s = 1 falls on a texel). */

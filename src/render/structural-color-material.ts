@@ -128,6 +128,12 @@ function checkComponent(c: StructureComponent, i: number, maxWaves: number): voi
   checkInteger(`components[${i}].waves`, c.waves, 1, maxWaves);
 }
 
+/** A boolean option or setter value; ParameterError otherwise. */
+function checkBoolean(name: string, v: unknown): boolean {
+  if (typeof v !== 'boolean') throw new ParameterError(name, `must be true or false, got ${String(v)}`);
+  return v;
+}
+
 const factorCache = new WeakMap<TextureData, number>();
 /** Largest |Δ/scale| of a micro OPD table over the texels where the direction couples (nm of OPD per nm of scale). */
 export function maxMicroFactor(t: TextureData): number {
@@ -185,8 +191,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     if (o.reflectance && this._lightPath === 'exact') throw new ParameterError('lightPath', "'exact' needs a reflectanceSource (a fixed reflectance texture has one light)");
     this._fixedReflectance = o.reflectance ?? null;
     this._source = o.reflectance ? null : (o.reflectanceSource ?? sharedReflectanceFor);
-    if (o.filterOpd !== undefined && typeof o.filterOpd !== 'boolean') throw new ParameterError('filterOpd', `must be true or false, got ${String(o.filterOpd)}`);
-    this._filterOpd = o.filterOpd ?? true;
+    this._filterOpd = o.filterOpd === undefined ? true : checkBoolean('filterOpd', o.filterOpd);
     this._transmission = o.transmissionPass === true;
     this._illuminant = parseIlluminant(o.illuminant ?? 'E').name;
     this._reflectance = this.reflectanceData(this._lightPath, this._illuminant);
@@ -199,11 +204,9 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     if (this._intensity) this.checkIntensity(this._intensity);
     this._components.forEach((c, i) => this.checkFits(i, c.scaleNm, c.useGlobalMap ? this._globalMap : null, c.tables));
     this._shading = checkChoice('shading', o.shading ?? 'per-pixel', SHADING_MODES);
-    this._mode = checkChoice('mode', o.mode ?? 'lookup', COLOUR_MODES);
-    if (this._mode === 'spectral' && this._axis === 'cos') throw new ParameterError('mode', "'spectral' (the equal-wave reference) is not available for a physical (cosθi-axis) material");
+    this._mode = this.checkMode(o.mode ?? 'lookup');
     this._spectralSamples = checkInteger('spectralSamples', o.spectralSamples ?? 81, 2, 471);
-    if (o.mirrorLights !== undefined && typeof o.mirrorLights !== 'boolean') throw new ParameterError('mirrorLights', `must be true or false, got ${String(o.mirrorLights)}`);
-    this._mirrorLights = o.mirrorLights ?? false;
+    this._mirrorLights = o.mirrorLights === undefined ? false : checkBoolean('mirrorLights', o.mirrorLights);
     this.lights = true;
     this.vertexShader = assembleShader('structural.vert.glsl');
     this.fragmentShader = assembleShader('structural.frag.glsl');
@@ -376,6 +379,13 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     this.uniforms.uSpectralWeights.value = this._mode === 'spectral' ? this.own('spectral', spectralWeightsTexture(this._illuminant, this._spectralSamples)) : this.own('spectral', null);
   }
 
+  /** A colour mode valid for this material: 'spectral' (the equal-wave reference) needs a waves-axis texture. */
+  private checkMode(m: ColourMode): ColourMode {
+    const v = checkChoice('mode', m, COLOUR_MODES);
+    if (v === 'spectral' && this._axis === 'cos') throw new ParameterError('mode', "'spectral' (the equal-wave reference) is not available for a physical (cosθi-axis) material");
+    return v;
+  }
+
   private checkIntensity(s: IntensitySpec): void {
     if (!s.texture) throw new ParameterError('intensity.texture', 'must be an intensity TextureData');
     checkNumber('intensity.slitWidthNm', s.slitWidthNm, { min: 0, max: MAX_SCALE_NM, minExclusive: true, unit: 'nm' });
@@ -420,11 +430,8 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
 
   /** Scale of component i (film thickness for global value 1, or pitch), nm, (0, 100000]. */
   setScale(i: number, nm: number): void {
-    checkInteger('component', i, 0, this._components.length - 1);
-    checkNumber(`components[${i}].scaleNm`, nm, { min: 0, max: MAX_SCALE_NM, minExclusive: true, unit: 'nm' });
-    const c = this._components[i];
-    this.checkFits(i, nm, c.useGlobalMap ? this._globalMap : null, c.tables);
-    c.scaleNm = nm;
+    this.checkScale(i, nm);
+    this._components[i].scaleNm = nm;
     this.uniforms[`uScale${i}`].value = nm;
   }
 
@@ -506,8 +513,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   /** Footprint filtering of the lookup along Δ (a define: switching recompiles). */
   get filterOpd(): boolean { return this._filterOpd; }
   set filterOpd(on: boolean) {
-    if (typeof on !== 'boolean') throw new ParameterError('filterOpd', `must be true or false, got ${String(on)}`);
-    this._filterOpd = on;
+    this._filterOpd = checkBoolean('filterOpd', on);
     this.applyDefines();
   }
 
@@ -524,17 +530,14 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   /** Lights share the mirror direction's OPD (a define: switching recompiles). */
   get mirrorLights(): boolean { return this._mirrorLights; }
   set mirrorLights(on: boolean) {
-    if (typeof on !== 'boolean') throw new ParameterError('mirrorLights', `must be true or false, got ${String(on)}`);
-    this._mirrorLights = on;
+    this._mirrorLights = checkBoolean('mirrorLights', on);
     this.applyDefines();
   }
 
   /** lookup (the paper's reflectance texture) or spectral (per-pixel integration, the reference). */
   get mode(): ColourMode { return this._mode; }
   set mode(m: ColourMode) {
-    const v = checkChoice('mode', m, COLOUR_MODES);
-    if (v === 'spectral' && this._axis === 'cos') throw new ParameterError('mode', "'spectral' (the equal-wave reference) is not available for a physical (cosθi-axis) material");
-    this._mode = v;
+    this._mode = this.checkMode(m);
     this.uploadLight();
     this.applyDefines();
   }

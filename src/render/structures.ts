@@ -3,14 +3,18 @@
  * bubble) and a compact disc (two gratings multiplied plus the pits' single-slit highlight).
  * Only data is chosen here; the material is the same for both.
  */
-import * as THREE from 'three';
 import {
   buildGratingOpdTables, buildIntensityTexture, buildThinFilmOpdTables, checkNumber, THICKNESS_MAX_NM,
   type TextureData,
 } from '../core/index.js';
-import { StructuralColorMaterial, type ColourMode, type ShadingMode } from './structural-color-material.js';
+import { StructuralColorMaterial, type StructuralColorMaterialOptions } from './structural-color-material.js';
 
-export interface FilmOptions {
+/** The material's own options a film passes through unchanged (see StructuralColorMaterialOptions). */
+type FilmMaterialOptions = Pick<StructuralColorMaterialOptions,
+  'illuminant' | 'shading' | 'mode' | 'spectralSamples' | 'envMap' | 'opacity' | 'transparent' | 'side' | 'unclipped' |
+  'strength' | 'envIntensity' | 'shininess' | 'mirrorLights'>;
+
+export interface FilmOptions extends FilmMaterialOptions {
   /** Film index n_f, (0, 10] (default 1.33, soap water). */
   nFilm?: number;
   /** Index outside, (0, 10] (default 1, air). */
@@ -21,20 +25,6 @@ export interface FilmOptions {
   thicknessScale?: number;
   /** Interfering waves m (default 2: the reflections at the film's two faces). */
   waves?: number;
-  illuminant?: string;
-  shading?: ShadingMode;
-  mode?: ColourMode;
-  spectralSamples?: number;
-  envMap?: THREE.Texture | null;
-  opacity?: number;
-  transparent?: boolean;
-  side?: THREE.Side;
-  unclipped?: boolean;
-  strength?: number;
-  envIntensity?: number;
-  shininess?: number;
-  /** Lights use the mirror direction's OPD (see StructuralColorMaterial). */
-  mirrorLights?: boolean;
 }
 
 /** Film thickness in nm that the global value 1 stands for: map's thicknessMaxNm × scale. */
@@ -61,7 +51,11 @@ export function setFilmIndex(m: StructuralColorMaterial, nFilm: number, nOutside
   m.setTables(0, buildThinFilmOpdTables(nFilm, nOutside));
 }
 
-export interface DiscOptions {
+/** The material's own options a disc passes through (see StructuralColorMaterialOptions; envIntensity and strength default to 1). */
+type DiscMaterialOptions = Pick<StructuralColorMaterialOptions,
+  'illuminant' | 'shading' | 'mode' | 'spectralSamples' | 'envMap' | 'envIntensity' | 'strength' | 'unclipped'>;
+
+export interface DiscOptions extends DiscMaterialOptions {
   /** Track pitch (grating across the tracks), nm (default 1600, the CD standard). */
   trackPitchNm?: number;
   /** Pit pitch along the tracks, nm (default 2000: our choice, CD pits are 833–3560 nm long). */
@@ -72,14 +66,6 @@ export interface DiscOptions {
   pitWaves?: number;
   /** Pit (slit) width for eq. 12's highlight, nm (default 3000, our choice for a visible streak). */
   slitWidthNm?: number;
-  illuminant?: string;
-  shading?: ShadingMode;
-  mode?: ColourMode;
-  spectralSamples?: number;
-  envMap?: THREE.Texture | null;
-  envIntensity?: number;
-  strength?: number;
-  unclipped?: boolean;
 }
 
 /**

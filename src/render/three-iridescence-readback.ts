@@ -29,7 +29,7 @@
 import * as THREE from 'three';
 import { checkNumber } from '../core/index.js';
 import { checkGlError } from './environment.js';
-import { renderContext } from './harness.js';
+import { createPatchRig, renderContext } from './harness.js';
 
 export interface ThreeIridescenceCase {
   /** Film index n_f, passed as iridescenceIOR, [1, 5]. */
@@ -58,21 +58,10 @@ export function threeFSchlick(f0: number, f90: number, dotVH: number): number {
  */
 export function renderThreeIridescence(cases: ThreeIridescenceCase[]): { rgb: number[][]; raw: number[][]; calibration: number[][]; errors: string[] } {
   const c = renderContext();
-  const r = c.renderer;
-  const scene = new THREE.Scene();
-  const geo = new THREE.PlaneGeometry(2, 2);
-  const mesh = new THREE.Mesh(geo);
-  scene.add(mesh);
-  const light = new THREE.DirectionalLight(0xffffff, 1);
-  scene.add(light);
-  const cam = new THREE.OrthographicCamera(-0.1, 0.1, 0.1, -0.1, 0.1, 20);
-  const rt = new THREE.WebGLRenderTarget(4, 4, { type: THREE.FloatType, format: THREE.RGBAFormat });
+  const rig = createPatchRig({ tangents: false });
+  const light = rig.addLight();
   const iri = new THREE.MeshPhysicalMaterial({ color: 0x000000, roughness: 0, metalness: 0, iridescence: 1 });
   const cal = new THREE.MeshPhysicalMaterial({ color: 0x000000, roughness: 0, metalness: 0, iridescence: 0 });
-  const tm = r.toneMapping;
-  r.toneMapping = THREE.NoToneMapping;
-  const px = new Float32Array(4 * 4 * 4);
-  const centre = (): number[] => { const o = (2 * 4 + 2) * 4; return [px[o], px[o + 1], px[o + 2]]; };
   const rgb: number[][] = [], raw: number[][] = [], calibration: number[][] = [];
   try {
     for (const k of cases) {
@@ -90,33 +79,23 @@ export function renderThreeIridescence(cases: ThreeIridescenceCase[]): { rgb: nu
       iri.iridescenceThicknessMinimum = d;
       iri.iridescenceThicknessMaximum = d;
       light.position.set(-Math.sin(theta), 0, Math.cos(theta));
-      cam.position.set(5 * Math.sin(theta), 0, 5 * Math.cos(theta));
-      cam.lookAt(0, 0, 0);
-      cam.updateMatrixWorld();
+      rig.look([Math.sin(theta), 0, Math.cos(theta)]);
       const lightRGB = k.lightRGB ?? [1, 1, 1];
       // calibration: iridescence 0, white light
-      mesh.material = cal;
+      rig.mesh.material = cal;
       light.color.setRGB(1, 1, 1, THREE.LinearSRGBColorSpace);
-      r.setRenderTarget(rt);
-      r.render(scene, cam);
-      r.readRenderTargetPixels(rt, 0, 0, 4, 4, px);
-      const lc = centre();
+      const lc = rig.centre();
       // the film, under the light's colour
-      mesh.material = iri;
+      rig.mesh.material = iri;
       light.color.setRGB(lightRGB[0], lightRGB[1], lightRGB[2], THREE.LinearSRGBColorSpace);
-      r.render(scene, cam);
-      r.readRenderTargetPixels(rt, 0, 0, 4, 4, px);
-      const li = centre();
+      const li = rig.centre();
       const fs = threeFSchlick(f0, 1, Math.cos(theta));
       rgb.push(li.map((v, i) => (v / lc[i]) * fs));
       raw.push(li);
       calibration.push(lc);
     }
   } finally {
-    r.setRenderTarget(null);
-    r.toneMapping = tm;
-    rt.dispose();
-    geo.dispose();
+    rig.dispose();
     iri.dispose();
     cal.dispose();
   }

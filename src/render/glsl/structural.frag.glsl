@@ -20,27 +20,18 @@
 #include "component-texels.glsl"
 #include "micro-opd-decode.glsl"
 #include "structure-opd-from-texels.glsl"
+#include "light-opd.glsl"
+#include "opd-footprint.glsl"
 #include "reflectance-lookup.glsl"
 #include "spectral-reflectance.glsl"
 #include "intensity-lookup.glsl"
 #include "structure-colour.glsl"
+#include "light-colour.glsl"
 #include "env-radiance.glsl"
 #include "point-attenuation.glsl"
 #include "display-gamut.glsl"
 #include "light-lobe.glsl"
-varying vec3 vViewPosition;
-varying vec3 vNormal;
-varying vec4 vTangent;
-varying vec2 vUv;
-#ifdef PER_VERTEX_OPD
-#if NUM_DIR_LIGHTS > 0
-varying vec4 vOpdDir[ NUM_DIR_LIGHTS ];
-#endif
-#if NUM_POINT_LIGHTS > 0
-varying vec4 vOpdPoint[ NUM_POINT_LIGHTS ];
-#endif
-varying vec4 vOpdEnv;
-#endif
+#include "varyings.glsl"
 void main() {
 	vec3 N = normalize( vNormal );
 	vec3 E = isOrthographic ? vec3( 0.0, 0.0, 1.0 ) : normalize( - vViewPosition );
@@ -58,7 +49,7 @@ void main() {
 	vec3 lightTint = uLightRatio; // texture built under E; exact for a white surface
 #endif
 #ifndef PER_VERTEX_OPD
-	vec4 e0, e1, l0, l1;
+	vec4 e0, e1;
 	componentTexels( E, N, T, B, e0, e1 ); // the eye's texels, shared by every light of this pixel
 #endif
 	vec3 Lr = reflect( - E, N );
@@ -73,15 +64,10 @@ void main() {
 #ifdef ISOTROPIC_STRUCTURE
 	vec4 mirrorOpd = structureOpdFromTexels( e0, e1, e0, e1, g ); // Lr·N = E·N and D·U is irrelevant
 #else
-	componentTexels( Lr, N, T, B, l0, l1 );
-	vec4 mirrorOpd = structureOpdFromTexels( l0, l1, e0, e1, g );
+	vec4 mirrorOpd = lightOpd( Lr, N, T, B, e0, e1, g );
 #endif
 #endif
-#ifdef FILTER_OPD
-	vec2 footprint = fwidth( mirrorOpd.xy );
-#else
-	vec2 footprint = vec2( 0.0 );
-#endif
+	vec2 footprint = opdFootprint( mirrorOpd );
 #ifdef TRANSMISSION_PASS
 	// straight through along −E: Δ and cosθi of the eye direction (a film: isotropic, Lr's Δ = E's)
 	vec3 t = max( structureColour( mirrorOpd, cosE, footprint ) * uWhiteInv, 0.0 );
@@ -90,8 +76,6 @@ void main() {
 	return;
 #endif
 	vec3 mirrorColour = structureColour( mirrorOpd, cosE, footprint );
-#else
-	vec2 footprint = vec2( 0.0 );
 #endif
 	vec3 direct = vec3( 0.0 );  // Σ R(Δ_light) · light · lobe
 	vec3 lightSum = vec3( 0.0 ); // Σ light · lobe (MIRROR_LIGHTS: R(Δ_mirror) applied once)
@@ -108,17 +92,12 @@ void main() {
 #ifdef PER_VERTEX_OPD
 		opd = vOpdDir[ i ];
 #else
-		componentTexels( L, N, T, B, l0, l1 );
-		opd = structureOpdFromTexels( l0, l1, e0, e1, g );
+		opd = lightOpd( L, N, T, B, e0, e1, g );
 #endif
-#ifdef FILTER_OPD
-		vec2 fp = fwidth( opd.xy );
-#else
-		vec2 fp = footprint;
-#endif
+		vec2 fp = opdFootprint( opd );
 		if ( nl <= 0.0 ) continue;
 		float lobe = lightLobe( N, L, E, nl );
-		direct += structureColour( opd, clamp( dot( L, normalize( L + E ) ), 0.0, 1.0 ), fp ) * directionalLights[ i ].color * lobe;
+		direct += lightColour( opd, L, E, fp ) * directionalLights[ i ].color * lobe;
 #endif
 	}
 #endif
@@ -135,17 +114,12 @@ void main() {
 #ifdef PER_VERTEX_OPD
 		opd = vOpdPoint[ i ];
 #else
-		componentTexels( L, N, T, B, l0, l1 );
-		opd = structureOpdFromTexels( l0, l1, e0, e1, g );
+		opd = lightOpd( L, N, T, B, e0, e1, g );
 #endif
-#ifdef FILTER_OPD
-		vec2 fp = fwidth( opd.xy );
-#else
-		vec2 fp = footprint;
-#endif
+		vec2 fp = opdFootprint( opd );
 		if ( nl <= 0.0 ) continue;
 		float lobe = lightLobe( N, L, E, nl ) * pointAttenuation( dist, pointLights[ i ].distance, pointLights[ i ].decay );
-		direct += structureColour( opd, clamp( dot( L, normalize( L + E ) ), 0.0, 1.0 ), fp ) * pointLights[ i ].color * lobe;
+		direct += lightColour( opd, L, E, fp ) * pointLights[ i ].color * lobe;
 #endif
 	}
 #endif

@@ -10,19 +10,7 @@
 #include "structure-opd.glsl"
 #endif
 attribute vec4 tangent;
-varying vec3 vViewPosition;
-varying vec3 vNormal;
-varying vec4 vTangent;
-varying vec2 vUv;
-#ifdef PER_VERTEX_OPD
-#if NUM_DIR_LIGHTS > 0
-varying vec4 vOpdDir[ NUM_DIR_LIGHTS ];
-#endif
-#if NUM_POINT_LIGHTS > 0
-varying vec4 vOpdPoint[ NUM_POINT_LIGHTS ];
-#endif
-varying vec4 vOpdEnv;
-#endif
+#include "varyings.glsl"
 void main() {
 	vec4 mv = modelViewMatrix * vec4( position, 1.0 );
 	vViewPosition = mv.xyz;

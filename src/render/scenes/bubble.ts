@@ -9,7 +9,7 @@ import { createThinFilmMaterial, filmScaleNm, setFilmIndex } from '../structures
 import { createPhysicalFilmMaterial, createPhysicalFilmTransmissionMaterial, physicalThicknessMap } from '../physical-structures.js';
 import type { StructuralColorMaterial } from '../structural-color-material.js';
 import { buildThinFilmOpdTables, type TextureData } from '../../core/index.js';
-import { checkParams, createBackdrop, DEFAULT_PARAMS, disposeObject, thicknessMapData, type SceneName, type SceneParams, type StructuralScene } from './common.js';
+import { addSunAndLamp, applySurfaceParams, checkParams, createBackdrop, DEFAULT_PARAMS, disposeObject, thicknessMapData, type SceneName, type SceneParams, type StructuralScene } from './common.js';
 
 /** A sphere pushed out into a five-pointed star in its equatorial plane (paper Fig. 11), with normals and tangents. */
 export function createStarGeometry(widthSegments = 256, heightSegments = 128): THREE.BufferGeometry {
@@ -81,12 +81,7 @@ function createBubbleScene(ctx: RenderContext, name: SceneName, geometry: THREE.
     }
     return physical;
   };
-  const sun = new THREE.DirectionalLight(0xffffff, 1.5);
-  sun.position.set(-3, 4, 5);
-  scene.add(sun);
-  const lamp = new THREE.PointLight(0xffffff, 6, 0, 2);
-  lamp.position.set(2.5, 1.5, 2.5);
-  scene.add(lamp);
+  addSunAndLamp(scene, { intensity: 1.5, position: [-3, 4, 5] }, { intensity: 6, position: [2.5, 1.5, 2.5] });
   const camera = new THREE.PerspectiveCamera(35, 1, 0.1, 100);
   const target = new THREE.Vector3(0, 0, 0);
   const restore = () => {
@@ -135,11 +130,7 @@ function createBubbleScene(ctx: RenderContext, name: SceneName, geometry: THREE.
         if (physical && mesh.material === physical.refl) mesh.material = material;
         if (physical) physical.tint.visible = false;
       }
-      material.shading = params.shading;
-      material.mode = params.mode;
-      material.strength = params.strength;
-      material.envIntensity = params.envIntensity;
-      material.shininess = params.shininess;
+      applySurfaceParams(material, params);
       material.opacity = params.opacity;
     },
     setMaterialOverride(m) {

@@ -6,7 +6,7 @@
 import * as THREE from 'three';
 import type { RenderContext } from '../environment.js';
 import { createCompactDiscMaterial } from '../structures.js';
-import { checkParams, DEFAULT_PARAMS, disposeObject, type SceneParams, type StructuralScene } from './common.js';
+import { addSunAndLamp, applySurfaceParams, checkParams, DEFAULT_PARAMS, disposeObject, type SceneParams, type StructuralScene } from './common.js';
 
 /**
  * A flat annulus in the XZ plane (normal +Y), 120 mm disc scaled to radius 1 with the 15 mm
@@ -61,12 +61,7 @@ function createDiscScene(ctx: RenderContext, name: 'cd' | 'dvd' | 'bluray', disc
   const hub = new THREE.Mesh(new THREE.RingGeometry(0.125, 0.36, 128, 1).rotateX(-Math.PI / 2), new THREE.MeshStandardMaterial({ color: 0x9aa4ad, roughness: 0.35, metalness: 0, transparent: true, opacity: 0.55 }));
   hub.position.y = 0.001;
   scene.add(hub);
-  const sun = new THREE.DirectionalLight(0xffffff, 1.2);
-  sun.position.set(2.4, 3, -1.2);
-  scene.add(sun);
-  const lamp = new THREE.PointLight(0xffffff, 4, 0, 2);
-  lamp.position.set(-1.2, 1.4, 0.8);
-  scene.add(lamp);
+  addSunAndLamp(scene, { intensity: 1.2, position: [2.4, 3, -1.2] }, { intensity: 4, position: [-1.2, 1.4, 0.8] });
   const camera = new THREE.PerspectiveCamera(35, 1, 0.05, 100);
   const target = new THREE.Vector3(0, 0, 0);
   const restore = () => { material.rebuildTextures({ afterContextLoss: true }); material.envMap = ctx.envMap; scene.environment = ctx.envMap; };
@@ -85,11 +80,7 @@ function createDiscScene(ctx: RenderContext, name: 'cd' | 'dvd' | 'bluray', disc
       material.slitWidthNm = params.slitWidthNm;
       material.setWaves(0, params.waves);
       material.illuminant = params.illuminant;
-      material.shading = params.shading;
-      material.mode = params.mode;
-      material.strength = params.strength;
-      material.envIntensity = params.envIntensity;
-      material.shininess = params.shininess;
+      applySurfaceParams(material, params);
     },
     setMaterialOverride(m) { disc.material = m ?? material; },
     dispose() {

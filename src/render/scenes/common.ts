@@ -1,6 +1,6 @@
 /**
  * What the three scenes share: their parameter set (every viewer slider), the orbit camera
- * placement, the procedural backdrop and the thickness-map cache.
+ * placement, the lights, the procedural backdrop and the thickness-map cache.
  */
 import * as THREE from 'three';
 import { buildThicknessMap, checkChoice, checkInteger, checkNumber, parseIlluminant, THICKNESS_MAP_NAMES, ParameterError, type TextureData, type ThicknessMapName } from '../../core/index.js';
@@ -103,6 +103,28 @@ export function placeCamera(camera: THREE.PerspectiveCamera, target: THREE.Vecto
   camera.position.set(target.x + distance * Math.cos(el) * Math.sin(az), target.y + distance * Math.sin(el), target.z + distance * Math.cos(el) * Math.cos(az));
   camera.lookAt(target);
   camera.updateMatrixWorld();
+}
+
+/**
+ * The two white lights the scenes share, added in this order: a directional "sun" and a point
+ * "lamp" (no cut-off distance, inverse-square decay); positions in scene units.
+ */
+export function addSunAndLamp(scene: THREE.Scene, sun: { intensity: number; position: [number, number, number] }, lamp: { intensity: number; position: [number, number, number] }): void {
+  const s = new THREE.DirectionalLight(0xffffff, sun.intensity);
+  s.position.set(...sun.position);
+  scene.add(s);
+  const l = new THREE.PointLight(0xffffff, lamp.intensity, 0, 2);
+  l.position.set(...lamp.position);
+  scene.add(l);
+}
+
+/** Applies the parameters every scene's structural material takes alike: shading, colour mode, light and environment strengths, lobe. */
+export function applySurfaceParams(m: StructuralColorMaterial, p: SceneParams): void {
+  m.shading = p.shading;
+  m.mode = p.mode;
+  m.strength = p.strength;
+  m.envIntensity = p.envIntensity;
+  m.shininess = p.shininess;
 }
 
 const mapCache = new Map<string, TextureData>();
