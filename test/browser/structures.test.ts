@@ -10,9 +10,10 @@ import assert from 'node:assert/strict';
 import type { HarnessSession } from '../../src/node/browser.js';
 import { call, decodePng, deltaE, hsv, pixel, session } from './helpers.js';
 import { equalWavePeriod, multilayerSpectra, parseIlluminant, SAMPLE_COUNT, spectrumToXYZ, xyzToLinearSRGB } from '../../src/core/index.js';
-// the scene's quarter-wave stack (src/render/scenes/structure-scenes.ts; not imported: it loads the vite-only shader library)
+// the scenes' stacks (src/render/scenes/structure-scenes.ts; not imported: it loads the vite-only shader library)
 const BRAGG_LAYERS = [{ n: 2.35, thicknessNm: 550 / (4 * 2.35) }, { n: 1.46, thicknessNm: 550 / (4 * 1.46) }];
 const BRAGG_PERIODS = 8;
+const JEWEL_BEETLE_STACK = { nOutside: 1, layers: [{ n: 1.55, thicknessNm: 90 }, { n: 1.68, thicknessNm: 78 }], repeat: 12, nSubstrate: 1.55 };
 
 let s: HarnessSession;
 before(async () => { s = await session(); });
@@ -96,7 +97,9 @@ test('anti-aliasing: the footprint filter lowers the mean error against a 16-spp
 
 test('structure scenes reject bad parameters with ParameterError', async () => {
   for (const [scene, params, name] of [
-    ['morpho-wing', { lightPath: 'exact' }, 'lightPath'],
+    ['morpho-wing', { amplitudes: 'paper' }, 'amplitudes'],
+    ['morpho-wing', { waves: 40 }, 'waves'],
+    ['jewel-beetle', { amplitudes: 'fresnel', thicknessScale: 3 }, 'components[0].scaleNm'],
     ['dielectric-mirror', { thicknessScale: 40 }, 'components[0].scaleNm'],
     ['oil-slick', { thicknessScale: 20 }, 'components[0].scaleNm'],
     ['jewel-beetle', { waves: 0 }, 'waves'],
@@ -124,4 +127,68 @@ test('dielectric mirror, physical mode: GPU read-back matches the CPU transfer-m
   console.log(`# physical dielectric mirror: max ΔE2000 ${worst.toFixed(3)} over ${angles.length} angles`);
   // the stop band moves to shorter wavelengths off normal: the 60° colour differs from the 0° one
   assert.ok(deltaE(r.rgb[0], r.rgb[3].map((v) => v / 0.5), 'D65') > 5);
+});
+
+test('jewel beetle, physical mode: GPU read-back matches the CPU transfer-matrix colour within ΔE2000 1 (D65, 0–60°)', async () => {
+  const angles = [0, 30, 60];
+  const r = await call<{ rgb: number[][]; errors: string[] }>(s, 'renderPatch', angles.map((thetaDeg) => ({ thicknessNm: 1, thetaDeg, illuminant: 'D65', lightPath: 'exact', multilayer: JEWEL_BEETLE_STACK })));
+  assert.deepEqual(r.errors, []);
+  let worst = 0;
+  angles.forEach((thetaDeg, i) => {
+    const cos = Math.cos((thetaDeg * Math.PI) / 180);
+    const gpu = r.rgb[i].map((v) => v / cos);
+    const cpu = xyzToLinearSRGB(spectrumToXYZ(multilayerSpectra(JEWEL_BEETLE_STACK, cos).reflectance, parseIlluminant('D65')));
+    const d = deltaE(gpu, cpu, 'D65');
+    worst = Math.max(worst, d);
+    assert.ok(d < 1, `θ = ${thetaDeg}°: ΔE ${d.toFixed(3)}`);
+  });
+  console.log(`# physical jewel beetle: max ΔE2000 ${worst.toFixed(3)} over ${angles.length} angles`);
+});
+
+test('jewel beetle and dielectric mirror switch amplitudes at run time: the two models render differently, the scene opens in the physical one', async () => {
+  for (const scene of ['jewel-beetle', 'dielectric-mirror', 'oil-slick'] as const) {
+    const shot = async (amplitudes: string) => {
+      const r = await call<{ data: number[]; errors: string[] }>(s, 'renderFloat', { scene, width: 32, height: 32, params: { amplitudes } });
+      assert.deepEqual(r.errors, [], `${scene} ${amplitudes}`);
+      return r.data;
+    };
+    const byDefault = await call<{ data: number[] }>(s, 'renderFloat', { scene, width: 32, height: 32 });
+    const fresnel = await shot('fresnel'), paper = await shot('paper');
+    assert.deepEqual(byDefault.data, fresnel, `${scene} opens in the physical mode`);
+    let diff = 0;
+    for (let i = 0; i < paper.length; i++) diff = Math.max(diff, Math.abs(paper[i] - fresnel[i]));
+    assert.ok(diff > 0.05, `${scene}: paper and physical amplitudes differ (max channel diff ${diff})`);
+    // and back: the physical picture again, bit for bit
+    assert.deepEqual(await shot('fresnel'), fresnel, `${scene}: switching back restores the physical picture`);
+  }
+});
+
+test('Morpho wing: the lamellae\'s blue; incoherent ridges (default) spread it evenly, coherent ridges (waves 4) break it into diffraction bands', async () => {
+  const shot = async (params: Record<string, unknown>) => {
+    const r = await call<{ data: number[]; errors: string[] }>(s, 'renderFloat', { scene: 'morpho-wing', width: 48, height: 48, params });
+    assert.deepEqual(r.errors, []);
+    return r.data;
+  };
+  const incoherent = await shot({});
+  // the wing's pixels: lit in the default picture (the background is ~0.005 in linear sRGB)
+  const wing: number[] = [];
+  for (let i = 0; i < incoherent.length; i += 4) if (Math.max(incoherent[i], incoherent[i + 1], incoherent[i + 2]) > 0.03) wing.push(i);
+  const stats = (d: number[]) => {
+    let blue = 0, sum = 0, sum2 = 0;
+    for (const i of wing) {
+      const c = [d[i], d[i + 1], d[i + 2]].map((v) => Math.max(0, v));
+      const y = 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+      sum += y; sum2 += y * y;
+      const m = Math.max(...c);
+      const h = m > 0 ? hsv(...(c.map((v) => (v * 255) / m) as [number, number, number]))[0] : 0;
+      if (h >= 200 && h <= 265) blue++;
+    }
+    const mean = sum / wing.length;
+    return { blueFraction: blue / wing.length, cv: Math.sqrt(Math.max(0, sum2 / wing.length - mean * mean)) / mean };
+  };
+  const a = stats(incoherent), b = stats(await shot({ waves: 4 }));
+  console.log(`# Morpho (${wing.length} px): waves 1: ${(100 * a.blueFraction).toFixed(1)}% blue (hue 200–265°), luminance variation ${a.cv.toFixed(3)}; waves 4: ${(100 * b.blueFraction).toFixed(1)}% blue, variation ${b.cv.toFixed(3)}`);
+  assert.ok(wing.length > 500, 'the wing covers the frame');
+  assert.ok(a.blueFraction > 0.9, 'the default wing is blue');
+  assert.ok(b.cv > 2 * a.cv, 'an ideal ridge grating concentrates the light into orders');
 });

@@ -58,7 +58,7 @@ test('viewer: physical amplitudes, the exact light path, the D65 | F11 split vie
   };
   await select('scene', 'soap-bubble');
   await page.waitForFunction(() => /^soap-bubble/.test(document.getElementById('status')?.textContent ?? ''));
-  await select('amplitudes (bubbles)', 'fresnel');
+  await select('amplitudes (films, multilayers)', 'fresnel');
   await select('light path', 'exact');
   const split = await idOf('split: D65 | F11');
   assert.ok(split, 'panel has the split-view toggle');
@@ -70,6 +70,13 @@ test('viewer: physical amplitudes, the exact light path, the D65 | F11 split vie
     await page.waitForFunction((n) => (document.getElementById('status')?.textContent ?? '').startsWith(n), scene);
   }
   await page.uncheck(`input[aria-labelledby="${split}"]`);
+  // the jewel beetle opens in the physical mode and switches to the paper's equal waves and back
+  await select('scene', 'jewel-beetle');
+  await page.waitForFunction(() => /^jewel-beetle.*amplitudes fresnel/.test(document.getElementById('status')?.textContent ?? ''));
+  await select('amplitudes (films, multilayers)', 'paper');
+  await page.waitForFunction(() => /^jewel-beetle.*amplitudes paper/.test(document.getElementById('status')?.textContent ?? ''));
+  await select('amplitudes (films, multilayers)', 'fresnel');
+  await page.waitForFunction(() => /^jewel-beetle.*amplitudes fresnel/.test(document.getElementById('status')?.textContent ?? ''));
   await page.waitForTimeout(300);
   assert.deepEqual(errors, []);
   assert.doesNotMatch(await page.getAttribute('#status', 'class') ?? '', /error/);

@@ -1,23 +1,41 @@
 /**
  * Multilayer, combined and physical-film scenes (issue 4 items 2–3), all on the same generic
  * StructuralColorMaterial: a Morpho wing (chitin/air multilayer × ridge grating, physical:
- * combined.ts's product texture), a jewel beetle (the paper's mode: m equal waves per period), a
- * dielectric mirror (physical: the transfer-matrix table R(s, cosθi)), an oil slick on wet asphalt and anodised titanium (physical films on
- * water / on a metal), and the DVD / Blu-ray discs (cd.ts). Scene parameters used here:
- * illuminant, lightPath, strength, envIntensity, shininess, shading, waves (periods, paper
- * multilayers), thicknessScale (period or film thickness multiplier).
+ * combined.ts's product texture), a jewel beetle and a dielectric mirror (multilayers: the
+ * physical transfer-matrix table R(s, cosθi), or the paper's m equal waves per period), an oil
+ * slick on wet asphalt and anodised titanium (films on water / on a metal: the Airy sum, or the
+ * paper's equal waves), and the DVD / Blu-ray discs (cd.ts). `amplitudes` switches the model at
+ * run time where a scene has both. Scene parameters used here: amplitudes, illuminant,
+ * lightPath, strength, envIntensity, shininess, shading, mode (paper mode), waves (multilayer
+ * periods; the Morpho's coherent ridges; the paper films' m), thicknessScale (period or film
+ * thickness multiplier), thicknessMap (films).
  */
 import * as THREE from 'three';
 import type { RenderContext } from '../environment.js';
 import {
-  buildCombinedTexture, buildGratingOpdTables, buildThinFilmOpdTables, equalWavePeriod, parseIlluminant, type MultilayerStack, type TextureData,
+  buildCombinedTexture, buildGratingOpdTables, buildThinFilmOpdTables, equalWavePeriod, ParameterError, parseIlluminant, type MultilayerStack, type TextureData,
 } from '../../core/index.js';
 import { StructuralColorMaterial } from '../structural-color-material.js';
-import { createPhysicalFilmMaterial, createPhysicalMultilayerMaterial, physicalThicknessMap } from '../physical-structures.js';
-import { checkParams, DEFAULT_PARAMS, disposeObject, thicknessMapData, type SceneName, type SceneParams, type StructuralScene } from './common.js';
+import { createPhysicalFilmMaterial, createPhysicalMultilayerMaterial, MULTILAYER_SCALE_MAX, physicalThicknessMap } from '../physical-structures.js';
+import { checkParams, DEFAULT_PARAMS, disposeObject, thicknessMapData, type Amplitudes, type SceneName, type SceneParams, type StructuralScene } from './common.js';
 
-/** Morpho lamellae (issue 4's example; after Vukusic et al. 1999, Kinoshita 2008): chitin 1.56 × 80 nm / air × 120 nm, 10 periods. */
-export const MORPHO_STACK: MultilayerStack = { nOutside: 1, layers: [{ n: 1.56, thicknessNm: 80 }, { n: 1.0, thicknessNm: 120 }], repeat: 10, nSubstrate: 1.56 };
+/**
+ * Morpho lamellae (issue 4's example stack; after Vukusic et al. 1999, Proc. R. Soc. B 266:1403,
+ * and Kinoshita et al. 2002, Proc. R. Soc. B 269:1417): chitin (n 1.56) 80 nm / air 120 nm, 10
+ * periods. The lamellae are shelves on the ridges, not continuous sheets: a layer at one
+ * height is chitin over only part of the scale. Approximation (labelled): the chitin layer is
+ * an effective medium, the area-weighted mean of chitin and air, n = 1 + f (1.56 − 1), with
+ * chitin fill f = MORPHO_LAMELLA_FILL (our choice). Without it the stack is a near-perfect
+ * mirror from 440 to 570 nm (cyan); with it the band narrows to the wing's blue (peak 445 nm).
+ */
+export const MORPHO_CHITIN_N = 1.56;
+export const MORPHO_LAMELLA_FILL = 0.5;
+export const MORPHO_STACK: MultilayerStack = {
+  nOutside: 1,
+  layers: [{ n: 1 + MORPHO_LAMELLA_FILL * (MORPHO_CHITIN_N - 1), thicknessNm: 80 }, { n: 1.0, thicknessNm: 120 }],
+  repeat: 10,
+  nSubstrate: 1 + MORPHO_LAMELLA_FILL * (MORPHO_CHITIN_N - 1),
+};
 /** Ridge spacing of the Morpho scale's grating, nm (our choice within the reported 0.6–1.4 µm) and the ridges a coherent spot covers. */
 export const MORPHO_RIDGE_PITCH_NM = 1200;
 export const MORPHO_RIDGE_WAVES = 4;
@@ -28,6 +46,8 @@ export const MORPHO_RIDGE_WAVES = 4;
  */
 export const JEWEL_BEETLE_LAYERS = [{ n: 1.55, thicknessNm: 90 }, { n: 1.68, thicknessNm: 78 }] as const;
 export const JEWEL_BEETLE_PERIODS = 12;
+/** The beetle's stack in the physical mode: on chitin (n 1.55, the endocuticle below), in air. */
+export const JEWEL_BEETLE_STACK: MultilayerStack = { nOutside: 1, layers: JEWEL_BEETLE_LAYERS, repeat: JEWEL_BEETLE_PERIODS, nSubstrate: 1.55 };
 /** Quarter-wave Bragg mirror for λ0 = 550 nm: TiO2 2.35 / SiO2 1.46, d = λ0 / 4n, 8 periods. */
 export const BRAGG_LAMBDA0_NM = 550;
 export const BRAGG_LAYERS = [{ n: 2.35, thicknessNm: 550 / (4 * 2.35) }, { n: 1.46, thicknessNm: 550 / (4 * 1.46) }] as const;
@@ -38,11 +58,20 @@ export const BRAGG_STACK: MultilayerStack = { nOutside: 1, layers: BRAGG_LAYERS,
 export const TITANIUM_INDEX = { re: 2.16, im: 2.92 };
 export const ANODIC_TIO2_INDEX = 2.4;
 
-let morphoTexture: TextureData | null = null;
-/** The Morpho wing's combined table R(Δg, cosθe) under E (~1 s, once per page). */
-function morphoData(): TextureData {
-  if (!morphoTexture) morphoTexture = buildCombinedTexture({ waves: MORPHO_RIDGE_WAVES, element: { kind: 'multilayer', stack: MORPHO_STACK }, illuminant: 'E' });
-  return morphoTexture;
+const morphoTextures = new Map<string, TextureData>();
+/**
+ * The Morpho wing's combined table R(Δg, cosθe) for m coherent ridges under a light (~1 s each,
+ * cached per page): the ridge grating's array factor × the lamellar stack's transfer-matrix
+ * reflectance, integrated against the light's spectrum (so the exact light path works).
+ */
+function morphoData(ridgeWaves: number, illuminant: string): TextureData {
+  const key = `${ridgeWaves}|${illuminant}`;
+  let t = morphoTextures.get(key);
+  if (!t) {
+    t = buildCombinedTexture({ waves: ridgeWaves, element: { kind: 'multilayer', stack: MORPHO_STACK }, illuminant });
+    morphoTextures.set(key, t);
+  }
+  return t;
 }
 
 const filmMaps = new Map<string, WeakMap<TextureData, TextureData>>();
@@ -58,19 +87,31 @@ function setFilmMap(m: StructuralColorMaterial, map: TextureData): void {
   if (m.globalMap !== map) m.globalMap = map;
 }
 
+/** One amplitude model of a scene: how its material is built, validated and updated. */
+interface MaterialVariant {
+  create(ctx: RenderContext, p: SceneParams): StructuralColorMaterial;
+  /**
+   * The parameters baked into the material's textures (a multilayer's period count, the
+   * Morpho's coherent ridges): when key(p) changes the material is built anew.
+   */
+  key?(p: SceneParams): string;
+  /** Validation of the scene-specific effects before anything changes. */
+  check(m: StructuralColorMaterial, p: SceneParams): void;
+  /** Scene-specific parameter effects (thickness/period scale, waves). */
+  apply(m: StructuralColorMaterial, p: SceneParams): void;
+}
+
 interface SceneSpec {
   name: SceneName;
   background: number;
   distance: number; azimuthDeg: number; elevationDeg: number;
+  /** The scene's defaults over DEFAULT_PARAMS (its amplitudes must be one of `variants`). */
   initial: Partial<SceneParams>;
   geometry(): THREE.BufferGeometry;
-  material(ctx: RenderContext, p: SceneParams): StructuralColorMaterial;
+  /** The amplitude models the scene has: 'paper' (equal waves) and/or 'fresnel' (physical). */
+  variants: Partial<Record<Amplitudes, MaterialVariant>>;
   /** Objects for context (backdrop, asphalt…). */
   extras?(scene: THREE.Scene): void;
-  /** Scene-specific parameter effects (thickness/period scale, waves). */
-  apply(m: StructuralColorMaterial, p: SceneParams): void;
-  /** Validation of the scene-specific effects before anything changes. */
-  check(m: StructuralColorMaterial, p: SceneParams): void;
 }
 
 function buildScene(ctx: RenderContext, spec: SceneSpec, initial: Partial<SceneParams>): StructuralScene {
@@ -81,8 +122,26 @@ function buildScene(ctx: RenderContext, spec: SceneSpec, initial: Partial<SceneP
   scene.background = new THREE.Color(spec.background);
   scene.environment = ctx.envMap;
   spec.extras?.(scene);
-  const material = spec.material(ctx, params);
-  const mesh = new THREE.Mesh<THREE.BufferGeometry, THREE.Material>(spec.geometry(), material);
+  // one live material per amplitude model, rebuilt when its key changes
+  const live = new Map<Amplitudes, { key: string; material: StructuralColorMaterial }>();
+  const variantFor = (p: SceneParams): MaterialVariant => {
+    const v = spec.variants[p.amplitudes];
+    if (!v) throw new ParameterError('amplitudes', `${spec.name} has ${Object.keys(spec.variants).map((a) => `'${a}'`).join(' | ')} amplitudes only, got '${p.amplitudes}'`);
+    return v;
+  };
+  /** The material for p: the live one, or a new one (fresh) if p's key differs. */
+  const materialFor = (p: SceneParams): { v: MaterialVariant; m: StructuralColorMaterial; key: string; fresh: boolean } => {
+    const v = variantFor(p);
+    const key = v.key?.(p) ?? '';
+    const l = live.get(p.amplitudes);
+    if (l && l.key === key) return { v, m: l.material, key, fresh: false };
+    return { v, m: v.create(ctx, p), key, fresh: true };
+  };
+  const first = materialFor(params);
+  live.set(params.amplitudes, { key: first.key, material: first.m });
+  let current = first.m;
+  let override: THREE.Material | null = null;
+  const mesh = new THREE.Mesh<THREE.BufferGeometry, THREE.Material>(spec.geometry(), current);
   mesh.name = 'structure';
   scene.add(mesh);
   const sun = new THREE.DirectionalLight(0xffffff, 1.5);
@@ -93,31 +152,50 @@ function buildScene(ctx: RenderContext, spec: SceneSpec, initial: Partial<SceneP
   scene.add(lamp);
   const camera = new THREE.PerspectiveCamera(35, 1, 0.05, 100);
   const target = new THREE.Vector3(0, 0, 0);
-  const restore = () => { material.rebuildTextures({ afterContextLoss: true }); material.envMap = ctx.envMap; scene.environment = ctx.envMap; };
+  const restore = () => {
+    for (const { material } of live.values()) { material.rebuildTextures({ afterContextLoss: true }); material.envMap = ctx.envMap; }
+    scene.environment = ctx.envMap;
+  };
   ctx.onRestore.push(restore);
+  const materials: StructuralColorMaterial[] = [current];
   const self: StructuralScene = {
     name: spec.name, scene, camera, target, distance: spec.distance, defaultAzimuthDeg: spec.azimuthDeg, defaultElevationDeg: spec.elevationDeg,
-    materials: [material], params, defaults: { ...params },
+    materials, params, defaults: { ...params },
     setParams(p) {
       checkParams(p);
       const next = { ...params, ...p };
       parseIlluminant(next.illuminant, 'illuminant');
-      spec.check(material, next);
+      const { v, m, key, fresh } = materialFor(next);
+      try {
+        v.check(m, next);
+      } catch (e) {
+        if (fresh) m.dispose();
+        throw e;
+      }
       Object.assign(params, p);
-      spec.apply(material, params);
-      material.lightPath = params.lightPath;
-      material.illuminant = params.illuminant;
-      material.shading = params.shading;
-      material.strength = params.strength;
-      material.envIntensity = params.envIntensity;
-      material.shininess = params.shininess;
-      if (material.reflectanceAxis === 'waves') material.mode = params.mode;
+      if (fresh) {
+        live.get(params.amplitudes)?.material.dispose();
+        live.set(params.amplitudes, { key, material: m });
+      }
+      current = m;
+      materials[0] = m;
+      mesh.material = override ?? m;
+      v.apply(m, params);
+      m.lightPath = params.lightPath;
+      m.illuminant = params.illuminant;
+      m.shading = params.shading;
+      m.strength = params.strength;
+      m.envIntensity = params.envIntensity;
+      m.shininess = params.shininess;
+      if (m.reflectanceAxis === 'waves') m.mode = params.mode;
     },
-    setMaterialOverride(m) { mesh.material = m ?? material; },
+    setMaterialOverride(m) { override = m; mesh.material = m ?? current; },
     dispose() {
       const i = ctx.onRestore.indexOf(restore);
       if (i >= 0) ctx.onRestore.splice(i, 1);
-      mesh.material = material;
+      mesh.material = current;
+      for (const l of live.values()) if (l.material !== current) l.material.dispose();
+      live.clear();
       disposeObject(scene);
     },
   };
@@ -134,15 +212,31 @@ function paperMultilayer(ctx: RenderContext, layers: readonly { n: number; thick
   });
 }
 
-function paperMultilayerSpec(name: SceneName, layers: readonly { n: number; thicknessNm: number }[], periods: number, geometry: () => THREE.BufferGeometry, view: { distance: number; azimuthDeg: number; elevationDeg: number }): SceneSpec {
+/**
+ * A multilayer scene with both amplitude models: 'paper' (m = waves equal waves per period,
+ * core equalWavePeriod) and 'fresnel' (the transfer-matrix table R(s, cosθi) of the stack with
+ * repeat = waves periods; each period count builds its table once, ~0.5 s).
+ */
+function multilayerSpec(name: SceneName, stack: MultilayerStack, amplitudes: Amplitudes, geometry: () => THREE.BufferGeometry, view: { distance: number; azimuthDeg: number; elevationDeg: number }): SceneSpec {
+  const layers = stack.layers as readonly { n: number; thicknessNm: number }[];
   const per = equalWavePeriod(layers);
   return {
     name, background: 0x101418, ...view,
-    initial: { waves: periods, thicknessScale: 1, strength: 1, envIntensity: 0.6, shininess: 40 },
+    initial: { waves: stack.repeat, thicknessScale: 1, strength: 1, envIntensity: 0.6, shininess: 40, amplitudes },
     geometry,
-    material: (ctx, p) => paperMultilayer(ctx, layers, p),
-    check: (m, p) => m.checkScale(0, per.periodNm * p.thicknessScale),
-    apply: (m, p) => { m.setScale(0, per.periodNm * p.thicknessScale); m.setWaves(0, p.waves); },
+    variants: {
+      paper: {
+        create: (ctx, p) => paperMultilayer(ctx, layers, p),
+        check: (m, p) => m.checkScale(0, per.periodNm * p.thicknessScale),
+        apply: (m, p) => { m.setScale(0, per.periodNm * p.thicknessScale); m.setWaves(0, p.waves); },
+      },
+      fresnel: {
+        create: (ctx, p) => createPhysicalMultilayerMaterial({ stack: { ...stack, repeat: p.waves }, thicknessScale: Math.min(p.thicknessScale, MULTILAYER_SCALE_MAX), illuminant: p.illuminant, lightPath: p.lightPath, envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess }),
+        key: (p) => String(p.waves),
+        check: (m, p) => m.checkScale(0, p.thicknessScale),
+        apply: (m, p) => m.setScale(0, p.thicknessScale),
+      },
+    },
   };
 }
 
@@ -169,33 +263,33 @@ function sphere(sx = 1, sy = 1, sz = 1): () => THREE.BufferGeometry {
 const SPECS: Record<string, SceneSpec> = {
   'morpho-wing': {
     name: 'morpho-wing', background: 0x0c0e12, distance: 4.2, azimuthDeg: 0, elevationDeg: 20,
-    initial: { strength: 1.5, envIntensity: 0.5, shininess: 0, thicknessScale: 1 },
+    // waves = the ridges that interfere coherently. Default 1: the ridges' heights are irregular,
+    // which destroys the interference between ridges (Kinoshita et al. 2002, Proc. R. Soc. B 269:
+    // 1417), so the wing shows the lamellae's blue over a wide range of angles instead of a
+    // grating's rainbow; waves > 1 shows the rainbow an ideal ridge grating would add.
+    initial: { strength: 0.6, envIntensity: 0.5, shininess: 0, thicknessScale: 1, waves: 1, amplitudes: 'fresnel' },
     geometry: createWingGeometry,
-    material: (ctx, p) => new StructuralColorMaterial({
-      // the ridge grating across the wing (U = tangent), element factor = the lamellar stack (physical TMM)
-      components: [{ tables: buildGratingOpdTables(), scaleNm: MORPHO_RIDGE_PITCH_NM * p.thicknessScale, axis: 'tangent', waves: 1, useGlobalMap: false }],
-      reflectance: morphoData(), reflectanceAxis: 'cos', lightPath: 'paper',
-      illuminant: p.illuminant, envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess, side: THREE.DoubleSide,
-    }),
-    // the combined table is built under E only (a fixed texture): the light path is the paper's;
-    // 'exact' is refused by the material (ParameterError 'lightPath')
-    check: (m, p) => { m.checkScale(0, MORPHO_RIDGE_PITCH_NM * p.thicknessScale); if (p.lightPath === 'exact') m.lightPath = 'exact'; },
-    apply: (m, p) => m.setScale(0, MORPHO_RIDGE_PITCH_NM * p.thicknessScale),
+    variants: {
+      fresnel: {
+        create: (ctx, p) => new StructuralColorMaterial({
+          // the ridge grating across the wing (U = tangent), element factor = the lamellar stack (physical TMM)
+          components: [{ tables: buildGratingOpdTables(), scaleNm: MORPHO_RIDGE_PITCH_NM * p.thicknessScale, axis: 'tangent', waves: 1, useGlobalMap: false }],
+          reflectanceSource: (illuminant) => morphoData(p.waves, illuminant), reflectanceAxis: 'cos', lightPath: p.lightPath,
+          illuminant: p.illuminant, envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess, side: THREE.DoubleSide,
+        }),
+        key: (p) => String(p.waves),
+        check: (m, p) => m.checkScale(0, MORPHO_RIDGE_PITCH_NM * p.thicknessScale),
+        apply: (m, p) => m.setScale(0, MORPHO_RIDGE_PITCH_NM * p.thicknessScale),
+      },
+    },
   },
-  'jewel-beetle': paperMultilayerSpec('jewel-beetle', JEWEL_BEETLE_LAYERS, JEWEL_BEETLE_PERIODS, sphere(0.7, 0.55, 1.2), { distance: 4.4, azimuthDeg: 30, elevationDeg: 30 }),
-  // the dielectric mirror in the physical mode: the transfer-matrix table R(s, cosθi) of the
-  // quarter-wave stack on glass (the jewel beetle shows the paper's mode for multilayers)
-  'dielectric-mirror': {
-    name: 'dielectric-mirror', background: 0x101418, distance: 3.6, azimuthDeg: 0, elevationDeg: 0,
-    initial: { thicknessScale: 1, strength: 1, envIntensity: 0.6, shininess: 40 },
-    geometry: () => { const g = new THREE.CircleGeometry(1, 96); g.computeTangents(); return g; },
-    material: (ctx, p) => createPhysicalMultilayerMaterial({ stack: BRAGG_STACK, thicknessScale: p.thicknessScale, illuminant: p.illuminant, lightPath: p.lightPath, envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess }),
-    check: (m, p) => m.checkScale(0, p.thicknessScale),
-    apply: (m, p) => m.setScale(0, p.thicknessScale),
-  },
-  'oil-slick': {
+  // both multilayers switch between the paper's equal waves and the physical transfer matrices;
+  // both open in the physical mode (the one without the paper's missing half-wave loss)
+  'jewel-beetle': multilayerSpec('jewel-beetle', JEWEL_BEETLE_STACK, 'fresnel', sphere(0.7, 0.55, 1.2), { distance: 4.4, azimuthDeg: 30, elevationDeg: 30 }),
+  'dielectric-mirror': multilayerSpec('dielectric-mirror', BRAGG_STACK, 'fresnel', () => { const g = new THREE.CircleGeometry(1, 96); g.computeTangents(); return g; }, { distance: 3.6, azimuthDeg: 0, elevationDeg: 0 }),
+  'oil-slick': filmSpec({
     name: 'oil-slick', background: 0x1a1d22, distance: 3.6, azimuthDeg: 0, elevationDeg: 35,
-    initial: { thicknessMap: 'swirl', thicknessScale: 1, strength: 1, envIntensity: 1, shininess: 150 },
+    initial: { thicknessMap: 'swirl', thicknessScale: 1, strength: 1, envIntensity: 1, shininess: 150, amplitudes: 'fresnel' },
     geometry: () => { const g = new THREE.PlaneGeometry(3, 3).rotateX(-Math.PI / 2); g.computeTangents(); return g; },
     extras: (scene) => {
       // wet asphalt under the water: dark and rough (a plain three.js material)
@@ -204,25 +298,53 @@ const SPECS: Record<string, SceneSpec> = {
       asphalt.name = 'asphalt';
       scene.add(asphalt);
     },
+  }, {
     // oil 1.5 on water 1.33, up to 600 nm (the film adds over the dark asphalt: transparent, additive)
-    material: (ctx, p) => {
-      const m = createPhysicalFilmMaterial({ nFilm: 1.5, nSubstrate: 1.33, thicknessMap: thicknessMapData(p.thicknessMap), thicknessMaxNm: 600 * p.thicknessScale, illuminant: p.illuminant, lightPath: p.lightPath, envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess, transparent: true, opacity: 0, opdMaxNm: 5000 });
-      m.depthWrite = false;
-      return m;
-    },
-    check: (m, p) => m.checkScale(0, 600 * p.thicknessScale, filmMap(thicknessMapData(p.thicknessMap), 0)),
-    apply: (m, p) => m.batch(() => { setFilmMap(m, filmMap(thicknessMapData(p.thicknessMap), 0)); m.setScale(0, 600 * p.thicknessScale); }),
-  },
-  'anodised-titanium': {
+    nFilm: 1.5, nSubstrate: 1.33, minNm: 0, maxNm: 600, additive: true,
+  }),
+  'anodised-titanium': filmSpec({
     name: 'anodised-titanium', background: 0x15171a, distance: 4.2, azimuthDeg: 20, elevationDeg: 15,
-    initial: { thicknessMap: 'rings', thicknessScale: 1, strength: 1, envIntensity: 1, shininess: 60 },
+    initial: { thicknessMap: 'rings', thicknessScale: 1, strength: 1, envIntensity: 1, shininess: 60, amplitudes: 'fresnel' },
     geometry: () => { const g = new THREE.TorusGeometry(0.8, 0.32, 96, 192); g.computeTangents(); return g; },
+  }, {
     // TiO2 (2.4) on titanium (2.16 + 2.92i), 20–250 nm: the anodising colours (gold, purple, blue, …)
-    material: (ctx, p) => createPhysicalFilmMaterial({ nFilm: ANODIC_TIO2_INDEX, nSubstrate: TITANIUM_INDEX, thicknessMap: thicknessMapData(p.thicknessMap), thicknessMinNm: 20 * p.thicknessScale, thicknessMaxNm: 250 * p.thicknessScale, illuminant: p.illuminant, lightPath: p.lightPath, envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess, opdMaxNm: 5000 }),
-    check: (m, p) => m.checkScale(0, 250 * p.thicknessScale, filmMap(thicknessMapData(p.thicknessMap), 20 / 250)),
-    apply: (m, p) => m.batch(() => { setFilmMap(m, filmMap(thicknessMapData(p.thicknessMap), 20 / 250)); m.setScale(0, 250 * p.thicknessScale); }),
-  },
+    nFilm: ANODIC_TIO2_INDEX, nSubstrate: TITANIUM_INDEX, minNm: 20, maxNm: 250, additive: false,
+  }),
 };
+
+/**
+ * A film on a substrate whose thickness follows the scene's map over [minNm, maxNm] ×
+ * thicknessScale, in both amplitude models: 'fresnel' (the exact Airy sum on the substrate,
+ * physical-structures.ts) and 'paper' (m = waves equal waves; the paper's model knows no
+ * substrate, so the substrate index does not enter).
+ */
+function filmSpec(view: Omit<SceneSpec, 'variants'>, f: { nFilm: number; nSubstrate: number | { re: number; im: number }; minNm: number; maxNm: number; additive: boolean }): SceneSpec {
+  const minRatio = f.minNm / f.maxNm;
+  const mapOf = (p: SceneParams) => filmMap(thicknessMapData(p.thicknessMap), minRatio);
+  const check = (m: StructuralColorMaterial, p: SceneParams) => m.checkScale(0, f.maxNm * p.thicknessScale, mapOf(p));
+  const apply = (m: StructuralColorMaterial, p: SceneParams) => m.batch(() => { setFilmMap(m, mapOf(p)); m.setScale(0, f.maxNm * p.thicknessScale); });
+  // an additive film (oil over asphalt) is transparent with opacity 0: it adds its reflection
+  const blend = (m: StructuralColorMaterial) => { if (f.additive) m.depthWrite = false; return m; };
+  const look = f.additive ? { transparent: true, opacity: 0 } : {};
+  return {
+    ...view,
+    variants: {
+      fresnel: {
+        create: (ctx, p) => blend(createPhysicalFilmMaterial({ nFilm: f.nFilm, nSubstrate: f.nSubstrate, thicknessMap: thicknessMapData(p.thicknessMap), thicknessMinNm: f.minNm * p.thicknessScale, thicknessMaxNm: f.maxNm * p.thicknessScale, illuminant: p.illuminant, lightPath: p.lightPath, envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess, opdMaxNm: 5000, ...look })),
+        check, apply,
+      },
+      paper: {
+        create: (ctx, p) => blend(new StructuralColorMaterial({
+          components: [{ tables: buildThinFilmOpdTables(f.nFilm), scaleNm: f.maxNm * p.thicknessScale, axis: 'tangent', waves: p.waves, useGlobalMap: true }],
+          globalMap: mapOf(p), illuminant: p.illuminant, lightPath: p.lightPath, mode: p.mode,
+          envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess, ...look,
+        })),
+        check,
+        apply: (m, p) => { apply(m, p); m.setWaves(0, p.waves); },
+      },
+    },
+  };
+}
 
 export function createStructureScene(name: 'morpho-wing' | 'jewel-beetle' | 'dielectric-mirror' | 'oil-slick' | 'anodised-titanium') {
   return (ctx: RenderContext, params: Partial<SceneParams> = {}): StructuralScene => buildScene(ctx, SPECS[name], params);
