@@ -1,7 +1,12 @@
 /**
- * The benchmark's page side: the soap bubble at each size with five materials interleaved in
- * one page — structural-color (lookup), structural-color-physical (Fresnel film), spectral-reference, three-iridescence
- * (MeshPhysicalMaterial with iridescence) and three-physical (the same without).
+ * The benchmark's page side.
+ * runBench: the soap bubble at each size with every material mode interleaved in one page —
+ * structural-color (the paper's lookup), its exact light path and its unfiltered lookup,
+ * structural-color-physical (Fresnel film, the reflection pass), the physical bubble as the
+ * scene draws it (transmission pass + reflection), spectral-reference, three-iridescence
+ * (MeshPhysicalMaterial with iridescence) and three-physical (the same without): the baseline.
+ * runStructureBench: every other scene with its own structural material against a plain
+ * MeshPhysicalMaterial on the same mesh, in the same page.
  * Every program is compiled first; frames are synchronised by a 1-pixel readPixels (gl.finish()
  * returns at once in Chromium); modes are interleaved round by round; medians are reported.
  */
@@ -11,11 +16,14 @@ import { createPhysicalFilmMaterial } from './physical-structures.js';
 import { StructuralColorMaterial } from './structural-color-material.js';
 import { buildThinFilmOpdTables } from '../core/index.js';
 import { getScene, renderContext } from './harness.js';
-import { placeCamera } from './scenes/index.js';
+import { placeCamera, type SceneName, type StructuralScene } from './scenes/index.js';
 import { createThinFilmMaterial } from './structures.js';
 import { thicknessMapData } from './scenes/common.js';
 
-export const BENCH_MODES = ['structural-color', 'spectral-reference', 'three-iridescence', 'three-physical', 'structural-color-physical'] as const;
+export const BENCH_MODES = [
+  'structural-color', 'structural-color-exact-light', 'structural-color-unfiltered', 'structural-color-physical', 'structural-color-physical-two-pass',
+  'spectral-reference', 'three-iridescence', 'three-physical',
+] as const;
 export type BenchMode = (typeof BENCH_MODES)[number];
 
 export interface BenchResult { mode: BenchMode; size: number; median_ms: number; ratio_to_three_physical: number; frames: number }
@@ -26,75 +34,146 @@ function median(a: number[]): number {
   return n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2;
 }
 
+const round3 = (v: number) => Math.round(v * 1000) / 1000;
+
+/**
+ * Interleaved timing of one scene under several set-ups (each a function that switches the
+ * scene to it): every set-up compiled and drawn first, `warmup` untimed rounds, then `frames`
+ * rounds with the order rotated each round. Returns the frame times per set-up, ms.
+ */
+async function timeInterleaved(s: StructuralScene, size: number, setups: Record<string, () => void>, frames: number, warmup: number): Promise<Record<string, number[]>> {
+  const r = renderContext().renderer;
+  const gl = r.getContext();
+  const px = new Uint8Array(4);
+  const sync = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  const names = Object.keys(setups);
+  checkInteger('size', size, 16, 4096);
+  r.setSize(size, size, false);
+  s.camera.aspect = 1; s.camera.updateProjectionMatrix();
+  placeCamera(s.camera, s.target, s.distance, s.defaultAzimuthDeg, s.defaultElevationDeg);
+  for (const m of names) { setups[m](); r.compile(s.scene, s.camera); r.render(s.scene, s.camera); sync(); }
+  for (let i = 0; i < warmup; i++) for (const m of names) { setups[m](); r.render(s.scene, s.camera); sync(); }
+  const times: Record<string, number[]> = Object.fromEntries(names.map((m) => [m, []]));
+  for (let f = 0; f < frames; f++) {
+    // rotate the order each round so no set-up always follows the same one
+    for (let j = 0; j < names.length; j++) {
+      const m = names[(j + f) % names.length];
+      setups[m]();
+      sync();
+      const t0 = performance.now();
+      r.render(s.scene, s.camera);
+      sync();
+      times[m].push(performance.now() - t0);
+    }
+    await new Promise((res) => setTimeout(res, 0));
+  }
+  return times;
+}
+
+/** A plain dielectric MeshPhysicalMaterial (the baseline) shaped like a scene's material. */
+function threePhysical(like: THREE.Material, iridescence?: { thicknessMap: THREE.Texture }): THREE.MeshPhysicalMaterial {
+  const m = new THREE.MeshPhysicalMaterial({ color: 0xffffff, metalness: 0, roughness: 0.05, transparent: like.transparent, opacity: like.opacity, side: like.side, depthWrite: like.depthWrite });
+  if (iridescence) {
+    m.iridescence = 1; m.iridescenceIOR = 1.33; m.iridescenceThicknessRange = [0, 1400]; m.iridescenceThicknessMap = iridescence.thicknessMap;
+  }
+  return m;
+}
+
 export async function runBench(options: { sizes?: number[]; frames?: number; warmup?: number } = {}): Promise<BenchResult[]> {
   const sizes = options.sizes ?? [512, 1024];
   const frames = checkInteger('frames', options.frames ?? 15, 3, 1000);
   const warmup = checkInteger('warmup', options.warmup ?? 2, 0, 100);
   const ctx = renderContext();
-  const r = ctx.renderer;
   const s = getScene('soap-bubble');
   s.setParams(s.defaults);
   const ours = s.materials[0];
   const map = thicknessMapData('drainage');
-  const spectral = createThinFilmMaterial({ thicknessMap: map, thicknessScale: s.params.thicknessScale, nFilm: s.params.nFilm, waves: s.params.waves, mode: 'spectral', envMap: ctx.envMap, transparent: true, opacity: s.params.opacity, side: THREE.DoubleSide, illuminant: s.params.illuminant, shininess: s.params.shininess, mirrorLights: true, strength: s.params.strength, envIntensity: s.params.envIntensity });
-  spectral.depthWrite = false;
+  const p = s.params;
+  const film = (o: Parameters<typeof createThinFilmMaterial>[0]) => {
+    const m = createThinFilmMaterial({ thicknessMap: map, thicknessScale: p.thicknessScale, nFilm: p.nFilm, waves: p.waves, envMap: ctx.envMap, transparent: true, opacity: p.opacity, side: THREE.DoubleSide, illuminant: p.illuminant, shininess: p.shininess, mirrorLights: true, strength: p.strength, envIntensity: p.envIntensity, ...o });
+    m.depthWrite = false;
+    return m;
+  };
+  const spectral = film({ mode: 'spectral' });
+  const exactLight = film({});
+  exactLight.lightPath = 'exact';
+  const unfiltered = film({});
+  unfiltered.filterOpd = false;
   // three.js's thin-film iridescence over the same thickness map and range (0–1400 nm), as a
   // transparent double-sided dielectric like the bubble.
   const thicknessTex = new THREE.DataTexture(new Uint8Array(map.width * map.height * 4).map((_v, i) => Math.round(255 * map.data[i])), map.width, map.height);
   thicknessTex.needsUpdate = true;
-  const physical = (iridescence: boolean) => {
-    const m = new THREE.MeshPhysicalMaterial({ color: 0xffffff, metalness: 0, roughness: 0.05, transparent: true, opacity: s.params.opacity, side: THREE.DoubleSide, depthWrite: false });
-    if (iridescence) {
-      m.iridescence = 1; m.iridescenceIOR = 1.33; m.iridescenceThicknessRange = [0, 1400]; m.iridescenceThicknessMap = thicknessTex;
-    }
-    return m;
-  };
-  // physical amplitudes on the same bubble (reflection pass only: the same one draw as the other
-  // modes; the scene's separate transmission pass is not timed here)
-  const ourPhysical = createPhysicalFilmMaterial({ nFilm: s.params.nFilm, thicknessMap: map, thicknessMaxNm: 1400 * s.params.thicknessScale, illuminant: s.params.illuminant, envMap: ctx.envMap, transparent: true, opacity: s.params.opacity, side: THREE.DoubleSide, shininess: s.params.shininess, mirrorLights: true, strength: s.params.strength, envIntensity: s.params.envIntensity, opdMaxNm: 5000 });
+  // physical amplitudes on the same bubble, the reflection pass alone: one draw like the others
+  const ourPhysical = createPhysicalFilmMaterial({ nFilm: p.nFilm, thicknessMap: map, thicknessMaxNm: 1400 * p.thicknessScale, illuminant: p.illuminant, envMap: ctx.envMap, transparent: true, opacity: p.opacity, side: THREE.DoubleSide, shininess: p.shininess, mirrorLights: true, strength: p.strength, envIntensity: p.envIntensity, opdMaxNm: 5000 });
   ourPhysical.depthWrite = false;
-  const materials: Record<BenchMode, THREE.Material> = {
-    'structural-color': ours, 'spectral-reference': spectral, 'three-iridescence': physical(true), 'three-physical': physical(false), 'structural-color-physical': ourPhysical,
+  const threeIridescence = threePhysical(ours, { thicknessMap: thicknessTex }), three = threePhysical(ours);
+  // the scene's own physical bubble: its transmission pass (1 − R tint) and its reflection
+  s.setParams({ amplitudes: 'fresnel' });
+  const use = (m: THREE.Material | null) => () => s.setMaterialOverride(m);
+  const setups: Record<BenchMode, () => void> = {
+    'structural-color': use(ours), 'structural-color-exact-light': use(exactLight), 'structural-color-unfiltered': use(unfiltered),
+    'structural-color-physical': use(ourPhysical), 'structural-color-physical-two-pass': use(null),
+    'spectral-reference': use(spectral), 'three-iridescence': use(threeIridescence), 'three-physical': use(three),
   };
-  const gl = r.getContext();
-  const px = new Uint8Array(4);
-  const sync = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
   const results: BenchResult[] = [];
   try {
     for (const size of sizes) {
-      checkInteger('size', size, 16, 4096);
-      r.setSize(size, size, false);
-      s.camera.aspect = 1; s.camera.updateProjectionMatrix();
-      placeCamera(s.camera, s.target, s.distance, s.defaultAzimuthDeg, s.defaultElevationDeg);
-      for (const m of BENCH_MODES) { s.setMaterialOverride(materials[m]); r.compile(s.scene, s.camera); r.render(s.scene, s.camera); sync(); }
-      for (let i = 0; i < warmup; i++) for (const m of BENCH_MODES) { s.setMaterialOverride(materials[m]); r.render(s.scene, s.camera); sync(); }
-      const times: Record<string, number[]> = Object.fromEntries(BENCH_MODES.map((m) => [m, []]));
-      for (let f = 0; f < frames; f++) {
-        // rotate the order each round so no mode always follows the same one
-        for (let j = 0; j < BENCH_MODES.length; j++) {
-          const m = BENCH_MODES[(j + f) % BENCH_MODES.length];
-          s.setMaterialOverride(materials[m]);
-          sync();
-          const t0 = performance.now();
-          r.render(s.scene, s.camera);
-          sync();
-          times[m].push(performance.now() - t0);
-        }
-        await new Promise((res) => setTimeout(res, 0));
-      }
+      const times = await timeInterleaved(s, size, setups, frames, warmup);
       const base = median(times['three-physical']);
       for (const m of BENCH_MODES) {
         const med = median(times[m]);
-        results.push({ mode: m, size, median_ms: Math.round(med * 1000) / 1000, ratio_to_three_physical: Math.round((med / base) * 1000) / 1000, frames });
+        results.push({ mode: m, size, median_ms: round3(med), ratio_to_three_physical: round3(med / base), frames });
       }
     }
   } finally {
     s.setMaterialOverride(null);
-    spectral.dispose();
-    ourPhysical.dispose();
-    materials['three-iridescence'].dispose();
-    materials['three-physical'].dispose();
+    s.setParams(s.defaults);
+    for (const m of [spectral, exactLight, unfiltered, ourPhysical, threeIridescence, three]) m.dispose();
     thicknessTex.dispose();
+  }
+  return results;
+}
+
+/** The scenes runStructureBench times (the bubbles are runBench's). */
+export const STRUCTURE_BENCH_SCENES: readonly SceneName[] = ['cd', 'dvd', 'morpho-wing', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium'];
+
+export interface StructureBenchResult {
+  scene: SceneName;
+  /** The scene's amplitude model as timed (its default). */
+  amplitudes: string;
+  size: number;
+  /** Median frame time with the scene's structural material, ms. */
+  median_ms: number;
+  /** Median frame time with a plain MeshPhysicalMaterial on the same mesh, ms. */
+  three_physical_ms: number;
+  ratio_to_three_physical: number;
+  frames: number;
+}
+
+/**
+ * Each structure scene (multilayers, combined structures, physical films, discs) at its
+ * defaults, its structural material against a plain MeshPhysicalMaterial swapped onto the same
+ * mesh, interleaved in one page (the rest of the scene — backdrop, asphalt — draws in both).
+ */
+export async function runStructureBench(options: { sizes?: number[]; frames?: number; warmup?: number; scenes?: SceneName[] } = {}): Promise<StructureBenchResult[]> {
+  const sizes = options.sizes ?? [512];
+  const frames = checkInteger('frames', options.frames ?? 15, 3, 1000);
+  const warmup = checkInteger('warmup', options.warmup ?? 2, 0, 100);
+  const results: StructureBenchResult[] = [];
+  for (const name of options.scenes ?? STRUCTURE_BENCH_SCENES) {
+    const s = getScene(name);
+    s.setParams(s.defaults);
+    const three = threePhysical(s.materials[0]);
+    try {
+      for (const size of sizes) {
+        const times = await timeInterleaved(s, size, { structural: () => s.setMaterialOverride(null), three: () => s.setMaterialOverride(three) }, frames, warmup);
+        const ours = median(times.structural), base = median(times.three);
+        results.push({ scene: name, amplitudes: s.params.amplitudes, size, median_ms: round3(ours), three_physical_ms: round3(base), ratio_to_three_physical: round3(ours / base), frames });
+      }
+    } finally {
+      s.setMaterialOverride(null);
+      three.dispose();
+    }
   }
   return results;
 }

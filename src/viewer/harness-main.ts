@@ -3,9 +3,9 @@
  * benchmark as `window.structuralColor` for `render`, the browser tests and `bench`.
  */
 import * as harness from '../render/harness.js';
-import { runAliasing, runBench } from '../render/bench.js';
+import { runAliasing, runBench, runStructureBench } from '../render/bench.js';
 import * as pageExtras from '../render/three-iridescence-readback.js';
 import * as gltfPage from '../render/gltf-harness.js';
 
-const api = { ...harness, ...pageExtras, ...gltfPage, runBench, runAliasing, ready: true };
+const api = { ...harness, ...pageExtras, ...gltfPage, runBench, runStructureBench, runAliasing, ready: true };
 (window as unknown as { structuralColor: typeof api }).structuralColor = api;

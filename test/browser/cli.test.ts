@@ -10,6 +10,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { PNG } from 'pngjs';
+import { call, session } from './helpers.js';
 
 const BIN = fileURLToPath(new URL('../../bin/structural-color.js', import.meta.url));
 const dir = mkdtempSync(join(tmpdir(), 'sc-render-'));
@@ -80,11 +81,20 @@ test('render rejects bad input with a one-line error and exit code 2', async () 
   }
 });
 
-test('bench --json prints the five modes with medians and ratios, and the anti-aliasing errors under their own key', async () => {
+test('bench --json prints every bubble mode and every structure scene with medians and ratios, and the anti-aliasing errors under their own key', async () => {
   const r = await run(['bench', '--json', '--frames', '3', '--sizes', '64']);
   assert.equal(r.code, 0, r.stderr);
   const j = JSON.parse(r.stdout) as { results: { mode: string; size: number; median_ms: number; ratio_to_three_physical: number }[] };
-  assert.deepEqual(j.results.map((x) => x.mode).sort(), ['spectral-reference', 'structural-color', 'structural-color-physical', 'three-iridescence', 'three-physical']);
+  assert.deepEqual(j.results.map((x) => x.mode).sort(), ['spectral-reference', 'structural-color', 'structural-color-exact-light', 'structural-color-physical', 'structural-color-physical-two-pass', 'structural-color-unfiltered', 'three-iridescence', 'three-physical']);
+  const st = (JSON.parse(r.stdout) as { structures: { scene: string; amplitudes: string; size: number; median_ms: number; three_physical_ms: number; ratio_to_three_physical: number }[] }).structures;
+  assert.deepEqual(st.map((x) => x.scene), ['cd', 'dvd', 'morpho-wing', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium']);
+  for (const x of st) {
+    assert.equal(x.size, 64);
+    assert.ok(x.median_ms > 0 && x.three_physical_ms > 0, JSON.stringify(x));
+    // the ratio is the two medians' (rounded to 3 decimals each)
+    assert.ok(Math.abs(x.ratio_to_three_physical - x.median_ms / x.three_physical_ms) < 0.01 * x.ratio_to_three_physical + 0.002, JSON.stringify(x));
+  }
+  assert.equal(st.find((x) => x.scene === 'jewel-beetle')!.amplitudes, 'fresnel');
   const aa = (JSON.parse(r.stdout) as { aliasing: { case: string; mean_de_unfiltered: number; mean_de_filtered: number; pixels: number }[] }).aliasing;
   assert.deepEqual(aa.map((a) => a.case), ['thick-film-sphere', 'cd']);
   for (const a of aa) assert.ok(a.pixels > 100 && Number.isFinite(a.mean_de_filtered) && Number.isFinite(a.mean_de_unfiltered), JSON.stringify(a));
@@ -93,4 +103,60 @@ test('bench --json prints the five modes with medians and ratios, and the anti-a
     assert.ok(x.median_ms > 0 && Number.isFinite(x.ratio_to_three_physical));
   }
   assert.equal(j.results.find((x) => x.mode === 'three-physical')!.ratio_to_three_physical, 1);
+});
+
+test('render --gltf draws an asset\'s KHR_materials_iridescence film with our material: a PNG of the asked size, the film coloured', async () => {
+  // the fixture: a film plane (KHR_materials_iridescence) and a plain red plane, written by three's GLTFExporter in the page
+  const h = await session();
+  let glb: Buffer;
+  try { glb = Buffer.from(await call<string>(h, 'exportIridescentFixture', { nFilm: 1.9, thicknessMinNm: 200, thicknessMaxNm: 600, thicknessG: 128, ior: 1.5 }), 'base64'); } finally { await h.close(); }
+  const file = join(dir, 'fixture.glb');
+  writeFileSync(file, glb);
+  const out = join(dir, 'gltf.png');
+  const r = await run(['render', '--gltf', file, '--out', out, '--width', '96', '--height', '48', '--camera-elevation-deg', '0', '--illuminant', 'D65']);
+  assert.equal(r.code, 0, r.stderr);
+  assert.match(r.stderr, /1 iridescent mesh material\(s\) rendered by StructuralColorMaterial/, 'the loader\'s notes are reported');
+  const png = PNG.sync.read(readFileSync(out));
+  assert.equal(png.width, 96);
+  assert.equal(png.height, 48);
+  let lit = 0;
+  for (let i = 0; i < png.data.length; i += 4) if (png.data[i] + png.data[i + 1] + png.data[i + 2] > 60) lit++;
+  assert.ok(lit > 100, `the asset is visible (${lit} lit pixels)`);
+  // bad input: both sources, scene-only options, a file that is not glTF, a missing file
+  const junk = join(dir, 'junk.glb');
+  writeFileSync(junk, 'solid cube\nendsolid\n');
+  for (const [args, what] of [
+    [['--gltf', file, '--scene', 'cd'], '--scene'],
+    [['--gltf', file, '--thickness-map', 'swirl'], '--thickness-map'],
+    [['--gltf', file, '--amplitudes', 'paper'], '--amplitudes'],
+    [['--gltf', junk], '--gltf: is not a glTF asset'],
+    [['--gltf', join(dir, 'missing.glb')], '--gltf'],
+    [['--gltf', join(dir, 'model.obj')], '--gltf'],
+  ] as const) {
+    const bad = join(dir, 'bad-gltf.png');
+    const e = await run(['render', ...args, '--out', bad]);
+    assert.equal(e.code, 2, `${args.join(' ')}: ${e.stderr}`);
+    assert.match(e.stderr, new RegExp(`^structural-color: error: ${what.replace(/[-]/g, '\\-')}`), e.stderr);
+    assert.ok(!existsSync(bad));
+  }
+});
+
+test('render --amplitudes / --light-path / --waves reach the scene; a scene\'s own limits come back as errors naming the flag', async () => {
+  const a = join(dir, 'beetle-fresnel.png'), b = join(dir, 'beetle-paper.png'), c = join(dir, 'beetle-exact.png');
+  for (const [out, extra] of [[a, []], [b, ['--amplitudes', 'paper', '--waves', '8']], [c, ['--light-path', 'exact', '--illuminant', 'F11']]] as const) {
+    const r = await run(['render', '--scene', 'jewel-beetle', '--out', out, '--width', '48', '--height', '48', ...extra]);
+    assert.equal(r.code, 0, r.stderr);
+  }
+  assert.notDeepEqual(readFileSync(a), readFileSync(b), 'the paper model draws a different beetle');
+  assert.notDeepEqual(readFileSync(a), readFileSync(c), 'the exact light path under F11 draws a different beetle');
+  for (const [args, what] of [
+    [['--scene', 'morpho-wing', '--amplitudes', 'paper'], '--amplitudes'],
+    [['--scene', 'jewel-beetle', '--thickness-scale', '3'], '--thickness-scale'],
+    [['--scene', 'cd', '--light-path', 'straight'], '--light-path'],
+    [['--scene', 'cd', '--waves', '0'], '--waves'],
+  ] as const) {
+    const r = await run(['render', ...args, '--out', join(dir, 'bad2.png')]);
+    assert.equal(r.code, 2, `${args.join(' ')}: ${r.stderr}`);
+    assert.match(r.stderr, new RegExp(`^structural-color: error: ${what.replace(/[-]/g, '\\-')}`), r.stderr);
+  }
 });
