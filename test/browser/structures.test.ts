@@ -110,39 +110,36 @@ test('structure scenes reject bad parameters with ParameterError', async () => {
   }
 });
 
-test('dielectric mirror, physical mode: GPU read-back matches the CPU transfer-matrix colour within ΔE2000 1 (D65, 0–60°)', async () => {
-  const stack = { nOutside: 1, layers: BRAGG_LAYERS, repeat: BRAGG_PERIODS, nSubstrate: 1.52 };
-  const angles = [0, 20, 40, 60];
+/**
+ * The physical multilayer material on a flat patch (light and eye mirrored at θ) against the
+ * CPU transfer-matrix colour under D65; returns the GPU colours (divided by cosθ, the patch's
+ * N·L) and the worst ΔE2000.
+ */
+async function stackAgainstCpu(name: string, stack: typeof JEWEL_BEETLE_STACK, angles: number[]): Promise<number[][]> {
   const r = await call<{ rgb: number[][]; errors: string[] }>(s, 'renderPatch', angles.map((thetaDeg) => ({ thicknessNm: 1, thetaDeg, illuminant: 'D65', lightPath: 'exact', multilayer: stack })));
   assert.deepEqual(r.errors, []);
   let worst = 0;
-  angles.forEach((thetaDeg, i) => {
+  const gpus = angles.map((thetaDeg, i) => {
     const cos = Math.cos((thetaDeg * Math.PI) / 180);
     const gpu = r.rgb[i].map((v) => v / cos);
     const cpu = xyzToLinearSRGB(spectrumToXYZ(multilayerSpectra(stack, cos).reflectance, parseIlluminant('D65')));
     const d = deltaE(gpu, cpu, 'D65');
     worst = Math.max(worst, d);
-    assert.ok(d < 1, `θ = ${thetaDeg}°: ΔE ${d.toFixed(3)} (gpu ${gpu.map((v) => v.toFixed(4))}, cpu ${cpu.map((v) => v.toFixed(4))})`);
+    assert.ok(d < 1, `${name}, θ = ${thetaDeg}°: ΔE ${d.toFixed(3)} (gpu ${gpu.map((v) => v.toFixed(4))}, cpu ${cpu.map((v) => v.toFixed(4))})`);
+    return gpu;
   });
-  console.log(`# physical dielectric mirror: max ΔE2000 ${worst.toFixed(3)} over ${angles.length} angles`);
+  console.log(`# physical ${name}: max ΔE2000 ${worst.toFixed(3)} over ${angles.length} angles`);
+  return gpus;
+}
+
+test('dielectric mirror, physical mode: GPU read-back matches the CPU transfer-matrix colour within ΔE2000 1 (D65, 0–60°)', async () => {
+  const gpu = await stackAgainstCpu('dielectric mirror', { nOutside: 1, layers: BRAGG_LAYERS, repeat: BRAGG_PERIODS, nSubstrate: 1.52 }, [0, 20, 40, 60]);
   // the stop band moves to shorter wavelengths off normal: the 60° colour differs from the 0° one
-  assert.ok(deltaE(r.rgb[0], r.rgb[3].map((v) => v / 0.5), 'D65') > 5);
+  assert.ok(deltaE(gpu[0], gpu[3], 'D65') > 5);
 });
 
 test('jewel beetle, physical mode: GPU read-back matches the CPU transfer-matrix colour within ΔE2000 1 (D65, 0–60°)', async () => {
-  const angles = [0, 30, 60];
-  const r = await call<{ rgb: number[][]; errors: string[] }>(s, 'renderPatch', angles.map((thetaDeg) => ({ thicknessNm: 1, thetaDeg, illuminant: 'D65', lightPath: 'exact', multilayer: JEWEL_BEETLE_STACK })));
-  assert.deepEqual(r.errors, []);
-  let worst = 0;
-  angles.forEach((thetaDeg, i) => {
-    const cos = Math.cos((thetaDeg * Math.PI) / 180);
-    const gpu = r.rgb[i].map((v) => v / cos);
-    const cpu = xyzToLinearSRGB(spectrumToXYZ(multilayerSpectra(JEWEL_BEETLE_STACK, cos).reflectance, parseIlluminant('D65')));
-    const d = deltaE(gpu, cpu, 'D65');
-    worst = Math.max(worst, d);
-    assert.ok(d < 1, `θ = ${thetaDeg}°: ΔE ${d.toFixed(3)}`);
-  });
-  console.log(`# physical jewel beetle: max ΔE2000 ${worst.toFixed(3)} over ${angles.length} angles`);
+  await stackAgainstCpu('jewel beetle', JEWEL_BEETLE_STACK, [0, 30, 60]);
 });
 
 test('jewel beetle and dielectric mirror switch amplitudes at run time: the two models render differently, the scene opens in the physical one', async () => {
