@@ -5,9 +5,15 @@
  * `--amplitudes paper` (default) is the paper's model of m equal waves; `--amplitudes fresnel`
  * is the physical mode: the exact Airy sum for a thin film (thin-film-airy.ts) or the
  * transfer-matrix method for `--structure multilayer` (multilayer.ts), s and p averaged, with a
- * substrate `--n-substrate` (real or complex, `0.96+6.69i`). The physical mode is specular
- * (θout = θin). `--structure multilayer --layers n:nm,n:nm,… --repeat N` is a periodic stack;
- * in paper mode it is m = N equal waves whose OPD is that of one period.
+ * substrate `--n-substrate` (real or complex, `0.96+6.69i`). `--n-substrate` without an explicit
+ * `--amplitudes` selects fresnel (the paper mode has no substrate) and says so on stderr. The
+ * physical mode is specular (θout = θin). `--structure multilayer --layers n:nm,n:nm,… --repeat
+ * N` is a periodic stack; in paper mode it is m = N equal waves whose OPD is that of one period.
+ *
+ * Indices (`--n-film`, `--n-substrate`, each `--layers` n) may also be catalogue material names
+ * (dispersion.ts MATERIAL_NAMES: water, sio2, tio2, aluminium, …): the physical mode then uses
+ * N(λ) at every wavelength; the paper mode, which has one OPD, uses N(550 nm). The JSON reports
+ * a material index as {material, at_550nm: {re, im}}.
  */
 import type { Command } from 'commander';
 import { checkAngleDeg, checkChoice, checkInteger, checkNumber } from '../core/errors.js';
@@ -18,7 +24,8 @@ import { checkIndex, thinFilmOpd, thinFilmIsTotallyReflected } from '../core/thi
 import { gratingOpd } from '../core/grating.js';
 import { SAMPLE_COUNT, WAVELENGTHS_NM } from '../core/spectral-grid.js';
 import { ParameterError } from '../core/errors.js';
-import { parseComplexIndex, type Complex } from '../core/complex.js';
+import { type Complex } from '../core/complex.js';
+import { DISPERSION_REFERENCE_WAVELENGTH_NM, isDispersive, isMaterialName, material, MATERIAL_NAMES, parseIndexOrMaterial, type DispersiveIndex } from '../core/dispersion.js';
 import { airyFilmOpdNm, airyFilmSpectra } from '../core/thin-film-airy.js';
 import { MAX_REPEAT, MAX_LAYERS, LAYER_THICKNESS_MAX_NM, multilayerPeriodOpdNm, multilayerSpectra, type Layer } from '../core/multilayer.js';
 import { action, parseNumberOption } from './errors.js';
@@ -27,11 +34,11 @@ export const STRUCTURES = ['thin-film', 'grating', 'multilayer'] as const;
 export const AMPLITUDES = ['paper', 'fresnel'] as const;
 
 /**
- * Parses `--layers` text `n:thicknessNm,n:thicknessNm,…` (n real or complex `n+κi`, thickness
- * in nm, [0, 1e6]); 1 … MAX_LAYERS layers, listed from the outside medium down.
+ * Parses `--layers` text `n:thicknessNm,n:thicknessNm,…` (n real, complex `n+κi` or a material
+ * name, thickness in nm, [0, 1e6]); 1 … MAX_LAYERS layers, listed from the outside medium down.
  */
 export function parseLayers(parameter: string, text: string | undefined): Layer[] {
-  const format = `a comma-separated list of n:thickness_nm (e.g. 1.56:80,1.0:120; n real or n+κi, thickness 0 … ${LAYER_THICKNESS_MAX_NM} nm, 1 … ${MAX_LAYERS} layers)`;
+  const format = `a comma-separated list of n:thickness_nm (e.g. 1.56:80,1.0:120 or tio2:58.5,sio2:94.2; n real, n+κi or a material name (${MATERIAL_NAMES.join(', ')}), thickness 0 … ${LAYER_THICKNESS_MAX_NM} nm, 1 … ${MAX_LAYERS} layers)`;
   if (text === undefined || text.trim() === '') throw new ParameterError(parameter, `is required with --structure multilayer: ${format}`);
   const items = text.split(',');
   if (items.length > MAX_LAYERS) throw new ParameterError(parameter, `must be ${format}, got ${items.length} layers`);
@@ -39,7 +46,7 @@ export function parseLayers(parameter: string, text: string | undefined): Layer[
     const item = raw.trim();
     const colon = item.lastIndexOf(':');
     if (colon <= 0 || colon === item.length - 1) throw new ParameterError(parameter, `layer ${i + 1} ${JSON.stringify(raw)} must be n:thickness_nm; the list must be ${format}`);
-    const n = parseComplexIndex(`${parameter} (layer ${i + 1} index)`, item.slice(0, colon));
+    const n = parseIndexOrMaterial(`${parameter} (layer ${i + 1} index)`, item.slice(0, colon));
     const tParam = `${parameter} (layer ${i + 1} thickness)`;
     const thicknessNm = checkNumber(tParam, parseNumberOption(tParam, item.slice(colon + 1)), { min: 0, max: LAYER_THICKNESS_MAX_NM, unit: 'nm' });
     return { n, thicknessNm };
@@ -48,6 +55,32 @@ export function parseLayers(parameter: string, text: string | undefined): Layer[
 
 function complexJson(n: Complex): { re: number; im: number } {
   return { re: n.re, im: n.im };
+}
+
+/** JSON of a material index: its name and N(550 nm). */
+function materialJson(n: DispersiveIndex): { material: string; at_550nm: { re: number; im: number } } {
+  return { material: n.name, at_550nm: complexJson(n.at(DISPERSION_REFERENCE_WAVELENGTH_NM)) };
+}
+
+/** JSON of an index as before for constants (a number when real, else {re, im}), materialJson for a material. */
+function indexJson(n: Complex | DispersiveIndex, realAsNumber: boolean): unknown {
+  if (isDispersive(n)) return materialJson(n);
+  return realAsNumber && n.im === 0 ? n.re : complexJson(n);
+}
+
+/**
+ * Paper-mode film index: a real number (0, 10], or a material name, whose N(550 nm) must then
+ * be real (the equal-wave model has one OPD, so one index: approximation for a dispersive film).
+ */
+function parsePaperFilmIndex(parameter: string, text: string | undefined): { n: number; json: unknown } {
+  if (text !== undefined && isMaterialName(text)) {
+    const m = material(text, parameter);
+    const v = m.at(DISPERSION_REFERENCE_WAVELENGTH_NM);
+    if (v.im !== 0) throw new ParameterError(parameter, `${m.name} absorbs (κ = ${v.im} at ${DISPERSION_REFERENCE_WAVELENGTH_NM} nm); an absorbing film needs --amplitudes fresnel`);
+    return { n: checkIndex(parameter, v.re), json: materialJson(m) };
+  }
+  const n = checkIndex(parameter, parseNumberOption(parameter, text) ?? 1.33);
+  return { n, json: n };
 }
 
 /** The given option names (camelCase keys of SpectrumOptions) that are not allowed here. */
@@ -76,12 +109,25 @@ interface SpectrumOptions {
   repeat?: string;
 }
 
-/** Computes the `spectrum` JSON object from raw option strings (exported for tests). */
-export function computeSpectrum(o: SpectrumOptions): Record<string, unknown> {
+/** The stderr note printed when --n-substrate selects the fresnel mode. */
+export const SUBSTRATE_SELECTS_FRESNEL_NOTE = 'structural-color: note: --n-substrate selects --amplitudes fresnel (the paper mode has equal amplitudes, so no substrate)';
+
+/**
+ * Computes the `spectrum` JSON object from raw option strings (exported for tests). Without
+ * an explicit --amplitudes, --n-substrate selects fresnel and `note` receives one line saying
+ * so (default: written to stderr).
+ */
+export function computeSpectrum(o: SpectrumOptions, note: (line: string) => void = (line) => { process.stderr.write(`${line}\n`); }): Record<string, unknown> {
   const structure = checkChoice('--structure', o.structure, STRUCTURES);
-  const amplitudes = checkChoice('--amplitudes', o.amplitudes ?? 'paper', AMPLITUDES);
   if (structure !== 'multilayer') rejectOptions(o, ['layers', 'repeat'], 'is only used with --structure multilayer');
-  if (amplitudes === 'paper') rejectOptions(o, ['nSubstrate'], 'is only used with --amplitudes fresnel (the paper mode has equal amplitudes, so no substrate)');
+  if (o.amplitudes === undefined && o.nSubstrate !== undefined) {
+    if (structure === 'grating') throw new ParameterError('--n-substrate', 'is not used with --structure grating (the grating has the paper mode only, equal amplitudes, no substrate)');
+    const result = computePhysicalOrMultilayer(structure, 'fresnel', o);
+    note(SUBSTRATE_SELECTS_FRESNEL_NOTE); // only once the fresnel result exists: an error is then the only line
+    return result;
+  }
+  const amplitudes = checkChoice('--amplitudes', o.amplitudes ?? 'paper', AMPLITUDES);
+  if (amplitudes === 'paper') rejectOptions(o, ['nSubstrate'], 'is only used with --amplitudes fresnel (the paper mode has equal amplitudes, so no substrate); drop --amplitudes paper or --n-substrate');
   if (structure === 'multilayer' || amplitudes === 'fresnel') return computePhysicalOrMultilayer(structure, amplitudes, o);
   const illuminant = parseIlluminant(o.illuminant, '--illuminant');
   const thetaInDeg = parseNumberOption('--theta-in-deg', o.thetaInDeg) ?? 0;
@@ -92,7 +138,8 @@ export function computeSpectrum(o: SpectrumOptions): Record<string, unknown> {
   const geometry: Record<string, unknown> = { theta_in_deg: thetaInDeg };
   if (structure === 'thin-film') {
     const thickness = checkNumber('--thickness-nm', parseNumberOption('--thickness-nm', o.thicknessNm) ?? 500, { min: 0, max: 100000, unit: 'nm' });
-    const nFilm = checkIndex('--n-film', parseNumberOption('--n-film', o.nFilm) ?? 1.33);
+    const film = parsePaperFilmIndex('--n-film', o.nFilm);
+    const nFilm = film.n;
     const nOutside = checkIndex('--n-outside', parseNumberOption('--n-outside', o.nOutside) ?? 1);
     const thetaOutDeg = parseNumberOption('--theta-out-deg', o.thetaOutDeg) ?? thetaInDeg;
     const thetaOut = checkAngleDeg('--theta-out-deg', thetaOutDeg);
@@ -101,7 +148,7 @@ export function computeSpectrum(o: SpectrumOptions): Record<string, unknown> {
     // Under total internal reflection no wave enters the film: a single wave, R = 1.
     opdNm = tir ? 0 : thinFilmOpd(thickness, thetaIn, thetaOut, nFilm, nOutside);
     reflectance = equalWavesSpectrum(opdNm, tir ? 1 : waves);
-    Object.assign(geometry, { theta_out_deg: thetaOutDeg, thickness_nm: thickness, n_film: nFilm, n_outside: nOutside, total_internal_reflection: tir });
+    Object.assign(geometry, { theta_out_deg: thetaOutDeg, thickness_nm: thickness, n_film: film.json, n_outside: nOutside, total_internal_reflection: tir });
   } else {
     const pitch = checkNumber('--pitch-nm', parseNumberOption('--pitch-nm', o.pitchNm) ?? 1600, { min: 0, max: 1e6, minExclusive: true, unit: 'nm' });
     const thetaOutDeg = parseNumberOption('--theta-out-deg', o.thetaOutDeg) ?? -thetaInDeg;
@@ -138,7 +185,7 @@ function computePhysicalOrMultilayer(structure: (typeof STRUCTURES)[number], amp
   if (thetaOutDeg !== thetaInDeg) throw new ParameterError('--theta-out-deg', `${mode} is specular: must equal --theta-in-deg (${thetaInDeg}), got ${thetaOutDeg}`);
   const cosThetaI = Math.cos(thetaIn);
   const nOutside = checkIndex('--n-outside', parseNumberOption('--n-outside', o.nOutside) ?? 1);
-  const nSubstrate = o.nSubstrate === undefined ? { re: 1, im: 0 } : parseComplexIndex('--n-substrate', o.nSubstrate);
+  const nSubstrate = o.nSubstrate === undefined ? { re: 1, im: 0 } : parseIndexOrMaterial('--n-substrate', o.nSubstrate);
   const geometry: Record<string, unknown> = { theta_in_deg: thetaInDeg, theta_out_deg: thetaOutDeg };
   let reflectance: Float64Array;
   let opdNm: number;
@@ -147,13 +194,15 @@ function computePhysicalOrMultilayer(structure: (typeof STRUCTURES)[number], amp
   if (structure === 'thin-film') {
     rejectOptions(o, ['waves'], 'is not used with --amplitudes fresnel (the Airy sum adds every multiple reflection)');
     const thickness = checkNumber('--thickness-nm', parseNumberOption('--thickness-nm', o.thicknessNm) ?? 500, { min: 0, max: 100000, unit: 'nm' });
-    const nFilm = parseComplexIndex('--n-film', o.nFilm ?? '1.33');
+    const nFilm = parseIndexOrMaterial('--n-film', o.nFilm ?? '1.33');
     const film = { nOutside, nFilm, nSubstrate, thicknessNm: thickness };
     const spectra = airyFilmSpectra(film, cosThetaI);
     reflectance = spectra.reflectance;
+    // A dispersive film: Δ (and whether it totally reflects) at 550 nm.
     opdNm = airyFilmOpdNm(film, cosThetaI);
-    const tir = nOutside * Math.sin(Math.abs(thetaIn)) >= nFilm.re && nFilm.im === 0;
-    Object.assign(geometry, { thickness_nm: thickness, n_film: nFilm.im === 0 ? nFilm.re : complexJson(nFilm), n_outside: nOutside, n_substrate: complexJson(nSubstrate), total_internal_reflection: tir });
+    const nFilmRef = isDispersive(nFilm) ? nFilm.at(DISPERSION_REFERENCE_WAVELENGTH_NM) : nFilm;
+    const tir = nOutside * Math.sin(Math.abs(thetaIn)) >= nFilmRef.re && nFilmRef.im === 0;
+    Object.assign(geometry, { thickness_nm: thickness, n_film: indexJson(nFilm, true), n_outside: nOutside, n_substrate: indexJson(nSubstrate, false), total_internal_reflection: tir });
     Object.assign(extra, { reflectance_s: Array.from(spectra.reflectanceS), reflectance_p: Array.from(spectra.reflectanceP), transmittance: Array.from(spectra.transmittance) });
   } else {
     rejectOptions(o, ['thicknessNm', 'nFilm', 'pitchNm'], 'is not used with --structure multilayer (give the layers with --layers n:thickness_nm,…)');
@@ -172,8 +221,8 @@ function computePhysicalOrMultilayer(structure: (typeof STRUCTURES)[number], amp
       reflectance = equalWavesSpectrum(opdNm, waves);
     }
     Object.assign(geometry, {
-      layers: layers.map((l) => ({ n: typeof l.n === 'number' || l.n.im === 0 ? (typeof l.n === 'number' ? l.n : l.n.re) : complexJson(l.n), thickness_nm: l.thicknessNm })),
-      repeat, n_outside: nOutside, n_substrate: complexJson(nSubstrate), period_opd_nm: opdNm,
+      layers: layers.map((l) => ({ n: indexJson(typeof l.n === 'number' ? { re: l.n, im: 0 } : l.n, true), thickness_nm: l.thicknessNm })),
+      repeat, n_outside: nOutside, n_substrate: indexJson(nSubstrate, false), period_opd_nm: opdNm,
     });
   }
   const xyz = spectrumToXYZ(reflectance, illuminant);
@@ -198,12 +247,12 @@ export function registerSpectrum(program: Command): void {
     .command('spectrum')
     .description('Reflectance spectrum, OPD, XYZ and linear sRGB of one structure at one geometry, as JSON')
     .option('--structure <name>', 'thin-film | grating | multilayer', 'thin-film')
-    .option('--amplitudes <mode>', 'paper (m equal waves, the paper) | fresnel (exact Fresnel amplitudes, Airy sum / transfer matrices, s and p averaged; thin film and multilayer)', 'paper')
-    .option('--n-substrate <n>', 'substrate index below the film or stack, real or complex n+κi (e.g. 1.5, 0.96+6.69i), n in (0, 10], κ in [0, 10] (fresnel mode; default 1, air)')
-    .option('--layers <list>', `multilayer period, n:thickness_nm,… from the outside down (e.g. 1.56:80,1.0:120), 1 … ${MAX_LAYERS} layers, thickness 0 … 1e6 nm`)
+    .option('--amplitudes <mode>', 'paper (m equal waves, the paper) | fresnel (exact Fresnel amplitudes, Airy sum / transfer matrices, s and p averaged; thin film and multilayer). Default paper, or fresnel when --n-substrate is given')
+    .option('--n-substrate <n>', `substrate index below the film or stack: real or complex n+κi (e.g. 1.5, 0.96+6.69i; n in (0, 10], κ in [0, 10]) or a material (${MATERIAL_NAMES.join(', ')}; N(λ) per wavelength). Fresnel mode only, and selects it when --amplitudes is not given; default 1, air`)
+    .option('--layers <list>', `multilayer period, n:thickness_nm,… from the outside down (e.g. 1.56:80,1.0:120 or tio2:58.5,sio2:94.2; n real, n+κi or a material), 1 … ${MAX_LAYERS} layers, thickness 0 … 1e6 nm`)
     .option('--repeat <N>', `number of periods of --layers, 1 … ${MAX_REPEAT} (default 1; paper mode: m = N waves)`)
     .option('--thickness-nm <nm>', 'film thickness d, nm, 0 … 100000 (thin film; default 500)')
-    .option('--n-film <n>', 'film refractive index, (0, 10] (default 1.33, soap water); with --amplitudes fresnel also n+κi, κ in [0, 10]')
+    .option('--n-film <n>', `film refractive index, (0, 10] (default 1.33, soap water), or a material (${MATERIAL_NAMES.join(', ')}); with --amplitudes fresnel also n+κi, κ in [0, 10], and a material's N(λ) per wavelength (paper mode: its n at 550 nm)`)
     .option('--n-outside <n>', 'index of the surrounding medium, (0, 10] (default 1, air)')
     .option('--pitch-nm <nm>', 'grating pitch d, nm, (0, 1e6] (grating; default 1600, a CD track)')
     .option('--theta-in-deg <deg>', 'angle of incidence, degrees, (−90, 90) (default 0)')

@@ -22,9 +22,10 @@
  *   T_s = Re(N₂cosθ₂) / Re(N₁cosθ₁) · |t_s|²,   T_p = Re(N₂* cosθ₂) / Re(N₁* cosθ₁) · |t_p|².
  */
 import {
-  cAbs2, cAdd, cConj, cDiv, cMul, cScale, cSqrtUpper, cSub, checkComplexIndex, type Complex, type ComplexIndex, toComplex,
+  cAbs2, cAdd, cConj, cDiv, cMul, cScale, cSqrtUpper, cSub, type Complex, type ComplexIndex, toComplex,
 } from './complex.js';
-import { checkNumber } from './errors.js';
+import { checkIndexOrMaterial, isDispersive, type IndexOrMaterial } from './dispersion.js';
+import { checkNumber, ParameterError } from './errors.js';
 
 /** Amplitude coefficients of one interface for both polarisations. */
 export interface FresnelAmplitudes {
@@ -59,14 +60,25 @@ export function complexCosTheta(nMedium: ComplexIndex, nSinTheta: number): Compl
 }
 
 /**
+ * n1, n2 as constants: a DispersiveIndex (dispersion.ts) is read at lambdaNm, which it then
+ * requires.
+ */
+function resolvePair(n1: IndexOrMaterial, n2: IndexOrMaterial, lambdaNm: number | undefined): [Complex, Complex] {
+  const a = checkIndexOrMaterial('n1', n1), b = checkIndexOrMaterial('n2', n2);
+  if ((isDispersive(a) || isDispersive(b)) && lambdaNm === undefined) throw new ParameterError('lambdaNm', 'is required when n1 or n2 is a dispersive index (a wavelength in nm within its range)');
+  const at = (n: Complex | typeof a): Complex => (isDispersive(n) ? n.at(checkNumber('lambdaNm', lambdaNm, { min: 0, minExclusive: true, unit: 'nm' })) : n);
+  return [at(a), at(b)];
+}
+
+/**
  * Fresnel coefficients for light going from medium 1 (index n1, transparent: real part > 0, κ
  * must be 0 because the angle of incidence is defined in it) into medium 2 (any complex index,
  * κ ≥ 0), at incidence cosThetaI ∈ [0, 1] in medium 1. Unitless. Born & Wolf §1.5.2 / §14.2;
- * sign convention for r_p in the file comment.
+ * sign convention for r_p in the file comment. Either index may be a DispersiveIndex, read at
+ * lambdaNm (nm; required then, ignored for constants).
  */
-export function fresnelAmplitudes(n1: ComplexIndex, n2: ComplexIndex, cosThetaI: number): FresnelAmplitudes {
-  const N1 = checkComplexIndex('n1', n1);
-  const N2 = checkComplexIndex('n2', n2);
+export function fresnelAmplitudes(n1: IndexOrMaterial, n2: IndexOrMaterial, cosThetaI: number, lambdaNm?: number): FresnelAmplitudes {
+  const [N1, N2] = resolvePair(n1, n2, lambdaNm);
   if (N1.im !== 0) checkNumber('n1 (extinction κ of the incidence medium)', N1.im, { min: 0, max: 0 });
   checkNumber('cosThetaI', cosThetaI, { min: 0, max: 1 });
   const sinThetaI = Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI));
@@ -107,10 +119,11 @@ export interface FresnelPower {
  * Poynting vector, formulas in the file comment). n1 transparent (real), n2 any with κ ≥ 0,
  * cosThetaI ∈ [0, 1]. Beyond the critical angle Rs = Rp = 1 and Ts = Tp = 0. For an absorbing
  * n2, T is the power that enters medium 2 (and is absorbed there), so R + T = 1 still holds.
+ * Dispersive indices are read at lambdaNm (nm), as in fresnelAmplitudes.
  */
-export function fresnelPower(n1: ComplexIndex, n2: ComplexIndex, cosThetaI: number): FresnelPower {
-  const f = fresnelAmplitudes(n1, n2, cosThetaI);
-  const N1 = toComplex(n1), N2 = toComplex(n2);
+export function fresnelPower(n1: IndexOrMaterial, n2: IndexOrMaterial, cosThetaI: number, lambdaNm?: number): FresnelPower {
+  const [N1, N2] = resolvePair(n1, n2, lambdaNm);
+  const f = fresnelAmplitudes(N1, N2, cosThetaI);
   const Rs = cAbs2(f.rs), Rp = cAbs2(f.rp);
   const den = N1.re * cosThetaI; // Re(N₁ cosθ₁), N₁ real
   let Ts = 0, Tp = 0;
@@ -131,7 +144,7 @@ export function brewsterAngleRad(n1: number, n2: number): number {
 /**
  * Approximate constant indices at 550 nm, for tests, scenes and CLI defaults. Approximation:
  * real metals and oxides are dispersive; these are single values near the middle of the
- * visible range, not tables.
+ * visible range, not tables (for N(λ) use the catalogue of dispersion.ts, `material(name)`).
  *  - aluminium 0.96 + 6.69i: Rakić, Appl. Opt. 34 (1995) 4755, at 550 nm (≈ 0.958 + 6.69i).
  *  - titanium 2.54 + 3.43i: Johnson & Christy, Phys. Rev. B 9 (1974) 5056, near 550 nm.
  *  - TiO2 2.5 (anatase, thin films ≈ 2.3–2.6), SiO2 1.46, glass 1.5, water 1.33, soap film

@@ -19,6 +19,7 @@ export * from './thickness-maps.js';
 export * from './textures.js';
 export * from './reflectance-prefilter.js';
 export * from './complex.js';
+export * from './dispersion.js';
 export * from './fresnel.js';
 export * from './thin-film-airy.js';
 export * from './multilayer.js';

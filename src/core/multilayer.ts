@@ -18,9 +18,19 @@
  * optical path of one period, Δ = Σ_j 2 n_j d_j cosθ_j (real parts; a layer with no propagating
  * wave, beyond its critical angle, adds nothing). This ignores the amplitudes entirely.
  *
+ * Dispersion: any layer's index and the substrate's may be a DispersiveIndex (dispersion.ts).
+ * The physical mode then uses N_j(λ) at every wavelength (stackAngle precomputes the angle
+ * constants for every grid wavelength once per angle, so the per-λ loops stay allocation-free).
+ * The paper mode has one OPD per period, so it uses the indices at a single wavelength, 550 nm
+ * by default (approximation: the equal-wave model cannot carry dispersion).
+ *
  * Units: thicknesses and wavelengths in nm; angles as cosθ in the outside medium, [0, 1].
  */
-import { checkComplexIndex, type Complex, type ComplexIndex } from './complex.js';
+import { type Complex } from './complex.js';
+import {
+  checkIndexOrMaterial, DISPERSION_REFERENCE_WAVELENGTH_NM, gridIndexOf, indexAtGridSample, indexAtReference, isDispersive,
+  type DispersiveIndex, type IndexOrMaterial,
+} from './dispersion.js';
 import { checkInteger, checkNumber, ParameterError } from './errors.js';
 import { nCosTheta } from './fresnel.js';
 import { equalWavesSpectrum, MAX_WAVES } from './interference.js';
@@ -29,8 +39,8 @@ import { checkIndex } from './thin-film.js';
 import type { FilmAmplitudes, FilmPower } from './thin-film-airy.js';
 
 export interface Layer {
-  /** Index n or n + iκ (κ ≥ 0). */
-  readonly n: ComplexIndex;
+  /** Index n or n + iκ (κ ≥ 0), or a DispersiveIndex N(λ). */
+  readonly n: IndexOrMaterial;
   /** Physical thickness in nm, [0, LAYER_THICKNESS_MAX_NM]. */
   readonly thicknessNm: number;
 }
@@ -42,20 +52,45 @@ export interface MultilayerStack {
   readonly layers: readonly Layer[];
   /** Number of periods, integer 1 … MAX_REPEAT; default 1. */
   readonly repeat?: number;
-  /** Substrate index n or n + iκ; default 1 (air). */
-  readonly nSubstrate?: ComplexIndex;
+  /** Substrate index n or n + iκ or a DispersiveIndex; default 1 (air). */
+  readonly nSubstrate?: IndexOrMaterial;
 }
 
 export const LAYER_THICKNESS_MAX_NM = 1e6;
 export const MAX_LAYERS = 256;
 export const MAX_REPEAT = 10000;
 
-/** A validated stack. */
+/**
+ * A validated stack. A dispersive layer or substrate keeps its DispersiveIndex in `nD` /
+ * `nsD`, and `n` / `ns` then hold its value at the reference wavelength (550 nm);
+ * `dispersive` is true when any index disperses.
+ */
 export interface CheckedStack {
   readonly n0: number;
-  readonly layers: readonly { n: Complex; d: number }[];
+  readonly layers: readonly { n: Complex; d: number; nD?: DispersiveIndex }[];
   readonly repeat: number;
   readonly ns: Complex;
+  readonly nsD?: DispersiveIndex;
+  readonly dispersive?: boolean;
+}
+
+/** The stack with constant indices at lambdaNm (nm; itself when nothing disperses). */
+export function stackAtWavelength(s: CheckedStack, lambdaNm: number): CheckedStack {
+  if (!s.dispersive) return s;
+  return {
+    n0: s.n0, repeat: s.repeat,
+    layers: s.layers.map((l) => ({ n: l.nD ? l.nD.at(lambdaNm) : l.n, d: l.d })),
+    ns: s.nsD ? s.nsD.at(lambdaNm) : s.ns,
+  };
+}
+
+/** The stack with constant indices at grid sample k of WAVELENGTHS_NM (unchecked). */
+function stackAtGridSample(s: CheckedStack, k: number): CheckedStack {
+  return {
+    n0: s.n0, repeat: s.repeat,
+    layers: s.layers.map((l) => ({ n: l.nD ? indexAtGridSample(l.nD, k) : l.n, d: l.d })),
+    ns: s.nsD ? indexAtGridSample(s.nsD, k) : s.ns,
+  };
 }
 
 /** Validates a stack; every bad field throws a ParameterError naming it (e.g. `layers[1].thicknessNm`). */
@@ -65,13 +100,18 @@ export function checkStack(stack: MultilayerStack, prefix = ''): CheckedStack {
   if (!Array.isArray(stack.layers) || stack.layers.length < 1 || stack.layers.length > MAX_LAYERS) {
     throw new ParameterError(`${prefix}layers`, `must be an array of 1 … ${MAX_LAYERS} layers {n, thicknessNm}, got ${Array.isArray(stack.layers) ? `${stack.layers.length} layers` : String(stack.layers)}`);
   }
-  const layers = stack.layers.map((layer, i) => ({
-    n: checkComplexIndex(`${prefix}layers[${i}].n`, layer?.n),
-    d: checkNumber(`${prefix}layers[${i}].thicknessNm`, layer?.thicknessNm, { min: 0, max: LAYER_THICKNESS_MAX_NM, unit: 'nm' }),
-  }));
+  let dispersive = false;
+  const layers = stack.layers.map((layer, i) => {
+    const n = checkIndexOrMaterial(`${prefix}layers[${i}].n`, layer?.n);
+    const d = checkNumber(`${prefix}layers[${i}].thicknessNm`, layer?.thicknessNm, { min: 0, max: LAYER_THICKNESS_MAX_NM, unit: 'nm' });
+    if (!isDispersive(n)) return { n, d };
+    dispersive = true;
+    return { n: indexAtReference(n), d, nD: n };
+  });
   const repeat = checkInteger(`${prefix}repeat`, stack.repeat ?? 1, 1, MAX_REPEAT);
-  const ns = checkComplexIndex(`${prefix}nSubstrate`, stack.nSubstrate ?? 1);
-  return { n0, layers, repeat, ns };
+  const nsAny = checkIndexOrMaterial(`${prefix}nSubstrate`, stack.nSubstrate ?? 1);
+  if (!isDispersive(nsAny)) return dispersive ? { n0, layers, repeat, ns: nsAny, dispersive } : { n0, layers, repeat, ns: nsAny };
+  return { n0, layers, repeat, ns: indexAtReference(nsAny), nsD: nsAny, dispersive: true };
 }
 
 // 2×2 complex matrices as Float64Array(8): [m11re, m11im, m12re, m12im, m21re, m21im, m22re, m22im].
@@ -200,10 +240,35 @@ export interface StackAngle {
   readonly etaSubP: Complex;
   /** True when every layer's q is real (transparent, propagating): the fast real-form TMM applies. */
   readonly lossless: boolean;
+  /**
+   * Dispersive stack only: the constants at every grid wavelength WAVELENGTHS_NM[k] (the
+   * top-level fields are then those at the reference wavelength, 550 nm). tmmPowerRaw and
+   * tmmReflectanceFast pick the entry of their λ.
+   */
+  readonly perGridSample?: readonly StackAngle[];
 }
 
-/** Precomputes the angle-dependent constants of a checked stack at cosThetaI ∈ [0, 1]. */
-export function stackAngle(s: CheckedStack, cosThetaI: number): StackAngle {
+/**
+ * Precomputes the angle-dependent constants of a checked stack at cosThetaI ∈ [0, 1]. For a
+ * dispersive stack, with lambdaNm given: the constants at that wavelength only; without: those
+ * at 550 nm plus `perGridSample`, the constants at every grid wavelength.
+ */
+export function stackAngle(s: CheckedStack, cosThetaI: number, lambdaNm?: number): StackAngle {
+  if (s.dispersive) {
+    if (lambdaNm !== undefined) return constantStackAngle(stackAtWavelength(s, lambdaNm), cosThetaI);
+    const perGridSample = Array.from({ length: SAMPLE_COUNT }, (_, k) => constantStackAngle(stackAtGridSample(s, k), cosThetaI));
+    return { ...constantStackAngle(s, cosThetaI), perGridSample };
+  }
+  return constantStackAngle(s, cosThetaI);
+}
+
+/** The constants of the stack's angle at lambdaNm (a grid entry when λ is on the grid). */
+function angleAtWavelength(s: CheckedStack, a: StackAngle, lambdaNm: number): StackAngle {
+  const k = gridIndexOf(lambdaNm);
+  return k >= 0 ? a.perGridSample![k] : constantStackAngle(stackAtWavelength(s, lambdaNm), a.cosThetaI);
+}
+
+function constantStackAngle(s: CheckedStack, cosThetaI: number): StackAngle {
   const sinThetaI = Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI));
   const nSin = s.n0 * sinThetaI;
   const qs = s.layers.map((l) => nCosTheta(l.n, nSin));
@@ -218,6 +283,7 @@ export function stackAngle(s: CheckedStack, cosThetaI: number): StackAngle {
 export function tmmPowerRaw(s: CheckedStack, a: StackAngle, lambdaNm: number, scale = 1): FilmPower {
   // Grazing incidence: |r| = 1 at the first interface, nothing enters (the admittances diverge).
   if (a.cosThetaI === 0) return { Rs: 1, Rp: 1, R: 1, Ts: 0, Tp: 0, T: 0 };
+  if (a.perGridSample) a = angleAtWavelength(s, a, lambdaNm);
   const sPol = tmmPolarisation(a.qs, a.qs, a.ds, s.repeat, a.eta0s, a.qSub, lambdaNm, scale);
   const pPol = tmmPolarisation(a.qs, a.etaP, a.ds, s.repeat, a.eta0p, a.etaSubP, lambdaNm, scale);
   const Rs = sPol.r.re ** 2 + sPol.r.im ** 2, Rp = pPol.r.re ** 2 + pPol.r.im ** 2;
@@ -233,6 +299,7 @@ export function tmmPowerRaw(s: CheckedStack, a: StackAngle, lambdaNm: number, sc
  */
 export function tmmReflectanceFast(s: CheckedStack, a: StackAngle, lambdaNm: number, scale = 1): number {
   if (a.cosThetaI === 0) return 1;
+  if (a.perGridSample) a = angleAtWavelength(s, a, lambdaNm);
   if (a.lossless) return tmmReflectanceLossless(s, a, lambdaNm, scale);
   const k = (2 * Math.PI * scale) / lambdaNm;
   setIdentity(PS); setIdentity(PP);
@@ -342,9 +409,9 @@ function checkLambda(lambdaNm: number): number {
  * the electric-field amplitude ratio (the tangential ratio times cosθ₀/cosθ_sub for p).
  */
 export function multilayerAmplitudes(stack: MultilayerStack, cosThetaI: number, lambdaNm: number): FilmAmplitudes {
-  const s = checkStack(stack);
-  const a = stackAngle(s, checkCos(cosThetaI));
   const l = checkLambda(lambdaNm);
+  const s = stackAtWavelength(checkStack(stack), l);
+  const a = stackAngle(s, checkCos(cosThetaI));
   if (a.cosThetaI === 0) return { rs: { re: -1, im: 0 }, rp: { re: 1, im: 0 }, ts: { re: 0, im: 0 }, tp: { re: 0, im: 0 } };
   const sPol = tmmPolarisation(a.qs, a.qs, a.ds, s.repeat, a.eta0s, a.qSub, l, 1);
   const pPol = tmmPolarisation(a.qs, a.etaP, a.ds, s.repeat, a.eta0p, a.etaSubP, l, 1);
@@ -356,8 +423,9 @@ export function multilayerAmplitudes(stack: MultilayerStack, cosThetaI: number, 
 
 /** Reflectance and transmittance (s, p, unpolarised) of a stack at one wavelength by the TMM. */
 export function multilayerPower(stack: MultilayerStack, cosThetaI: number, lambdaNm: number): FilmPower {
-  const s = checkStack(stack);
-  return tmmPowerRaw(s, stackAngle(s, checkCos(cosThetaI)), checkLambda(lambdaNm));
+  const l = checkLambda(lambdaNm);
+  const s = stackAtWavelength(checkStack(stack), l);
+  return tmmPowerRaw(s, stackAngle(s, checkCos(cosThetaI)), l);
 }
 
 /** Spectra of a stack on the package grid (360–830 nm, 1 nm), by the TMM. */
@@ -370,8 +438,8 @@ export interface MultilayerSpectra {
 
 /**
  * Reflectance (unpolarised, s, p) and transmittance spectra of a stack at cosThetaI ∈ [0, 1]
- * by the TMM; `thicknessScale` (> 0, default 1) multiplies every layer thickness. Indices are
- * constant over λ (approximation for dispersive media).
+ * by the TMM; `thicknessScale` (> 0, default 1) multiplies every layer thickness. A
+ * DispersiveIndex is read at each grid wavelength.
  */
 export function multilayerSpectra(stack: MultilayerStack, cosThetaI: number, thicknessScale = 1): MultilayerSpectra {
   const s = checkStack(stack);
@@ -388,10 +456,11 @@ export function multilayerSpectra(stack: MultilayerStack, cosThetaI: number, thi
 
 /**
  * Paper mode: OPD in nm of one period at cosThetaI, Δ = Σ_j 2 Re(N_j cosθ_j) d_j (paper eq. 8
- * summed over the period's layers).
+ * summed over the period's layers). Dispersive indices are taken at lambdaNm (nm, default
+ * DISPERSION_REFERENCE_WAVELENGTH_NM = 550); constant ones ignore it.
  */
-export function multilayerPeriodOpdNm(stack: MultilayerStack, cosThetaI: number): number {
-  const s = checkStack(stack);
+export function multilayerPeriodOpdNm(stack: MultilayerStack, cosThetaI: number, lambdaNm = DISPERSION_REFERENCE_WAVELENGTH_NM): number {
+  const s = stackAtWavelength(checkStack(stack), checkLambda(lambdaNm));
   const a = stackAngle(s, checkCos(cosThetaI));
   let opdNm = 0;
   for (let j = 0; j < a.qs.length; j++) opdNm += 2 * a.qs[j].re * a.ds[j];
@@ -400,7 +469,8 @@ export function multilayerPeriodOpdNm(stack: MultilayerStack, cosThetaI: number)
 
 /**
  * Paper mode: R(λ) of m equal waves (default m = repeat, one wave per period) with successive
- * OPD multilayerPeriodOpdNm (interference.ts). Approximation: equal amplitudes, no phase shifts.
+ * OPD multilayerPeriodOpdNm (interference.ts). Approximation: equal amplitudes, no phase shifts;
+ * dispersive indices at 550 nm (one OPD for every λ).
  */
 export function multilayerPaperSpectrum(stack: MultilayerStack, cosThetaI: number, waves?: number): { reflectance: Float64Array; opdNm: number; waves: number } {
   const s = checkStack(stack);

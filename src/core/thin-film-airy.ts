@@ -13,11 +13,19 @@
  * Filters, §2.3. Rouard's method (the same sum applied recursively from the substrate up) gives
  * the reflectance of a whole stack: Heavens §4.7.
  *
+ * Dispersion: nFilm and nSubstrate may be DispersiveIndex values (dispersion.ts); every
+ * wavelength then uses N(λ) (on the grid the pre-sampled values, elsewhere `at(λ)`). The OPD
+ * Δ reported by airyFilmOpdNm is then the one at a chosen wavelength (default 550 nm).
+ *
  * Units: thickness and wavelength in nm, angles as cosθ in the outside medium (0…1).
  */
 import {
-  cAbs2, cAdd, cConj, cDiv, cExp, cMul, checkComplexIndex, type Complex, type ComplexIndex, toComplex, ONE,
+  cAbs2, cAdd, cConj, cDiv, cExp, cMul, type Complex, toComplex, ONE,
 } from './complex.js';
+import {
+  checkIndexOrMaterial, DISPERSION_REFERENCE_WAVELENGTH_NM, indexAtGridSample, indexAtReference, isDispersive,
+  type DispersiveIndex, type IndexOrMaterial,
+} from './dispersion.js';
 import { checkNumber, ParameterError } from './errors.js';
 import { interfaceAmplitudes, nCosTheta } from './fresnel.js';
 import { SAMPLE_COUNT, WAVELENGTHS_NM } from './spectral-grid.js';
@@ -30,28 +38,49 @@ export const FILM_THICKNESS_MAX_NM = 1e6;
 export interface AiryFilm {
   /** Index of the medium the light comes from, real, (0, 10]; default 1 (air). */
   readonly nOutside?: number;
-  /** Film index n or n + iκ. */
-  readonly nFilm: ComplexIndex;
-  /** Substrate index n or n + iκ; default 1 (air: a free-standing film, a bubble). */
-  readonly nSubstrate?: ComplexIndex;
+  /** Film index n or n + iκ, or a DispersiveIndex N(λ) (dispersion.ts). */
+  readonly nFilm: IndexOrMaterial;
+  /** Substrate index n or n + iκ or a DispersiveIndex; default 1 (air: a free-standing film, a bubble). */
+  readonly nSubstrate?: IndexOrMaterial;
   /** Film thickness d in nm, [0, FILM_THICKNESS_MAX_NM]. */
   readonly thicknessNm: number;
 }
 
 interface CheckedFilm {
   n0: Complex;
+  /** Film and substrate index; for a dispersive one, its value at the reference wavelength. */
   nf: Complex;
   ns: Complex;
   d: number;
+  /** The dispersive indices, when given (undefined for a constant index). */
+  nfD?: DispersiveIndex;
+  nsD?: DispersiveIndex;
+}
+
+function splitIndex(n: Complex | DispersiveIndex): { c: Complex; d?: DispersiveIndex } {
+  return isDispersive(n) ? { c: indexAtReference(n), d: n } : { c: n };
+}
+
+/** The film with constant indices at lambdaNm (itself when nothing disperses). */
+function filmAtWavelength(f: CheckedFilm, lambdaNm: number): CheckedFilm {
+  if (!f.nfD && !f.nsD) return f;
+  return { n0: f.n0, d: f.d, nf: f.nfD ? f.nfD.at(lambdaNm) : f.nf, ns: f.nsD ? f.nsD.at(lambdaNm) : f.ns };
+}
+
+/** The film with constant indices at grid sample k (unchecked; itself when nothing disperses). */
+function filmAtGridSample(f: CheckedFilm, k: number): CheckedFilm {
+  if (!f.nfD && !f.nsD) return f;
+  return { n0: f.n0, d: f.d, nf: f.nfD ? indexAtGridSample(f.nfD, k) : f.nf, ns: f.nsD ? indexAtGridSample(f.nsD, k) : f.ns };
 }
 
 function checkFilm(film: AiryFilm): CheckedFilm {
   if (!film || typeof film !== 'object') throw new ParameterError('film', 'must be an object {nOutside, nFilm, nSubstrate, thicknessNm}');
   const n0 = checkIndex('nOutside', film.nOutside ?? 1);
+  const nf = splitIndex(checkIndexOrMaterial('nFilm', film.nFilm));
+  const ns = splitIndex(checkIndexOrMaterial('nSubstrate', film.nSubstrate ?? 1));
   return {
     n0: { re: n0, im: 0 },
-    nf: checkComplexIndex('nFilm', film.nFilm),
-    ns: checkComplexIndex('nSubstrate', film.nSubstrate ?? 1),
+    nf: nf.c, ns: ns.c, nfD: nf.d, nsD: ns.d,
     d: checkNumber('thicknessNm', film.thicknessNm, { min: 0, max: FILM_THICKNESS_MAX_NM, unit: 'nm' }),
   };
 }
@@ -135,7 +164,8 @@ function powerRaw(a: FilmAmplitudes, n0: number, ns: Complex, cosThetaI: number)
  * field amplitude in the substrate (Born & Wolf §7.6.1).
  */
 export function airyFilmAmplitudes(film: AiryFilm, cosThetaI: number, lambdaNm: number): FilmAmplitudes {
-  return airyAmplitudesRaw(checkFilm(film), checkCos(cosThetaI), checkLambda(lambdaNm));
+  const f = checkFilm(film), c = checkCos(cosThetaI), l = checkLambda(lambdaNm);
+  return airyAmplitudesRaw(filmAtWavelength(f, l), c, l);
 }
 
 /**
@@ -145,9 +175,10 @@ export function airyFilmAmplitudes(film: AiryFilm, cosThetaI: number, lambdaNm: 
  * absorbed there); an absorbing film gives R + T < 1. Unitless, R, T ∈ [0, 1].
  */
 export function airyFilmPower(film: AiryFilm, cosThetaI: number, lambdaNm: number): FilmPower {
-  const f = checkFilm(film);
   const c = checkCos(cosThetaI);
-  return powerRaw(airyAmplitudesRaw(f, c, checkLambda(lambdaNm)), f.n0.re, f.ns, c);
+  const l = checkLambda(lambdaNm);
+  const f = filmAtWavelength(checkFilm(film), l);
+  return powerRaw(airyAmplitudesRaw(f, c, l), f.n0.re, f.ns, c);
 }
 
 /** Spectra of a film on the package grid (360–830 nm, 1 nm). */
@@ -162,8 +193,8 @@ export interface FilmSpectra {
 
 /**
  * Reflectance (s, p, unpolarised) and transmittance spectra of a film at cosThetaI ∈ [0, 1]
- * on the 360–830 nm grid, by the exact Airy sum. Indices are constant over λ (approximation
- * for dispersive media; pass the value at the wavelength of interest, e.g. 550 nm).
+ * on the 360–830 nm grid, by the exact Airy sum. A constant index is the same at every λ; a
+ * DispersiveIndex is read at each grid wavelength.
  */
 export function airyFilmSpectra(film: AiryFilm, cosThetaI: number): FilmSpectra {
   const f = checkFilm(film);
@@ -171,7 +202,8 @@ export function airyFilmSpectra(film: AiryFilm, cosThetaI: number): FilmSpectra 
   const reflectance = new Float64Array(SAMPLE_COUNT), reflectanceS = new Float64Array(SAMPLE_COUNT);
   const reflectanceP = new Float64Array(SAMPLE_COUNT), transmittance = new Float64Array(SAMPLE_COUNT);
   for (let k = 0; k < SAMPLE_COUNT; k++) {
-    const p = powerRaw(airyAmplitudesRaw(f, c, WAVELENGTHS_NM[k]), f.n0.re, f.ns, c);
+    const fk = filmAtGridSample(f, k);
+    const p = powerRaw(airyAmplitudesRaw(fk, c, WAVELENGTHS_NM[k]), fk.n0.re, fk.ns, c);
     reflectance[k] = p.R; reflectanceS[k] = p.Rs; reflectanceP[k] = p.Rp; transmittance[k] = p.T;
   }
   return { reflectance, reflectanceS, reflectanceP, transmittance };
@@ -186,18 +218,20 @@ export function airyFilmReflectanceSpectrum(film: AiryFilm, cosThetaI: number): 
  * OPD in nm of the film's two first waves, Δ = 2 n_f d cosθ_f = 2 d √(n_f² − n₀² sin²θ₀)
  * (paper eq. 8), for a transparent film (real nFilm, or its real part for an absorbing one:
  * Re(2 N_f d cosθ_f)). Under total internal reflection at the film (n₀ sinθ₀ ≥ n_f) the phase
- * is imaginary and this returns 0 (no propagating wave in the film).
+ * is imaginary and this returns 0 (no propagating wave in the film). For a dispersive film Δ
+ * depends on λ: it is evaluated at lambdaNm (nm, default DISPERSION_REFERENCE_WAVELENGTH_NM =
+ * 550); a constant film ignores lambdaNm.
  */
-export function airyFilmOpdNm(film: AiryFilm, cosThetaI: number): number {
-  const f = checkFilm(film);
+export function airyFilmOpdNm(film: AiryFilm, cosThetaI: number, lambdaNm = DISPERSION_REFERENCE_WAVELENGTH_NM): number {
   const c = checkCos(cosThetaI);
+  const f = filmAtWavelength(checkFilm(film), checkLambda(lambdaNm));
   const q = nCosTheta(f.nf, f.n0.re * Math.sqrt(Math.max(0, 1 - c * c)));
   return 2 * f.d * q.re;
 }
 
 /** One layer of a stack for Rouard's method: index and thickness in nm. */
 export interface RouardLayer {
-  readonly n: ComplexIndex;
+  readonly n: IndexOrMaterial;
   readonly thicknessNm: number;
 }
 
@@ -208,14 +242,15 @@ export interface RouardLayer {
  * method of multilayer.ts (same physics, different algebra), used to cross-check it. Inputs are
  * validated: n0 real (0, 10], indices n + iκ, thicknesses [0, FILM_THICKNESS_MAX_NM] nm.
  */
-export function rouardStackAmplitudes(nOutside: number, layers: readonly RouardLayer[], nSubstrate: ComplexIndex, cosThetaI: number, lambdaNm: number): FilmAmplitudes {
+export function rouardStackAmplitudes(nOutside: number, layers: readonly RouardLayer[], nSubstrate: IndexOrMaterial, cosThetaI: number, lambdaNm: number): FilmAmplitudes {
   const n0 = checkIndex('nOutside', nOutside);
-  const ns = checkComplexIndex('nSubstrate', nSubstrate);
   const c = checkCos(cosThetaI);
   const l = checkLambda(lambdaNm);
+  const at = (n: Complex | DispersiveIndex): Complex => (isDispersive(n) ? n.at(l) : n);
+  const ns = at(checkIndexOrMaterial('nSubstrate', nSubstrate));
   if (!Array.isArray(layers)) throw new ParameterError('layers', 'must be an array of {n, thicknessNm}');
   const checked = layers.map((layer, i) => ({
-    n: checkComplexIndex(`layers[${i}].n`, layer?.n),
+    n: at(checkIndexOrMaterial(`layers[${i}].n`, layer?.n)),
     d: checkNumber(`layers[${i}].thicknessNm`, layer?.thicknessNm, { min: 0, max: FILM_THICKNESS_MAX_NM, unit: 'nm' }),
   }));
   if (c === 0) return GRAZING;
@@ -237,7 +272,7 @@ export function rouardStackAmplitudes(nOutside: number, layers: readonly RouardL
 }
 
 /** Power quantities of rouardStackAmplitudes (T from the t coefficients into the substrate). */
-export function rouardStackPower(nOutside: number, layers: readonly RouardLayer[], nSubstrate: ComplexIndex, cosThetaI: number, lambdaNm: number): FilmPower {
+export function rouardStackPower(nOutside: number, layers: readonly RouardLayer[], nSubstrate: IndexOrMaterial, cosThetaI: number, lambdaNm: number): FilmPower {
   const a = rouardStackAmplitudes(nOutside, layers, nSubstrate, cosThetaI, lambdaNm);
-  return powerRaw(a, nOutside, toComplex(nSubstrate), cosThetaI);
+  return powerRaw(a, nOutside, isDispersive(nSubstrate) ? nSubstrate.at(lambdaNm) : toComplex(nSubstrate), cosThetaI);
 }
