@@ -5,7 +5,7 @@
  */
 import * as THREE from 'three';
 import {
-  checkChoice, checkInteger, checkNumber, thicknessMapFromGrey, ParameterError,
+  checkChoice, checkInteger, checkNumber, material, thicknessMapFromGrey, ParameterError,
 } from '../core/index.js';
 import { checkGlError, createRenderContext, type RenderContext } from './environment.js';
 import { SCENES, SCENE_NAMES, placeCamera, type SceneName, type SceneParams, type StructuralScene } from './scenes/index.js';
@@ -195,8 +195,12 @@ export interface PatchCase {
   mirrorLights?: boolean;
   /** 'paper' (default) or 'exact' light path. */
   lightPath?: LightPath;
-  /** Physical amplitudes (Fresnel/Airy, cosθi rows) with this substrate; omitted = the paper's equal waves. */
-  physical?: { nSubstrate?: ComplexIndex };
+  /**
+   * Physical amplitudes (Fresnel/Airy, cosθi rows) with this substrate; omitted = the paper's
+   * equal waves. filmMaterial / substrateMaterial name catalogue materials (core dispersion.ts;
+   * a dispersive film then replaces nFilm).
+   */
+  physical?: { nSubstrate?: ComplexIndex; filmMaterial?: string; substrateMaterial?: string };
   /** A physical multilayer (transfer-matrix table); thicknessNm is then its thickness scale s, (0, 2]. */
   multilayer?: MultilayerStack;
 }
@@ -220,7 +224,7 @@ export function renderPatch(cases: PatchCase[]): { rgb: number[][]; errors: stri
       const m = rig.material(key, () => k.multilayer
         ? createPhysicalMultilayerMaterial({ stack: k.multilayer, shading: k.shading, unclipped: true, envMap: null, illuminant: 'E', lightPath: 'paper' })
         : k.physical
-        ? createPhysicalFilmMaterial({ nFilm: k.nFilm ?? 1.33, nSubstrate: k.physical.nSubstrate ?? 1, thicknessMap: null, thicknessMaxNm: 100, shading: k.shading, mirrorLights: k.mirrorLights, unclipped: true, envMap: null, illuminant: 'E', lightPath: 'paper', opdMaxNm: 5000 })
+        ? createPhysicalFilmMaterial({ nFilm: k.physical.filmMaterial ? material(k.physical.filmMaterial, 'physical.filmMaterial') : k.nFilm ?? 1.33, nSubstrate: k.physical.substrateMaterial ? material(k.physical.substrateMaterial, 'physical.substrateMaterial') : k.physical.nSubstrate ?? 1, thicknessMap: null, thicknessMaxNm: 100, shading: k.shading, mirrorLights: k.mirrorLights, unclipped: true, envMap: null, illuminant: 'E', lightPath: 'paper', opdMaxNm: 5000 })
         : createThinFilmMaterial({ nFilm: k.nFilm ?? 1.33, thicknessMap: null, thicknessScale: 0.05, mode: k.mode, shading: k.shading, spectralSamples: k.spectralSamples, mirrorLights: k.mirrorLights, unclipped: true, envMap: null }));
       m.setScale(0, checkNumber('thicknessNm', k.thicknessNm, { min: 0, max: 100000, minExclusive: true }));
       if (!k.physical && !k.multilayer) m.setWaves(0, k.waves ?? 2);

@@ -12,8 +12,8 @@
  */
 import {
   buildConstantOpdTables, buildMultilayerReflectanceTexture, type MultilayerStack,
-  buildFresnelFilmReflectanceTexture, buildThinFilmOpdTables, checkComplexIndex, checkNumber, formatComplexIndex, parseIlluminant,
-  DEFAULT_FRESNEL_OPD_MAX_NM, ParameterError, type ComplexIndex, type TextureData, type TextureQuantity,
+  buildFresnelFilmReflectanceTexture, buildThinFilmOpdTables, checkIndexOrMaterial, checkNumber, indexAtReference, indexLabel, isDispersive, parseIlluminant,
+  DEFAULT_FRESNEL_OPD_MAX_NM, DISPERSION_REFERENCE_WAVELENGTH_NM, ParameterError, type DispersiveIndex, type IndexOrMaterial, type TextureData, type TextureQuantity,
 } from '../core/index.js';
 import { maxMicroFactor, StructuralColorMaterial, type LightPath, type StructuralColorMaterialOptions } from './structural-color-material.js';
 
@@ -22,12 +22,16 @@ type PhysicalFilmMaterialOptions = Pick<StructuralColorMaterialOptions,
   'envMap' | 'envIntensity' | 'strength' | 'shininess' | 'opacity' | 'transparent' | 'side' | 'shading' | 'mirrorLights' | 'filterOpd' | 'unclipped'>;
 
 export interface PhysicalFilmOptions extends PhysicalFilmMaterialOptions {
-  /** Film index, real, [nOutside, 10] (default 1.33, soap water). */
-  nFilm?: number;
+  /**
+   * Film index: real, [nOutside, 10] (default 1.33, soap water), or a dispersive material
+   * (core dispersion.ts, e.g. material('tio2')), transparent at 550 nm with n(550) ≥ nOutside:
+   * the micro tables and the texture's Δ axis use n(550 nm), the texture's spectrum n(λ).
+   */
+  nFilm?: number | DispersiveIndex;
   /** Outside medium, real, (0, 10] (default 1, air). */
   nOutside?: number;
-  /** Substrate: a number or {re, im} (n + iκ, κ ≥ 0) (default 1: air, a free film / bubble). */
-  nSubstrate?: ComplexIndex;
+  /** Substrate: a number, {re, im} (n + iκ, κ ≥ 0) or a dispersive material (default 1: air, a free film / bubble). */
+  nSubstrate?: IndexOrMaterial;
   /** Thickness map (t in the G channel, [0, 1]) or null for a uniform film of thicknessMaxNm. */
   thicknessMap?: TextureData | null;
   /** Thickness at t = 0, nm, [0, thicknessMaxNm] (default 0). */
@@ -47,13 +51,14 @@ const filmTextures = new Map<string, TextureData>();
  * A cached Fresnel film texture (~0.5 s to build, once per film, light and quantity per page):
  * the light-path switch and repeated materials never rebuild it.
  */
-export function physicalFilmTexture(o: { nFilm: number; nOutside: number; nSubstrate: ComplexIndex; opdMaxNm: number; illuminant: string; quantity: TextureQuantity }): TextureData {
-  const sub = checkComplexIndex('nSubstrate', o.nSubstrate);
+export function physicalFilmTexture(o: { nFilm: number | DispersiveIndex; nOutside: number; nSubstrate: IndexOrMaterial; opdMaxNm: number; illuminant: string; quantity: TextureQuantity }): TextureData {
+  const sub = checkIndexOrMaterial('nSubstrate', o.nSubstrate);
+  const film = isDispersive(o.nFilm) ? checkIndexOrMaterial('nFilm', o.nFilm) : o.nFilm;
   const ill = parseIlluminant(o.illuminant, 'illuminant').name;
-  const key = `${o.nFilm}|${o.nOutside}|${formatComplexIndex(sub)}|${o.opdMaxNm}|${ill}|${o.quantity}`;
+  const key = `${typeof film === 'number' ? film : indexLabel(film)}|${o.nOutside}|${indexLabel(sub)}|${o.opdMaxNm}|${ill}|${o.quantity}`;
   let t = filmTextures.get(key);
   if (!t) {
-    t = buildFresnelFilmReflectanceTexture({ nFilm: o.nFilm, nOutside: o.nOutside, nSubstrate: sub, opdMaxNm: o.opdMaxNm, illuminant: ill, quantity: o.quantity });
+    t = buildFresnelFilmReflectanceTexture({ nFilm: film as number | DispersiveIndex, nOutside: o.nOutside, nSubstrate: sub, opdMaxNm: o.opdMaxNm, illuminant: ill, quantity: o.quantity });
     filmTextures.set(key, t);
   }
   return t;
@@ -71,12 +76,23 @@ export function physicalThicknessMap(map: TextureData, minNm: number, maxNm: num
   return { ...map, name: `${map.name}-thickness`, data, meta: { ...map.meta, thicknessMinNm: minNm, thicknessMaxNm: maxNm, value: 'd / thicknessMaxNm' } };
 }
 
-interface CheckedFilm { nFilm: number; nOutside: number; nSubstrate: ComplexIndex; minNm: number; maxNm: number; opdMaxNm: number; map: TextureData | null }
+interface CheckedFilm {
+  /** The film's index at 550 nm (the micro tables' and the texture's Δ axis). */
+  nFilm: number;
+  /** The film as given (its n(λ) enters the texture). */
+  film: number | DispersiveIndex;
+  nOutside: number; nSubstrate: IndexOrMaterial; minNm: number; maxNm: number; opdMaxNm: number; map: TextureData | null }
 
 function checkFilm(o: PhysicalFilmOptions): CheckedFilm {
   const nOutside = checkNumber('nOutside', o.nOutside ?? 1, { min: 0, max: 10, minExclusive: true });
-  const nFilm = checkNumber('nFilm', o.nFilm ?? 1.33, { min: nOutside, max: 10 });
-  const nSubstrate = checkComplexIndex('nSubstrate', o.nSubstrate ?? 1);
+  let film: number | DispersiveIndex, nFilm: number;
+  if (isDispersive(o.nFilm)) {
+    film = checkIndexOrMaterial('nFilm', o.nFilm) as DispersiveIndex;
+    const ref = indexAtReference(film);
+    if (ref.im !== 0) throw new ParameterError('nFilm', `must be transparent at ${DISPERSION_REFERENCE_WAVELENGTH_NM} nm (the Δ axis is defined there); ${film.name} has κ = ${ref.im}`);
+    nFilm = checkNumber('nFilm', ref.re, { min: nOutside, max: 10 });
+  } else film = nFilm = checkNumber('nFilm', o.nFilm ?? 1.33, { min: nOutside, max: 10 });
+  const nSubstrate = checkIndexOrMaterial('nSubstrate', o.nSubstrate ?? 1);
   const maxNm = checkNumber('thicknessMaxNm', o.thicknessMaxNm ?? 400, { min: 0, max: 100000, minExclusive: true, unit: 'nm' });
   const minNm = checkNumber('thicknessMinNm', o.thicknessMinNm ?? 0, { min: 0, max: maxNm, unit: 'nm' });
   // every (L, E) pair's Δ must fit: the bound is the sum of the largest in and out factors
@@ -85,7 +101,7 @@ function checkFilm(o: PhysicalFilmOptions): CheckedFilm {
   const opdMaxNm = checkNumber('opdMaxNm', o.opdMaxNm ?? Math.max(DEFAULT_FRESNEL_OPD_MAX_NM, Math.ceil(factor * maxNm)), { min: 0, max: 1e6, minExclusive: true, unit: 'nm' });
   const map = o.thicknessMap ?? null;
   if (map !== null && !(map && map.data instanceof Float32Array)) throw new ParameterError('thicknessMap', 'must be a TextureData or null');
-  return { nFilm, nOutside, nSubstrate, minNm, maxNm, opdMaxNm, map: map ? physicalThicknessMap(map, minNm, maxNm) : null };
+  return { nFilm, film, nOutside, nSubstrate, minNm, maxNm, opdMaxNm, map: map ? physicalThicknessMap(map, minNm, maxNm) : null };
 }
 
 function filmMaterial(o: PhysicalFilmOptions, quantity: TextureQuantity): StructuralColorMaterial {
@@ -93,7 +109,7 @@ function filmMaterial(o: PhysicalFilmOptions, quantity: TextureQuantity): Struct
   return new StructuralColorMaterial({
     components: [{ tables: buildThinFilmOpdTables(c.nFilm, c.nOutside), scaleNm: c.maxNm, axis: 'tangent', waves: 1, useGlobalMap: true }],
     globalMap: c.map,
-    reflectanceSource: (illuminant) => physicalFilmTexture({ nFilm: c.nFilm, nOutside: c.nOutside, nSubstrate: c.nSubstrate, opdMaxNm: c.opdMaxNm, illuminant, quantity }),
+    reflectanceSource: (illuminant) => physicalFilmTexture({ nFilm: c.film, nOutside: c.nOutside, nSubstrate: c.nSubstrate, opdMaxNm: c.opdMaxNm, illuminant, quantity }),
     reflectanceAxis: 'cos',
     lightPath: o.lightPath ?? 'exact',
     illuminant: o.illuminant ?? 'D65',
@@ -152,7 +168,8 @@ const multilayerTextures = new Map<string, TextureData>();
 /** The stack's R(s, cosθi) by the transfer-matrix method, cached per stack and light (~0.5 s to build). */
 export function physicalMultilayerTexture(stack: MultilayerStack, illuminant: string): TextureData {
   const ill = parseIlluminant(illuminant, 'illuminant').name;
-  const key = `${JSON.stringify(stack)}|${ill}`;
+  // a dispersive index is keyed by its (catalogue) name
+  const key = `${JSON.stringify(stack, (_k, v) => (isDispersive(v) ? `material:${v.name}` : v))}|${ill}`;
   let t = multilayerTextures.get(key);
   if (!t) {
     t = buildMultilayerReflectanceTexture({ stack, scaleMax: MULTILAYER_SCALE_MAX, scaleSamples: MULTILAYER_SCALE_SAMPLES, cosSamples: MULTILAYER_COS_SAMPLES, illuminant: ill });

@@ -9,7 +9,7 @@ import assert from 'node:assert/strict';
 import type { HarnessSession } from '../../src/node/browser.js';
 import { call, cpuFilmRGB, deltaE, session } from './helpers.js';
 import {
-  airyFilmReflectanceSpectrum, compareLightPaths, equalWavesSpectrum, illuminantToLinearSRGB, parseIlluminant, spectrumToXYZ, thinFilmOpd, xyzToLinearSRGB,
+  airyFilmReflectanceSpectrum, compareLightPaths, indexAtReference, material, equalWavesSpectrum, illuminantToLinearSRGB, parseIlluminant, spectrumToXYZ, thinFilmOpd, xyzToLinearSRGB,
   type ComplexIndex,
 } from '../../src/core/index.js';
 
@@ -60,6 +60,27 @@ test('physical film on substrates (oil on water, TiO2 on titanium, glass coating
     const rows = await physicalSweep(nFilm, nSub, 'E', 'paper', thick.filter((_t, i) => i % 2 === 0));
     assert.ok(report(`physical ${name} vs CPU (E)`, rows.map((r) => deltaE(r.gpu, r.cpu, 'E'))) < 1, name);
   }
+});
+
+test('dispersive film on a dispersive metal (catalogue TiO2 on titanium): GPU within ΔE2000 1 of the CPU Airy sum with n(λ), and visibly unlike the constant-index film', async () => {
+  const tio2 = material('tio2'), ti = material('titanium');
+  const cases = [];
+  for (const thetaDeg of [0, 45]) for (const thicknessNm of [30, 120, 250, 500, 800]) cases.push({ thicknessNm, thetaDeg, illuminant: 'D65', lightPath: 'exact', physical: { filmMaterial: 'tio2', substrateMaterial: 'titanium' } });
+  const res = await call<{ rgb: number[][]; errors: string[] }>(s, 'renderPatch', cases);
+  assert.deepEqual(res.errors, []);
+  const d: number[] = [], vsConstant: number[] = [];
+  cases.forEach((c, i) => {
+    const cos = Math.cos((c.thetaDeg * Math.PI) / 180);
+    const gpu = res.rgb[i].map((v) => v / cos);
+    const cpu = xyzToLinearSRGB(spectrumToXYZ(airyFilmReflectanceSpectrum({ nFilm: tio2, nSubstrate: ti, thicknessNm: c.thicknessNm }, cos), parseIlluminant('D65')));
+    // the same film with both indices frozen at their 550 nm values
+    const frozen = xyzToLinearSRGB(spectrumToXYZ(airyFilmReflectanceSpectrum({ nFilm: indexAtReference(tio2).re, nSubstrate: indexAtReference(ti), thicknessNm: c.thicknessNm }, cos), parseIlluminant('D65')));
+    d.push(deltaE(gpu, cpu, 'D65'));
+    vsConstant.push(deltaE(gpu, frozen, 'D65'));
+  });
+  assert.ok(report('dispersive TiO2 on Ti vs CPU Airy with n(λ) (D65)', d) < 1);
+  console.log(`# dispersive vs constant (550 nm) indices: ΔE2000 max ${Math.max(...vsConstant).toFixed(2)}`);
+  assert.ok(Math.max(...vsConstant) > 3, 'dispersion changes the colour of a thick TiO2 film');
 });
 
 test('a very thin soap film is black with physical amplitudes (half-wave loss) but white in the paper model', async () => {

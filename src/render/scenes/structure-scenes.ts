@@ -3,8 +3,8 @@
  * StructuralColorMaterial: a Morpho wing (chitin/air multilayer × ridge grating, physical:
  * combined.ts's product texture), a jewel beetle and a dielectric mirror (multilayers: the
  * physical transfer-matrix table R(s, cosθi), or the paper's m equal waves per period), an oil
- * slick on wet asphalt and anodised titanium (films on water / on a metal: the Airy sum, or the
- * paper's equal waves), and the DVD / Blu-ray discs (cd.ts). `amplitudes` switches the model at
+ * slick on wet asphalt and anodised titanium (films on water / on a metal, with dispersive
+ * indices: the Airy sum, or the paper's equal waves), and the DVD / Blu-ray discs (cd.ts). `amplitudes` switches the model at
  * run time where a scene has both. Scene parameters used here: amplitudes, illuminant,
  * lightPath, strength, envIntensity, shininess, shading, mode (paper mode), waves (multilayer
  * periods; the Morpho's coherent ridges; the paper films' m), thicknessScale (period or film
@@ -13,11 +13,11 @@
 import * as THREE from 'three';
 import type { RenderContext } from '../environment.js';
 import {
-  buildCombinedTexture, buildGratingOpdTables, buildThinFilmOpdTables, equalWavePeriod, ParameterError, parseIlluminant, type MultilayerStack, type TextureData,
+  buildCombinedTexture, buildGratingOpdTables, buildThinFilmOpdTables, equalWavePeriod, indexAtReference, material, ParameterError, parseIlluminant, type DispersiveIndex, type IndexOrMaterial, type MultilayerStack, type TextureData,
 } from '../../core/index.js';
 import { StructuralColorMaterial } from '../structural-color-material.js';
 import { createPhysicalFilmMaterial, createPhysicalMultilayerMaterial, MULTILAYER_SCALE_MAX, physicalThicknessMap } from '../physical-structures.js';
-import { checkParams, DEFAULT_PARAMS, disposeObject, thicknessMapData, type Amplitudes, type SceneName, type SceneParams, type StructuralScene } from './common.js';
+import { addSunAndLamp, checkParams, DEFAULT_PARAMS, disposeObject, thicknessMapData, type Amplitudes, type SceneName, type SceneParams, type StructuralScene } from './common.js';
 
 /**
  * Morpho lamellae (issue 4's example stack; after Vukusic et al. 1999, Proc. R. Soc. B 266:1403,
@@ -54,9 +54,16 @@ export const BRAGG_LAYERS = [{ n: 2.35, thicknessNm: 550 / (4 * 2.35) }, { n: 1.
 export const BRAGG_PERIODS = 8;
 /** The mirror as a stack: TiO2/SiO2 quarter-wave pairs on glass (n 1.52), in air. */
 export const BRAGG_STACK: MultilayerStack = { nOutside: 1, layers: BRAGG_LAYERS, repeat: BRAGG_PERIODS, nSubstrate: 1.52 };
-/** Titanium at 550 nm (Johnson & Christy 1974): n ≈ 2.16 + 2.92i; anodic TiO2 n ≈ 2.4 (our values, constant over λ). */
-export const TITANIUM_INDEX = { re: 2.16, im: 2.92 };
-export const ANODIC_TIO2_INDEX = 2.4;
+/**
+ * Anodised titanium with dispersion (core dispersion.ts): titanium n(λ) + iκ(λ) from Johnson &
+ * Christy 1974 (2.54 + 3.43i at 549 nm), the oxide TiO2 from Sarkar et al. 2019 (n(550) = 2.16;
+ * anodic oxide is amorphous or anatase TiO2: this film's values stand in for it, an
+ * approximation).
+ */
+export const TITANIUM_MATERIAL = 'titanium';
+export const ANODIC_OXIDE_MATERIAL = 'tio2';
+/** Water under the oil slick: Daimon & Masumura 2007 (20 °C); the oil is n = 1.5, constant (no oil in the catalogue). */
+export const OIL_INDEX = 1.5;
 
 const morphoTextures = new Map<string, TextureData>();
 /**
@@ -144,12 +151,7 @@ function buildScene(ctx: RenderContext, spec: SceneSpec, initial: Partial<SceneP
   const mesh = new THREE.Mesh<THREE.BufferGeometry, THREE.Material>(spec.geometry(), current);
   mesh.name = 'structure';
   scene.add(mesh);
-  const sun = new THREE.DirectionalLight(0xffffff, 1.5);
-  sun.position.set(-2, 4, 5);
-  scene.add(sun);
-  const lamp = new THREE.PointLight(0xffffff, 5, 0, 2);
-  lamp.position.set(2.5, 2, 2.5);
-  scene.add(lamp);
+  addSunAndLamp(scene, { intensity: 1.5, position: [-2, 4, 5] }, { intensity: 5, position: [2.5, 2, 2.5] });
   const camera = new THREE.PerspectiveCamera(35, 1, 0.05, 100);
   const target = new THREE.Vector3(0, 0, 0);
   const restore = () => {
@@ -300,15 +302,15 @@ const SPECS: Record<string, SceneSpec> = {
     },
   }, {
     // oil 1.5 on water 1.33, up to 600 nm (the film adds over the dark asphalt: transparent, additive)
-    nFilm: 1.5, nSubstrate: 1.33, minNm: 0, maxNm: 600, additive: true,
+    nFilm: OIL_INDEX, nSubstrate: material('water'), minNm: 0, maxNm: 600, additive: true,
   }),
   'anodised-titanium': filmSpec({
     name: 'anodised-titanium', background: 0x15171a, distance: 4.2, azimuthDeg: 20, elevationDeg: 15,
     initial: { thicknessMap: 'rings', thicknessScale: 1, strength: 1, envIntensity: 1, shininess: 60, amplitudes: 'fresnel' },
     geometry: () => { const g = new THREE.TorusGeometry(0.8, 0.32, 96, 192); g.computeTangents(); return g; },
   }, {
-    // TiO2 (2.4) on titanium (2.16 + 2.92i), 20–250 nm: the anodising colours (gold, purple, blue, …)
-    nFilm: ANODIC_TIO2_INDEX, nSubstrate: TITANIUM_INDEX, minNm: 20, maxNm: 250, additive: false,
+    // TiO2 on titanium, both dispersive, 20–250 nm: the anodising colours (gold, purple, blue, …)
+    nFilm: material(ANODIC_OXIDE_MATERIAL), nSubstrate: material(TITANIUM_MATERIAL), minNm: 20, maxNm: 250, additive: false,
   }),
 };
 
@@ -318,7 +320,9 @@ const SPECS: Record<string, SceneSpec> = {
  * physical-structures.ts) and 'paper' (m = waves equal waves; the paper's model knows no
  * substrate, so the substrate index does not enter).
  */
-function filmSpec(view: Omit<SceneSpec, 'variants'>, f: { nFilm: number; nSubstrate: number | { re: number; im: number }; minNm: number; maxNm: number; additive: boolean }): SceneSpec {
+function filmSpec(view: Omit<SceneSpec, 'variants'>, f: { nFilm: number | DispersiveIndex; nSubstrate: IndexOrMaterial; minNm: number; maxNm: number; additive: boolean }): SceneSpec {
+  // the paper's single OPD uses the film's index at 550 nm (dispersion enters the physical mode only)
+  const nFilm550 = typeof f.nFilm === 'number' ? f.nFilm : indexAtReference(f.nFilm).re;
   const minRatio = f.minNm / f.maxNm;
   const mapOf = (p: SceneParams) => filmMap(thicknessMapData(p.thicknessMap), minRatio);
   const check = (m: StructuralColorMaterial, p: SceneParams) => m.checkScale(0, f.maxNm * p.thicknessScale, mapOf(p));
@@ -335,7 +339,7 @@ function filmSpec(view: Omit<SceneSpec, 'variants'>, f: { nFilm: number; nSubstr
       },
       paper: {
         create: (ctx, p) => blend(new StructuralColorMaterial({
-          components: [{ tables: buildThinFilmOpdTables(f.nFilm), scaleNm: f.maxNm * p.thicknessScale, axis: 'tangent', waves: p.waves, useGlobalMap: true }],
+          components: [{ tables: buildThinFilmOpdTables(nFilm550), scaleNm: f.maxNm * p.thicknessScale, axis: 'tangent', waves: p.waves, useGlobalMap: true }],
           globalMap: mapOf(p), illuminant: p.illuminant, lightPath: p.lightPath, mode: p.mode,
           envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess, ...look,
         })),
