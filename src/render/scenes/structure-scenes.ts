@@ -9,6 +9,11 @@
  * lightPath, strength, envIntensity, shininess, shading, mode (paper mode), waves (multilayer
  * periods; the Morpho's coherent ridges; the paper films' m), thicknessScale (period or film
  * thickness multiplier), thicknessMap (films).
+ * The mirror-like scenes (multilayers, films on substrates; Blinn-Phong lobes) set mirrorLights
+ * as the bubbles do: an approximation labelled in the material — every light uses the mirror
+ * direction's OPD and cosθ, one lookup per pixel instead of one per light, which keeps their
+ * cost near three.js's MeshPhysicalMaterial (bench). The Morpho wing (a grating lit with an
+ * N·L lobe) and the discs evaluate every light.
  */
 import * as THREE from 'three';
 import type { RenderContext } from '../environment.js';
@@ -211,6 +216,7 @@ function paperMultilayer(ctx: RenderContext, layers: readonly { n: number; thick
   return new StructuralColorMaterial({
     components: [{ tables: buildThinFilmOpdTables(per.nEffective), scaleNm: per.periodNm * p.thicknessScale, axis: 'tangent', waves: p.waves, useGlobalMap: false }],
     illuminant: p.illuminant, lightPath: p.lightPath, envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess, mode: p.mode,
+    mirrorLights: true,
   });
 }
 
@@ -233,7 +239,7 @@ function multilayerSpec(name: SceneName, stack: MultilayerStack, amplitudes: Amp
         apply: (m, p) => { m.setScale(0, per.periodNm * p.thicknessScale); m.setWaves(0, p.waves); },
       },
       fresnel: {
-        create: (ctx, p) => createPhysicalMultilayerMaterial({ stack: { ...stack, repeat: p.waves }, thicknessScale: Math.min(p.thicknessScale, MULTILAYER_SCALE_MAX), illuminant: p.illuminant, lightPath: p.lightPath, envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess }),
+        create: (ctx, p) => createPhysicalMultilayerMaterial({ stack: { ...stack, repeat: p.waves }, thicknessScale: Math.min(p.thicknessScale, MULTILAYER_SCALE_MAX), illuminant: p.illuminant, lightPath: p.lightPath, envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess, mirrorLights: true }),
         key: (p) => String(p.waves),
         check: (m, p) => m.checkScale(0, p.thicknessScale),
         apply: (m, p) => m.setScale(0, p.thicknessScale),
@@ -334,14 +340,14 @@ function filmSpec(view: Omit<SceneSpec, 'variants'>, f: { nFilm: number | Disper
     ...view,
     variants: {
       fresnel: {
-        create: (ctx, p) => blend(createPhysicalFilmMaterial({ nFilm: f.nFilm, nSubstrate: f.nSubstrate, thicknessMap: thicknessMapData(p.thicknessMap), thicknessMinNm: f.minNm * p.thicknessScale, thicknessMaxNm: f.maxNm * p.thicknessScale, illuminant: p.illuminant, lightPath: p.lightPath, envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess, opdMaxNm: 5000, ...look })),
+        create: (ctx, p) => blend(createPhysicalFilmMaterial({ nFilm: f.nFilm, nSubstrate: f.nSubstrate, thicknessMap: thicknessMapData(p.thicknessMap), thicknessMinNm: f.minNm * p.thicknessScale, thicknessMaxNm: f.maxNm * p.thicknessScale, illuminant: p.illuminant, lightPath: p.lightPath, envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess, opdMaxNm: 5000, mirrorLights: true, ...look })),
         check, apply,
       },
       paper: {
         create: (ctx, p) => blend(new StructuralColorMaterial({
           components: [{ tables: buildThinFilmOpdTables(nFilm550), scaleNm: f.maxNm * p.thicknessScale, axis: 'tangent', waves: p.waves, useGlobalMap: true }],
           globalMap: mapOf(p), illuminant: p.illuminant, lightPath: p.lightPath, mode: p.mode,
-          envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess, ...look,
+          envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess, mirrorLights: true, ...look,
         })),
         check,
         apply: (m, p) => { apply(m, p); m.setWaves(0, p.waves); },
