@@ -29,7 +29,15 @@ test('accuracy report: every case, physical table ≤ 1 ΔE2000 of the exact ref
       // the issue's claim, against the CPU port of three.js's shader: at least as accurate on every case, better on average
       assert.ok(r.physicalTextureVsExact.max <= port.max && r.physicalTextureVsExact.mean < port.mean, r.id);
     } else assert.equal(r.threeIridescenceCpuPortVsExact, null);
+    if (r.id === 'anodised-titanium-dispersive') {
+      // dispersion matters: the same exact physics with the indices frozen at 550 nm is visibly off, our n(λ) table is not
+      const frozen = r.constantIndexVsExact!;
+      t.diagnostic(`${r.id}: n(550) frozen ${frozen.max.toFixed(2)} / mean ${frozen.mean.toFixed(2)}`);
+      assert.ok(frozen.max > 3, `frozen indices: ${frozen.max}`);
+      assert.ok(r.physicalTextureVsExact.max < frozen.max / 10, r.id);
+    } else assert.equal(r.constantIndexVsExact, null, r.id);
   }
+  assert.ok(report.rows.some((r) => r.id === 'anodised-titanium-dispersive'));
   assert.ok(report.notes.some((n) => /three\.js.*not measured/.test(n)));
 });
 

@@ -33,8 +33,8 @@ function cell(s: DeltaEStats | null): string {
 
 /** Plain-text table of a report. */
 export function formatAccuracyReport(r: AccuracyReport): string {
-  const head = ['case', 'paper table vs equal waves', 'paper model vs exact', 'same, Y matched', 'physical table vs exact', 'three.js CPU port vs exact', 'three.js render vs exact'];
-  const body = r.rows.map((row) => [row.id, cell(row.paperTextureVsEqualWaves), cell(row.paperVsExact), cell(row.paperVsExactLuminanceMatched), cell(row.physicalTextureVsExact), cell(row.threeIridescenceCpuPortVsExact), cell(row.threeIridescenceVsExact)]);
+  const head = ['case', 'paper table vs equal waves', 'paper model vs exact', 'same, Y matched', 'physical table vs exact', 'three.js CPU port vs exact', 'three.js render vs exact', 'n(550) frozen vs exact'];
+  const body = r.rows.map((row) => [row.id, cell(row.paperTextureVsEqualWaves), cell(row.paperVsExact), cell(row.paperVsExactLuminanceMatched), cell(row.physicalTextureVsExact), cell(row.threeIridescenceCpuPortVsExact), cell(row.threeIridescenceVsExact), cell(row.constantIndexVsExact)]);
   const widths = head.map((h, i) => Math.max(h.length, ...body.map((b) => b[i].length)));
   const line = (cols: string[]) => cols.map((c, i) => c.padEnd(widths[i])).join('  ');
   return [

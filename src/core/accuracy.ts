@@ -20,6 +20,7 @@
 import { illuminantToLinearSRGB, linearSRGBToXYZ, spectrumToXYZ, type Vec3 } from './colorimetry.js';
 import { deltaE2000, xyzToLab } from './colour-difference.js';
 import { checkComplexIndex, type Complex, type ComplexIndex } from './complex.js';
+import { indexAtReference, material, type DispersiveIndex, type MaterialName } from './dispersion.js';
 import { ParameterError } from './errors.js';
 import { fresnelPower, INDEX_550NM } from './fresnel.js';
 import { buildFresnelFilmReflectanceTexture, buildMultilayerReflectanceTexture } from './fresnel-texture.js';
@@ -41,6 +42,13 @@ export interface FilmCase {
   readonly nSubstrate: ComplexIndex;
   readonly thicknessesNm: readonly number[];
   readonly anglesDeg: readonly number[];
+  /**
+   * Dispersive film and substrate (catalogue names, dispersion.ts): the exact reference and our
+   * physical texture use n(λ); nFilm / nSubstrate then hold the 550 nm values, which the paper
+   * model's single OPD and three.js's constant iridescenceIOR / base F0 use.
+   */
+  readonly filmMaterial?: MaterialName;
+  readonly substrateMaterial?: MaterialName;
 }
 
 /** A stack case: one period × repeat, a sweep of the thickness scale factor, angles. */
@@ -72,6 +80,11 @@ export const ACCURACY_CASES: readonly AccuracyCase[] = [
   { kind: 'film', id: 'oil-on-water', label: 'oil 1.5 on water 1.33, 100–1000 nm', nOutside: 1, nFilm: INDEX_550NM.oil, nSubstrate: INDEX_550NM.water, thicknessesNm: range(100, 1000, 25), anglesDeg: [0, 45, 70] },
   { kind: 'film', id: 'tio2-on-glass', label: 'TiO2 2.5 on glass 1.5, 20–500 nm', nOutside: 1, nFilm: INDEX_550NM.titania, nSubstrate: INDEX_550NM.glass, thicknessesNm: range(20, 500, 10), anglesDeg: [0, 45, 70] },
   { kind: 'film', id: 'anodised-titanium', label: 'TiO2 2.5 on Ti 2.54+3.43i, 20–300 nm', nOutside: 1, nFilm: INDEX_550NM.titania, nSubstrate: INDEX_550NM.titanium, thicknessesNm: range(20, 300, 10), anglesDeg: [0, 45, 70] },
+  {
+    kind: 'film', id: 'anodised-titanium-dispersive', label: 'TiO2 n(λ) (Sarkar 2019) on Ti n(λ)+iκ(λ) (Johnson & Christy 1974), 20–300 nm',
+    nOutside: 1, nFilm: indexAtReference(material('tio2')).re, nSubstrate: indexAtReference(material('titanium')), filmMaterial: 'tio2', substrateMaterial: 'titanium',
+    thicknessesNm: range(20, 300, 10), anglesDeg: [0, 45, 70],
+  },
   {
     kind: 'stack', id: 'bragg-mirror', label: 'quarter-wave TiO2/SiO2 (2.4/1.46) × 8 at 550 nm on glass, scale 0.6–1.4',
     nOutside: 1, layers: [{ n: 2.4, thicknessNm: QUARTER_550(2.4) }, { n: 1.46, thicknessNm: QUARTER_550(1.46) }], repeat: 8, nSubstrate: 1.5,
@@ -207,6 +220,12 @@ export interface AccuracyRow {
   readonly threeIridescenceVsExact: DeltaEStats | null;
   /** (d') three.js's evalIridescence ported to the CPU (threeJsEvalIridescence) vs the exact reference; null for stacks. */
   readonly threeIridescenceCpuPortVsExact: DeltaEStats | null;
+  /**
+   * (e) dispersive cases only: the exact physics with the indices frozen at 550 nm (what a
+   * constant-index engine computes at best) vs the dispersive reference — what dispersion
+   * changes; null for constant-index cases.
+   */
+  readonly constantIndexVsExact: DeltaEStats | null;
   readonly samples: number;
 }
 
@@ -236,10 +255,14 @@ export async function runAccuracy(options: AccuracyOptions = {}): Promise<Accura
   const paperTexture = buildReflectanceTexture({ maxWaves: 16, illuminant });
   const rows: AccuracyRow[] = [];
   for (const c of cases) {
-    const a = new Stats(), b = new Stats(), bY = new Stats(), p = new Stats(), three = new Stats(), port = new Stats();
+    const a = new Stats(), b = new Stats(), bY = new Stats(), p = new Stats(), three = new Stats(), port = new Stats(), frozen = new Stats();
+    const dispersive = c.kind === 'film' && !!(c.filmMaterial || c.substrateMaterial);
     const ns = checkComplexIndex('nSubstrate', c.nSubstrate);
+    // what the exact reference and our physical texture use: n(λ) where the case disperses
+    const filmN: number | DispersiveIndex = c.kind === 'film' && c.filmMaterial ? material(c.filmMaterial) : c.kind === 'film' ? c.nFilm : 0;
+    const subN: Complex | DispersiveIndex = c.kind === 'film' && c.substrateMaterial ? material(c.substrateMaterial) : ns;
     let physical: TextureData;
-    if (c.kind === 'film') physical = buildFresnelFilmReflectanceTexture({ nFilm: c.nFilm, nOutside: c.nOutside, nSubstrate: ns, illuminant });
+    if (c.kind === 'film') physical = buildFresnelFilmReflectanceTexture({ nFilm: filmN, nOutside: c.nOutside, nSubstrate: subN, illuminant });
     else physical = buildMultilayerReflectanceTexture({ stack: { nOutside: c.nOutside, layers: c.layers, repeat: c.repeat, nSubstrate: ns }, illuminant });
     const sweep = c.kind === 'film' ? c.thicknessesNm : c.scales;
     for (const thetaDeg of c.anglesDeg) {
@@ -249,7 +272,7 @@ export async function runAccuracy(options: AccuracyOptions = {}): Promise<Accura
         let exact: Float64Array, opdNm: number, waves: number, u: number;
         if (c.kind === 'film') {
           // Reference for a film: the TMM with one layer (its own code path).
-          exact = multilayerSpectra({ nOutside: c.nOutside, layers: [{ n: c.nFilm, thicknessNm: x }], repeat: 1, nSubstrate: ns }, cosThetaI).reflectance;
+          exact = multilayerSpectra({ nOutside: c.nOutside, layers: [{ n: filmN, thicknessNm: x }], repeat: 1, nSubstrate: subN }, cosThetaI).reflectance;
           const cosThetaF = Math.sqrt(1 - ((c.nOutside * sinThetaI) / c.nFilm) ** 2);
           opdNm = 2 * c.nFilm * x * cosThetaF;
           waves = 2;
@@ -273,6 +296,10 @@ export async function runAccuracy(options: AccuracyOptions = {}): Promise<Accura
         a.add(deltaE2000(labOfTexel(sampleBilinear(paperTexture, Math.abs(opdNm), waves)), equalLab));
         b.add(deltaE2000(equalLab, exactLab));
         p.add(deltaE2000(labOfTexel(sampleBilinear(physical, u, cosThetaI)), exactLab));
+        if (c.kind === 'film' && dispersive) {
+          const constant = multilayerSpectra({ nOutside: c.nOutside, layers: [{ n: c.nFilm, thicknessNm: x }], repeat: 1, nSubstrate: ns }, cosThetaI).reflectance;
+          frozen.add(deltaE2000(lab(spectrumToXYZ(constant, illuminant)), exactLab));
+        }
         if (c.kind === 'film') {
           const rgb = threeIridescenceCpuProbe({ caseId: c.id, nOutside: c.nOutside, nFilm: c.nFilm, nSubstrate: ns, thicknessNm: x, thetaDeg, illuminant: illuminant.name });
           port.add(deltaE2000(labOfTexel(rgb), exactLab));
@@ -288,12 +315,13 @@ export async function runAccuracy(options: AccuracyOptions = {}): Promise<Accura
       paperTextureVsEqualWaves: a.done(), paperVsExact: b.done(), paperVsExactLuminanceMatched: bY.done(), physicalTextureVsExact: p.done(),
       threeIridescenceVsExact: c.kind === 'film' && options.threeIridescence ? three.done() : null,
       threeIridescenceCpuPortVsExact: c.kind === 'film' ? port.done() : null,
+      constantIndexVsExact: dispersive ? frozen.done() : null,
       samples: a.count,
     });
   }
   const notes = [
     'paper texture: buildReflectanceTexture (6144 × 16, bilinear) vs equalWavesSpectrum (m = 2 for a film, m = repeat for a stack, Δ of one period)',
-    'exact reference: films by the transfer-matrix method (multilayer.ts), stacks by Rouard\'s recursive Airy method (thin-film-airy.ts); s and p averaged; constant indices (550 nm values)',
+    'exact reference: films by the transfer-matrix method (multilayer.ts), stacks by Rouard\'s recursive Airy method (thin-film-airy.ts); s and p averaged; constant indices (550 nm values), except the dispersive case (n(λ) from dispersion.ts; the paper model and three.js get its 550 nm values, the only ones they take)',
     'physical texture: film R(Δ, cosθi) 1024 × 32, stack R(scale, cosθi) 1024 × 64 (fresnel-texture.ts defaults), bilinear lookup',
     'three.js CPU port: threeJsEvalIridescence, a line-by-line port of three.js r187 evalIridescence (Belcour & Barla 2017), Fresnel colour × the light\'s RGB; dielectric base F0 from n_s, metal base F0 from |r|² at normal incidence',
     options.threeIridescence
