@@ -15,7 +15,7 @@ import { openHarness, type HarnessSession } from '../node/browser.js';
 import { action, parseNumberOption, UsageError } from './errors.js';
 
 // kept in step with src/render/scenes/common.ts SCENE_NAMES (that module imports three.js, which the CLI does not load)
-export const RENDER_SCENES = ['soap-bubble', 'star-bubble', 'cd', 'dvd', 'bluray', 'morpho-wing', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium'] as const;
+export const RENDER_SCENES = ['soap-bubble', 'star-bubble', 'cd', 'dvd', 'bluray', 'morpho-wing', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium', 'holographic-foil'] as const;
 /** Scenes without a thickness (the discs). */
 const DISC_SCENES: readonly string[] = ['cd', 'dvd', 'bluray'];
 /** Scenes whose thickness comes from a map. */
@@ -221,7 +221,7 @@ export function registerRender(program: Command): void {
     .option('--shading <mode>', 'per-pixel | per-vertex OPD (default per-pixel)')
     .option('--amplitudes <model>', 'paper (equal waves) | fresnel (physical: Airy sum, transfer matrices); default: the scene\'s (paper for the bubbles and discs, fresnel for the multilayers, films on substrates and the Morpho wing)')
     .option('--light-path <path>', 'paper (texture under E × light RGB) | exact (texture under the light\'s spectrum) (default paper)')
-    .option('--waves <m>', 'equal waves m of the paper mode, periods of a multilayer, coherent ridges of the Morpho wing, 1 … 32 (default: the scene\'s)')
+    .option('--waves <m>', 'equal waves m of the paper mode, periods of a multilayer, coherent ridges of the Morpho wing, grooves of the holographic foil, 1 … 32 (default: the scene\'s)')
     .action(action(async (opts: RenderOptions) => {
       if ((opts.scene === undefined) === (opts.gltf === undefined)) throw new ParameterError('--scene', 'give exactly one of --scene <name> or --gltf <file.glb>');
       if (opts.gltf !== undefined) {

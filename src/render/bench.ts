@@ -135,7 +135,7 @@ export async function runBench(options: { sizes?: number[]; frames?: number; war
 }
 
 /** The scenes runStructureBench times (the bubbles are runBench's). */
-export const STRUCTURE_BENCH_SCENES: readonly SceneName[] = ['cd', 'dvd', 'morpho-wing', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium'];
+export const STRUCTURE_BENCH_SCENES: readonly SceneName[] = ['cd', 'dvd', 'morpho-wing', 'holographic-foil', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium'];
 
 export interface StructureBenchResult {
   scene: SceneName;

@@ -19,7 +19,7 @@ let s: HarnessSession;
 before(async () => { s = await session(); });
 after(async () => { await s?.close(); });
 
-const NEW_SCENES = ['dvd', 'bluray', 'morpho-wing', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium'] as const;
+const NEW_SCENES = ['dvd', 'bluray', 'morpho-wing', 'holographic-foil', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium'] as const;
 
 test('every new scene renders with no WebGL or page error and shows saturated structural colour', async () => {
   for (const scene of NEW_SCENES) {
@@ -188,4 +188,34 @@ test('Morpho wing: the lamellae\'s blue; incoherent ridges (default) spread it e
   assert.ok(wing.length > 500, 'the wing covers the frame');
   assert.ok(a.blueFraction > 0.9, 'the default wing is blue');
   assert.ok(b.cv > 2 * a.cv, 'an ideal ridge grating concentrates the light into orders');
+});
+
+test('holographic foil (a lacquer film on an aluminium grating): the grooves spread a rainbow, the lacquer tints it, one groove leaves the film\'s colour alone', async () => {
+  const shot = async (params: Record<string, unknown>) => {
+    const r = await call<{ data: number[]; errors: string[] }>(s, 'renderFloat', { scene: 'holographic-foil', width: 48, height: 48, params: { envIntensity: 0, ...params } });
+    assert.deepEqual(r.errors, []);
+    return r.data;
+  };
+  const foil = await shot({}), thicker = await shot({ thicknessScale: 1.6 }), oneGroove = await shot({ waves: 1 });
+  const hueBins = (d: number[]) => {
+    const bins = new Set<number>();
+    for (let i = 0; i < d.length; i += 4) {
+      const c = [d[i], d[i + 1], d[i + 2]].map((v) => Math.max(0, v));
+      const m = Math.max(...c);
+      if (m < 0.05) continue;
+      const [h, sat] = hsv(...(c.map((v) => (v * 255) / m) as [number, number, number]));
+      if (sat > 0.4) bins.add(Math.floor(h / 30));
+    }
+    return bins.size;
+  };
+  let lit = 0, dThick = 0;
+  for (let i = 0; i < foil.length; i += 4) {
+    if (Math.max(foil[i], foil[i + 1], foil[i + 2]) < 0.05) continue;
+    lit++;
+    dThick += deltaE([foil[i], foil[i + 1], foil[i + 2]].map((v) => Math.max(0, v)), [thicker[i], thicker[i + 1], thicker[i + 2]].map((v) => Math.max(0, v)), 'D65');
+  }
+  console.log(`# holographic foil: ${hueBins(foil)} saturated hue bins with 8 grooves, ${hueBins(oneGroove)} with 1; lacquer 250 → 400 nm: mean ΔE2000 ${(dThick / lit).toFixed(2)} over ${lit} lit px`);
+  assert.ok(hueBins(foil) >= 6, 'the grooves spread a rainbow');
+  assert.ok(hueBins(oneGroove) < hueBins(foil), 'with one groove there is no grating dispersion, only the lacquer film');
+  assert.ok(dThick / lit > 0.5, 'the lacquer thickness changes the colour');
 });

@@ -11,7 +11,7 @@ import { SHADING_MODES, COLOUR_MODES, LIGHT_PATHS, type ColourMode, type LightPa
 export type Amplitudes = 'paper' | 'fresnel';
 export const AMPLITUDES: readonly Amplitudes[] = ['paper', 'fresnel'];
 
-export const SCENE_NAMES = ['soap-bubble', 'star-bubble', 'cd', 'dvd', 'bluray', 'morpho-wing', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium'] as const;
+export const SCENE_NAMES = ['soap-bubble', 'star-bubble', 'cd', 'dvd', 'bluray', 'morpho-wing', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium', 'holographic-foil'] as const;
 export type SceneName = (typeof SCENE_NAMES)[number];
 
 /** Every parameter of the scenes (the viewer's panel, the CLI's options). */

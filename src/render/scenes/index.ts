@@ -19,4 +19,5 @@ export const SCENES: Record<SceneName, SceneFactory> = {
   'dielectric-mirror': createStructureScene('dielectric-mirror'),
   'oil-slick': createStructureScene('oil-slick'),
   'anodised-titanium': createStructureScene('anodised-titanium'),
+  'holographic-foil': createStructureScene('holographic-foil'),
 };

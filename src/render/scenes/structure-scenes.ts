@@ -1,7 +1,8 @@
 /**
  * Multilayer, combined and physical-film scenes (issue 4 items 2–3), all on the same generic
  * StructuralColorMaterial: a Morpho wing (chitin/air multilayer × ridge grating, physical:
- * combined.ts's product texture), a jewel beetle and a dielectric mirror (multilayers: the
+ * combined.ts's product texture), a holographic foil (a lacquer film × an aluminium grating, the
+ * same way), a jewel beetle and a dielectric mirror (multilayers: the
  * physical transfer-matrix table R(s, cosθi), or the paper's m equal waves per period), an oil
  * slick on wet asphalt and anodised titanium (films on water / on a metal, with dispersive
  * indices: the Airy sum, or the paper's equal waves), and the DVD / Blu-ray discs (cd.ts). `amplitudes` switches the model at
@@ -18,7 +19,7 @@
 import * as THREE from 'three';
 import type { RenderContext } from '../environment.js';
 import {
-  buildCombinedTexture, buildGratingOpdTables, buildThinFilmOpdTables, equalWavePeriod, indexAtReference, material, ParameterError, parseIlluminant, type DispersiveIndex, type IndexOrMaterial, type MultilayerStack, type TextureData,
+  buildCombinedTexture, buildGratingOpdTables, buildThinFilmOpdTables, checkNumber, equalWavePeriod, indexAtReference, material, ParameterError, parseIlluminant, type DispersiveIndex, type IndexOrMaterial, type MultilayerStack, type TextureData,
 } from '../../core/index.js';
 import { StructuralColorMaterial } from '../structural-color-material.js';
 import { createPhysicalFilmMaterial, createPhysicalMultilayerMaterial, MULTILAYER_SCALE_MAX, physicalThicknessMap } from '../physical-structures.js';
@@ -84,6 +85,37 @@ function morphoData(ridgeWaves: number, illuminant: string): TextureData {
     morphoTextures.set(key, t);
   }
   return t;
+}
+
+/**
+ * Holographic foil (a film on a grating, issue 4 item 3): an embossed aluminium grating (pitch
+ * 1000 nm, FOIL_GRATING_WAVES coherent grooves) under a lacquer film (n 1.5, 250 nm), our
+ * choices for a generic metallised foil. Element factor = the lacquer on dispersive aluminium
+ * (Rakić 1998) by the Airy sum, array factor = the grooves.
+ */
+export const FOIL_PITCH_NM = 1000;
+export const FOIL_GRATING_WAVES = 8;
+export const FOIL_LACQUER = { nFilm: 1.5, thicknessNm: 250 } as const;
+const foilTextures = new Map<string, TextureData>();
+/** The foil's combined table R(Δg, cosθe) for m grooves, a lacquer thickness and a light (~1 s each, cached per page). */
+function foilData(waves: number, lacquerNm: number, illuminant: string): TextureData {
+  const key = `${waves}|${lacquerNm}|${illuminant}`;
+  let t = foilTextures.get(key);
+  if (!t) {
+    t = buildCombinedTexture({ waves, element: { kind: 'film', film: { nFilm: FOIL_LACQUER.nFilm, nSubstrate: material('aluminium'), thicknessNm: lacquerNm } }, illuminant });
+    foilTextures.set(key, t);
+  }
+  return t;
+}
+
+/** A foil sheet bent in two waves (so the grooves meet the light at many angles), 2.4 × 1.6, grooves along Y (U = +X). */
+export function createFoilGeometry(): THREE.BufferGeometry {
+  const g = new THREE.PlaneGeometry(2.4, 1.6, 96, 64);
+  const pos = g.attributes.position;
+  for (let i = 0; i < pos.count; i++) pos.setZ(i, 0.18 * Math.sin(Math.PI * pos.getX(i)) + 0.08 * Math.cos(1.5 * Math.PI * pos.getY(i)));
+  g.computeVertexNormals();
+  g.computeTangents();
+  return g;
 }
 
 const filmMaps = new Map<string, WeakMap<TextureData, TextureData>>();
@@ -291,6 +323,25 @@ const SPECS: Record<string, SceneSpec> = {
       },
     },
   },
+  'holographic-foil': {
+    name: 'holographic-foil', background: 0x101216, distance: 3.6, azimuthDeg: 0, elevationDeg: 10,
+    // waves = the grooves that interfere; thicknessScale = the lacquer thickness multiplier
+    initial: { strength: 1.2, envIntensity: 0.35, shininess: 0, thicknessScale: 1, waves: FOIL_GRATING_WAVES, amplitudes: 'fresnel' },
+    geometry: createFoilGeometry,
+    variants: {
+      fresnel: {
+        create: (ctx, p) => new StructuralColorMaterial({
+          components: [{ tables: buildGratingOpdTables(), scaleNm: FOIL_PITCH_NM, axis: 'tangent', waves: 1, useGlobalMap: false }],
+          reflectanceSource: (illuminant) => foilData(p.waves, FOIL_LACQUER.thicknessNm * p.thicknessScale, illuminant), reflectanceAxis: 'cos', lightPath: p.lightPath,
+          illuminant: p.illuminant, envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess, side: THREE.DoubleSide,
+        }),
+        key: (p) => `${p.waves}|${p.thicknessScale}`,
+        // the lacquer is an element factor (built into the table): its thickness is checked by the core (≤ 1 mm)
+        check: (_m, p) => { checkNumber('thicknessScale', p.thicknessScale, { min: 0, max: 8, minExclusive: true }); },
+        apply: () => {},
+      },
+    },
+  },
   // both multilayers switch between the paper's equal waves and the physical transfer matrices;
   // both open in the physical mode (the one without the paper's missing half-wave loss)
   'jewel-beetle': multilayerSpec('jewel-beetle', JEWEL_BEETLE_STACK, 'fresnel', sphere(0.7, 0.55, 1.2), { distance: 4.4, azimuthDeg: 30, elevationDeg: 30 }),
@@ -356,6 +407,6 @@ function filmSpec(view: Omit<SceneSpec, 'variants'>, f: { nFilm: number | Disper
   };
 }
 
-export function createStructureScene(name: 'morpho-wing' | 'jewel-beetle' | 'dielectric-mirror' | 'oil-slick' | 'anodised-titanium') {
+export function createStructureScene(name: 'morpho-wing' | 'jewel-beetle' | 'dielectric-mirror' | 'oil-slick' | 'anodised-titanium' | 'holographic-foil') {
   return (ctx: RenderContext, params: Partial<SceneParams> = {}): StructuralScene => buildScene(ctx, SPECS[name], params);
 }
