@@ -65,7 +65,7 @@ test('viewer: physical amplitudes, the exact light path, the D65 | F11 split vie
   await page.check(`input[aria-labelledby="${split}"]`);
   await page.waitForTimeout(1500);
   await page.waitForFunction(() => /exact|fresnel|soap-bubble/.test(document.getElementById('status')?.textContent ?? ''));
-  for (const scene of ['morpho-wing', 'oil-slick', 'dvd']) {
+  for (const scene of ['morpho-wing', 'holographic-foil', 'oil-slick', 'dvd']) {
     await select('scene', scene);
     await page.waitForFunction((n) => (document.getElementById('status')?.textContent ?? '').startsWith(n), scene);
   }
