@@ -5,7 +5,7 @@
  */
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import type { HarnessSession } from '../../src/node/browser.js';
+import type { HarnessSession } from '../../src/apps/node/browser.js';
 import { call, cpuFilmRGB, deltaE, percentile, session } from './helpers.js';
 import { equalWavesSpectrum, parseIlluminant, singleSlitIntensity, spectrumToXYZ, xyzToLinearSRGB } from '../../src/core/index.js';
 

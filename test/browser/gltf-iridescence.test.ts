@@ -10,7 +10,7 @@ import assert from 'node:assert/strict';
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import type { HarnessSession } from '../../src/node/browser.js';
+import type { HarnessSession } from '../../src/apps/node/browser.js';
 import { airyFilmReflectanceSpectrum, fresnelPower, parseIlluminant, spectrumToXYZ, xyzToLinearSRGB } from '../../src/core/index.js';
 import { call, decodePng, deltaE, pixel, session } from './helpers.js';
 
@@ -118,7 +118,7 @@ test('viewer: a .glb chosen through the file input is shown and reported; a non-
   page.on('pageerror', (e) => errors.push(e.message));
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   try {
-    await page.goto(`${s.server.url}index.html`);
+    await page.goto(`${s.server.url}viewer/index.html`);
     await page.waitForFunction(() => /soap-bubble/.test(document.getElementById('status')?.textContent ?? ''), undefined, { timeout: 120_000 });
     const labels = await page.$$eval('.lil-gui .lil-name', (els) => els.map((e) => e.textContent));
     assert.ok(labels.includes('open .glb (or drop one)'));

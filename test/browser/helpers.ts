@@ -3,7 +3,7 @@
  * the vite-built harness page), PNG decoding, colour statistics and the CPU reference colour.
  */
 import { PNG } from 'pngjs';
-import { openHarness, type HarnessSession } from '../../src/node/browser.js';
+import { openHarness, type HarnessSession } from '../../src/apps/node/browser.js';
 import {
   deltaE2000, equalWavesSpectrum, linearSRGBToXYZ, parseIlluminant, spectrumToXYZ, thinFilmOpd, xyzToLab, xyzToLinearSRGB, SAMPLE_COUNT,
 } from '../../src/core/index.js';

@@ -6,7 +6,7 @@
  */
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import type { HarnessSession } from '../../src/node/browser.js';
+import type { HarnessSession } from '../../src/apps/node/browser.js';
 import { call, cpuFilmRGB, deltaE, session } from './helpers.js';
 import {
   airyFilmReflectanceSpectrum, compareLightPaths, indexAtReference, material, equalWavesSpectrum, illuminantToLinearSRGB, parseIlluminant, spectrumToXYZ, thinFilmOpd, xyzToLinearSRGB,

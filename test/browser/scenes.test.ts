@@ -9,7 +9,7 @@ import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import type { HarnessSession } from '../../src/node/browser.js';
+import type { HarnessSession } from '../../src/apps/node/browser.js';
 import { call, decodePng, encodePng, hsv, pixel, session, type Image } from './helpers.js';
 
 const GOLDEN_DIR = fileURLToPath(new URL('../golden/', import.meta.url));

@@ -7,9 +7,9 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readdirSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { assembleShaderFrom } from '../../src/render/shader-include.js';
+import { assembleShaderFrom } from '../../src/three/shader-include.js';
 
-const DIR = fileURLToPath(new URL('../../src/render/glsl/', import.meta.url));
+const DIR = fileURLToPath(new URL('../../src/three/glsl/', import.meta.url));
 const LIB: Record<string, string> = Object.fromEntries(readdirSync(DIR).filter((f) => f.endsWith('.glsl')).map((f) => [f, readFileSync(DIR + f, 'utf8')]));
 
 test('every GLSL file starts with a header comment naming it and holds at most one function', () => {

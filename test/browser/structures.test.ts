@@ -7,7 +7,7 @@
  */
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import type { HarnessSession } from '../../src/node/browser.js';
+import type { HarnessSession } from '../../src/apps/node/browser.js';
 import { call, decodePng, deltaE, hsv, pixel, session } from './helpers.js';
 import { equalWavePeriod, multilayerSpectra, parseIlluminant, SAMPLE_COUNT, spectrumToXYZ, xyzToLinearSRGB } from '../../src/core/index.js';
 // the scenes' stacks (src/render/scenes/structure-scenes.ts; not imported: it loads the vite-only shader library)

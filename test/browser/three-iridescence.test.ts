@@ -8,9 +8,9 @@
  */
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import type { HarnessSession } from '../../src/node/browser.js';
-import { accuracyFilmQueries, createBrowserThreeIridescenceProbe, threeIridescenceCase } from '../../src/node/three-iridescence-probe.js';
-import { runAccuracy, threeIridescenceCpuProbe, type ThreeIridescenceQuery } from '../../src/core/accuracy.js';
+import type { HarnessSession } from '../../src/apps/node/browser.js';
+import { accuracyFilmQueries, createBrowserThreeIridescenceProbe, threeIridescenceCase } from '../../src/apps/node/three-iridescence-probe.js';
+import { runAccuracy, threeIridescenceCpuProbe, type ThreeIridescenceQuery } from '../../src/core/measure/accuracy.js';
 import { ParameterError } from '../../src/core/index.js';
 import { deltaE, session } from './helpers.js';
 
@@ -76,7 +76,7 @@ test('`accuracy --three-source`: cpu-port leaves the render column empty; a bad 
   const { spawnSync } = await import('node:child_process');
   const { fileURLToPath } = await import('node:url');
   const ROOT = fileURLToPath(new URL('../..', import.meta.url));
-  const run = (args: string[], env: Record<string, string> = {}) => spawnSync(process.execPath, ['dist/cli/main.js', 'accuracy', ...args], { cwd: ROOT, encoding: 'utf8', env: { ...process.env, ...env } });
+  const run = (args: string[], env: Record<string, string> = {}) => spawnSync(process.execPath, ['dist/apps/cli/main.js', 'accuracy', ...args], { cwd: ROOT, encoding: 'utf8', env: { ...process.env, ...env } });
   const cpu = run(['--json', '--cases', 'oil-on-water', '--three-source', 'cpu-port']);
   assert.equal(cpu.status, 0, cpu.stderr);
   const j = JSON.parse(cpu.stdout);

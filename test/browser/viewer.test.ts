@@ -5,7 +5,7 @@
  */
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { launchBrowser, startStaticServer, type StaticServer } from '../../src/node/browser.js';
+import { launchBrowser, startStaticServer, type StaticServer } from '../../src/apps/node/browser.js';
 import type { Browser, Page } from 'playwright-core';
 
 let server: StaticServer, browser: Browser, page: Page;
@@ -17,7 +17,7 @@ before(async () => {
   page.on('pageerror', (e) => errors.push(e.message));
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.setDefaultTimeout(120_000);
-  await page.goto(`${server.url}index.html`);
+  await page.goto(`${server.url}viewer/index.html`);
 });
 after(async () => { await browser?.close(); await server?.close(); });
 

@@ -1,0 +1,54 @@
+/**
+ * `structural-color bench [--json]`: the soap bubble at 512² and 1024² with every material mode
+ * interleaved in one page, then each structure scene against a plain MeshPhysicalMaterial on
+ * the same mesh (src/render/bench.ts): median frame times and their ratio to three.js's
+ * MeshPhysicalMaterial measured in the same run; then the anti-aliasing error. Run it when
+ * nothing else heavy runs: the renderer is software (SwiftShader) and shares the machine's cores.
+ */
+import type { Command } from 'commander';
+import { checkInteger } from '../../core/errors.js';
+import { openHarnessForCli } from './render.js';
+import { action, parseNumberOption } from './errors.js';
+
+interface BenchOptions { json?: boolean; frames?: string; sizes?: string }
+interface Row { mode: string; size: number; median_ms: number; ratio_to_three_physical: number; frames: number }
+interface AliasingRow { case: string; size: number; mean_de_unfiltered: number; mean_de_filtered: number; pixels: number }
+interface StructureRow { scene: string; amplitudes: string; size: number; median_ms: number; three_physical_ms: number; ratio_to_three_physical: number; frames: number }
+
+export function registerBench(program: Command): void {
+  program
+    .command('bench')
+    .description('Benchmark the soap bubble (structural-color: paper, exact light, unfiltered, physical, physical with transmission; spectral reference; three.js iridescence / physical), every structure scene vs three.js physical, and the anti-aliasing error vs a 16-spp reference')
+    .option('--json', 'print {"results":[{mode,size,median_ms,ratio_to_three_physical}],"structures":[{scene,amplitudes,size,median_ms,three_physical_ms,ratio_to_three_physical}],"aliasing":[{case,size,mean_de_unfiltered,mean_de_filtered,pixels}]}')
+    .option('--frames <n>', 'timed frames per mode and size, 3 … 1000 (default 15)')
+    .option('--sizes <list>', 'comma-separated square sizes in px (default 512,1024)')
+    .action(action(async (opts: BenchOptions) => {
+      const frames = checkInteger('--frames', parseNumberOption('--frames', opts.frames) ?? 15, 3, 1000);
+      const sizes = (opts.sizes ?? '512,1024').split(',').map((t) => checkInteger('--sizes', parseNumberOption('--sizes', t), 16, 4096));
+      const session = await openHarnessForCli();
+      let rows: Row[];
+      let aliasing: AliasingRow[];
+      let structures: StructureRow[];
+      try {
+        rows = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runBench(o: unknown): Promise<Row[]> } }).structuralColor.runBench(o), { sizes, frames });
+        structures = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runStructureBench(o: unknown): Promise<StructureRow[]> } }).structuralColor.runStructureBench(o), { sizes, frames });
+        // anti-aliasing error against a 16-spp (4×4 supersampled) reference, 96² (see src/render/bench.ts runAliasing)
+        aliasing = await session.page.evaluate(() => (window as unknown as { structuralColor: { runAliasing(o: unknown): AliasingRow[] } }).structuralColor.runAliasing({ size: 96 }));
+        if (session.pageErrors.length) throw new Error(session.pageErrors.join('; '));
+      } finally {
+        await session.close();
+      }
+      if (opts.json) {
+        process.stdout.write(`${JSON.stringify({ results: rows.map(({ mode, size, median_ms, ratio_to_three_physical }) => ({ mode, size, median_ms, ratio_to_three_physical })), structures: structures.map(({ frames: _f, ...r }) => r), aliasing })}\n`);
+        return;
+      }
+      process.stdout.write('soap bubble: mode                   size   median ms   × three-physical\n');
+      for (const r of rows) process.stdout.write(`${r.mode.padEnd(36)} ${String(r.size).padStart(5)} ${r.median_ms.toFixed(2).padStart(11)} ${r.ratio_to_three_physical.toFixed(2).padStart(18)}\n`);
+      process.stdout.write(`(${frames} frames per mode and size, interleaved; SwiftShader software WebGL2)\n`);
+      process.stdout.write('\nstructure scenes: scene (amplitudes)    size   median ms   three-physical ms   × three-physical\n');
+      for (const r of structures) process.stdout.write(`${`${r.scene} (${r.amplitudes})`.padEnd(36)} ${String(r.size).padStart(5)} ${r.median_ms.toFixed(2).padStart(11)} ${r.three_physical_ms.toFixed(2).padStart(19)} ${r.ratio_to_three_physical.toFixed(2).padStart(18)}\n`);
+      process.stdout.write('(each scene\'s structural material vs a plain MeshPhysicalMaterial on the same mesh, interleaved)\n');
+      process.stdout.write('\nanti-aliasing: mean ΔE2000 vs 16-spp reference (4×4 supersampled, box-downsampled)\ncase                 size   unfiltered   filtered   pixels\n');
+      for (const a of aliasing) process.stdout.write(`${a.case.padEnd(20)} ${String(a.size).padStart(5)} ${a.mean_de_unfiltered.toFixed(3).padStart(12)} ${a.mean_de_filtered.toFixed(3).padStart(10)} ${String(a.pixels).padStart(8)}\n`);
+    }));
+}

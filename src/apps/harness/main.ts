@@ -1,0 +1,11 @@
+/**
+ * Entry of the headless harness page: exposes the page API (src/render/harness.ts) and the
+ * benchmark as `window.structuralColor` for `render`, the browser tests and `bench`.
+ */
+import * as harness from './harness.js';
+import { runAliasing, runBench, runStructureBench } from './bench.js';
+import * as pageExtras from './three-iridescence-readback.js';
+import * as gltfPage from './gltf-harness.js';
+
+const api = { ...harness, ...pageExtras, ...gltfPage, runBench, runStructureBench, runAliasing, ready: true };
+(window as unknown as { structuralColor: typeof api }).structuralColor = api;

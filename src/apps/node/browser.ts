@@ -1,0 +1,123 @@
+/**
+ * Node-side browser plumbing for `render`, `bench` and the browser tests: a static file server
+ * on 127.0.0.1 for the vite build of the pages (dist/web, made by `npm run build`), and headless
+ * Chromium through playwright-core with a software WebGL2 (SwiftShader through ANGLE; its
+ * output is bit-identical from run to run, which the golden-image tests rely on).
+ */
+import { createServer, type Server } from 'node:http';
+import { readFile, stat } from 'node:fs/promises';
+import { existsSync } from 'node:fs';
+import { extname, join, normalize, resolve, sep } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import type { Browser, Page } from 'playwright-core';
+
+/** The package root (three levels above dist/apps/node or src/apps/node). */
+export const PACKAGE_ROOT = resolve(fileURLToPath(new URL('.', import.meta.url)), '..', '..', '..');
+/** Where `vite build` puts the pages: WEB_ROOT/harness/index.html and WEB_ROOT/viewer/index.html. */
+export const WEB_ROOT = join(PACKAGE_ROOT, 'dist', 'web');
+/** The harness page, relative to WEB_ROOT (and to the static server's URL). */
+export const HARNESS_PAGE = 'harness/index.html';
+/** The viewer page, relative to WEB_ROOT. */
+export const VIEWER_PAGE = 'viewer/index.html';
+
+/** One line saying what to install when playwright-core is absent (it is an optional peer dependency). */
+export const PLAYWRIGHT_MISSING = 'this command drives headless Chromium: install playwright-core next to structural-color (npm install playwright-core) and Debian\'s chromium (apt-get install chromium), or set CHROMIUM_PATH';
+
+/** Thrown when a command that needs a browser cannot have one; its message is one line. */
+export class BrowserUnavailableError extends Error {
+  constructor(message: string) { super(message); this.name = 'BrowserUnavailableError'; }
+}
+
+/** playwright-core, loaded only when a command drives a browser. */
+async function loadChromium(): Promise<typeof import('playwright-core').chromium> {
+  try {
+    return (await import('playwright-core')).chromium;
+  } catch {
+    throw new BrowserUnavailableError(PLAYWRIGHT_MISSING);
+  }
+}
+
+const TYPES: Record<string, string> = {
+  '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.css': 'text/css', '.json': 'application/json',
+  '.png': 'image/png', '.wasm': 'application/wasm', '.map': 'application/json',
+};
+
+export interface StaticServer { url: string; close(): Promise<void> }
+
+/** Serves `root` on 127.0.0.1 at a free port; only files under root, GET/HEAD only. */
+export async function startStaticServer(root = WEB_ROOT): Promise<StaticServer> {
+  if (!existsSync(join(root, HARNESS_PAGE))) throw new BrowserUnavailableError(`${join(root, HARNESS_PAGE)} not found: run \`npm run build\` first (it builds the pages with vite)`);
+  const base = resolve(root);
+  const server: Server = createServer(async (req, res) => {
+    try {
+      const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
+      const file = normalize(join(base, path === '/' ? 'index.html' : path));
+      if (!file.startsWith(base + sep)) { res.writeHead(403).end(); return; }
+      const st = await stat(file);
+      if (!st.isFile()) { res.writeHead(404).end(); return; }
+      res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-store' });
+      res.end(req.method === 'HEAD' ? undefined : await readFile(file));
+    } catch {
+      res.writeHead(404).end();
+    }
+  });
+  await new Promise<void>((ok, fail) => { server.once('error', fail); server.listen(0, '127.0.0.1', () => ok()); });
+  const addr = server.address();
+  const port = typeof addr === 'object' && addr ? addr.port : 0;
+  return { url: `http://127.0.0.1:${port}/`, close: () => new Promise((ok) => server.close(() => ok())) };
+}
+
+/** Chromium's path: $CHROMIUM_PATH, else Debian's /usr/bin/chromium. */
+export function chromiumPath(): string {
+  return process.env.CHROMIUM_PATH || '/usr/bin/chromium';
+}
+
+/**
+ * Launches headless Chromium with WebGL2 on SwiftShader. Not passed: --disable-gpu and
+ * --disable-software-rasterizer (either would leave no WebGL at all on a GPU-less machine).
+ */
+export async function launchBrowser(): Promise<Browser> {
+  const executablePath = chromiumPath();
+  const chromium = await loadChromium();
+  if (!existsSync(executablePath)) throw new BrowserUnavailableError(`Chromium not found at ${executablePath}: install it (bash scripts/ensure-chromium.sh) or set CHROMIUM_PATH`);
+  return chromium.launch({
+    executablePath,
+    headless: true,
+    args: [
+      '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist',
+      '--disable-background-networking', '--disable-component-update', '--no-first-run', '--disable-sync',
+      '--disable-default-apps', '--disable-extensions', '--mute-audio',
+    ],
+  });
+}
+
+export interface HarnessSession {
+  browser: Browser;
+  page: Page;
+  server: StaticServer;
+  /** Console errors and page errors seen so far. */
+  pageErrors: string[];
+  close(): Promise<void>;
+}
+
+/** Browser + static server + the harness page loaded and ready (window.structuralColor). */
+export async function openHarness(): Promise<HarnessSession> {
+  const server = await startStaticServer();
+  let browser: Browser | null = null;
+  try {
+    browser = await launchBrowser();
+    const page = await browser.newPage();
+    const pageErrors: string[] = [];
+    page.on('pageerror', (e) => pageErrors.push(`pageerror: ${e.message}`));
+    page.on('console', (m) => { if (m.type() === 'error') pageErrors.push(`console: ${m.text()}`); });
+    page.setDefaultTimeout(240_000);
+    await page.goto(`${server.url}${HARNESS_PAGE}`);
+    await page.waitForFunction(() => (window as unknown as { structuralColor?: { ready: boolean } }).structuralColor?.ready === true);
+    const b = browser;
+    return { browser: b, page, server, pageErrors, close: async () => { await b.close(); await server.close(); } };
+  } catch (e) {
+    await browser?.close();
+    await server.close();
+    throw e;
+  }
+}

@@ -1,0 +1,169 @@
+/**
+ * The viewer (`npm start`): the paper's scenes with an orbit camera, a lil-gui panel for every
+ * parameter, an FPS readout and a screenshot button. Opens on the soap bubble. It renders with
+ * the same scene code as `structural-color render` (src/render/scenes).
+ */
+import * as THREE from 'three';
+import GUI from 'lil-gui';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { ILLUMINANT_NAMES, ParameterError, THICKNESS_MAP_NAMES } from '../../core/index.js';
+import { createRenderContext } from '../../three/environment.js';
+import { DEFAULT_PARAMS, SCENES, SCENE_NAMES, placeCamera, type SceneName, type SceneParams, type StructuralScene } from '../scenes/index.js';
+
+const canvas = document.getElementById('view') as HTMLCanvasElement;
+const fpsEl = document.getElementById('fps')!;
+const statusEl = document.getElementById('status')!;
+const status = (text: string, error = false) => { statusEl.textContent = text; statusEl.className = error ? 'error' : ''; };
+
+const ctx = createRenderContext(canvas, { antialias: true, preserveDrawingBuffer: false });
+const renderer = ctx.renderer;
+renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+
+let current: StructuralScene | null = null;
+let controls: OrbitControls | null = null;
+const ui = {
+  scene: 'soap-bubble' as SceneName,
+  illuminantKind: 'D65',
+  blackbodyK: 6500,
+  screenshot: () => screenshot(),
+  /** Split view: left half under D65, right half under F11 (the light-path comparison, issue 4 item 4). */
+  compareLights: false,
+};
+const params: SceneParams = { ...DEFAULT_PARAMS };
+
+function applyParams(p: Partial<SceneParams>): void {
+  if (!current) return;
+  try {
+    current.setParams(p);
+    status(`${current.name} — ${current.params.shading}, ${current.params.mode}, light ${current.params.illuminant} (${current.params.lightPath} path), amplitudes ${current.params.amplitudes}`);
+  } catch (e) {
+    if (e instanceof ParameterError) status(e.message, true); else throw e;
+  }
+}
+
+function loadScene(name: SceneName): void {
+  if (current) current.dispose();
+  controls?.dispose();
+  current = SCENES[name](ctx);
+  Object.assign(params, current.defaults);
+  placeCamera(current.camera, current.target, current.distance, current.defaultAzimuthDeg, current.defaultElevationDeg);
+  controls = new OrbitControls(current.camera, canvas);
+  controls.target.copy(current.target);
+  controls.enableDamping = true;
+  controls.update();
+  resize();
+  gui.controllersRecursive().forEach((c) => c.updateDisplay());
+  applyParams({ illuminant: params.illuminant });
+}
+
+function illuminantName(): string {
+  return ui.illuminantKind === 'blackbody' ? `blackbody:${ui.blackbodyK}` : ui.illuminantKind;
+}
+
+const gui = new GUI({ title: 'structural-color' });
+gui.add(ui, 'scene', [...SCENE_NAMES]).name('scene').onChange((v: SceneName) => loadScene(v));
+const film = gui.addFolder('thin film (bubbles)');
+film.add(params, 'thicknessMap', [...THICKNESS_MAP_NAMES]).name('thickness map').onChange((v: string) => applyParams({ thicknessMap: v as SceneParams['thicknessMap'] }));
+film.add(params, 'thicknessScale', 0.05, 1.2, 0.01).name('thickness scale').onChange((v: number) => applyParams({ thicknessScale: v }));
+film.add(params, 'nFilm', 1.05, 2.5, 0.01).name('n_film').onChange((v: number) => applyParams({ nFilm: v }));
+film.add(params, 'opacity', 0, 1, 0.01).name('opacity').onChange((v: number) => applyParams({ opacity: v }));
+const disc = gui.addFolder('compact disc');
+disc.add(params, 'trackPitchNm', 500, 2500, 10).name('track pitch (nm)').onChange((v: number) => applyParams({ trackPitchNm: v }));
+disc.add(params, 'pitPitchNm', 500, 2500, 10).name('pit pitch (nm)').onChange((v: number) => applyParams({ pitPitchNm: v }));
+disc.add(params, 'slitWidthNm', 200, 10000, 10).name('pit width a (nm)').onChange((v: number) => applyParams({ slitWidthNm: v }));
+const common = gui.addFolder('rendering');
+common.add(params, 'waves', 1, 32, 1).name('waves m').onChange((v: number) => applyParams({ waves: v }));
+common.add(ui, 'illuminantKind', [...ILLUMINANT_NAMES, 'blackbody']).name('light spectrum').onChange(() => applyParams({ illuminant: illuminantName() }));
+common.add(ui, 'blackbodyK', 1000, 20000, 100).name('blackbody (K)').onChange(() => { if (ui.illuminantKind === 'blackbody') applyParams({ illuminant: illuminantName() }); });
+common.add(params, 'shading', ['per-pixel', 'per-vertex']).name('OPD').onChange((v: SceneParams['shading']) => applyParams({ shading: v }));
+common.add(params, 'mode', ['lookup', 'spectral']).name('colour').onChange((v: SceneParams['mode']) => applyParams({ mode: v }));
+common.add(params, 'amplitudes', ['paper', 'fresnel']).name('amplitudes (films, multilayers)').onChange((v: SceneParams['amplitudes']) => applyParams({ amplitudes: v }));
+common.add(params, 'lightPath', ['paper', 'exact']).name('light path').onChange((v: SceneParams['lightPath']) => applyParams({ lightPath: v }));
+common.add(ui, 'compareLights').name('split: D65 | F11');
+common.add(params, 'strength', 0, 5, 0.01).name('light strength').onChange((v: number) => applyParams({ strength: v }));
+common.add(params, 'envIntensity', 0, 3, 0.01).name('environment').onChange((v: number) => applyParams({ envIntensity: v }));
+gui.add(ui, 'screenshot').name('screenshot (PNG)');
+
+function screenshot(): void {
+  if (!current) return;
+  renderer.render(current.scene, current.camera); // same frame, drawing buffer still valid here
+  canvas.toBlob((blob) => {
+    if (!blob) return;
+    const a = document.createElement('a');
+    a.href = URL.createObjectURL(blob);
+    a.download = `${current!.name}.png`;
+    a.click();
+    setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+  }, 'image/png');
+}
+
+function resize(): void {
+  const w = canvas.clientWidth, h = canvas.clientHeight;
+  renderer.setSize(w, h, false);
+  if (current) { current.camera.aspect = w / h; current.camera.updateProjectionMatrix(); }
+}
+window.addEventListener('resize', resize);
+
+/** Left half under D65, right half under F11, same camera (scissored viewports); the panel's light is restored after. */
+function renderSplit(sc: StructuralScene): void {
+  const size = renderer.getSize(new THREE.Vector2());
+  const w = Math.floor(size.x / 2), h = size.y;
+  const light = sc.params.illuminant, aspect = sc.camera.aspect;
+  sc.camera.aspect = w / h;
+  sc.camera.updateProjectionMatrix();
+  renderer.setScissorTest(true);
+  try {
+    for (const [x, ill] of [[0, 'D65'], [w, 'F11']] as const) {
+      sc.setParams({ illuminant: ill });
+      renderer.setViewport(x, 0, w, h);
+      renderer.setScissor(x, 0, w, h);
+      renderer.render(sc.scene, sc.camera);
+    }
+  } finally {
+    renderer.setScissorTest(false);
+    renderer.setViewport(0, 0, size.x, size.y);
+    sc.camera.aspect = aspect;
+    sc.camera.updateProjectionMatrix();
+    sc.setParams({ illuminant: light });
+  }
+}
+
+let frames = 0, last = performance.now();
+function tick(): void {
+  requestAnimationFrame(tick);
+  if (!current) return;
+  controls?.update();
+  if (ui.compareLights) renderSplit(current);
+  else renderer.render(current.scene, current.camera);
+  frames++;
+  const now = performance.now();
+  if (now - last > 500) { fpsEl.textContent = `${((frames * 1000) / (now - last)).toFixed(1)} fps`; frames = 0; last = now; }
+}
+
+loadScene('soap-bubble');
+tick();
+
+// ---- glTF (issue 4, item 7): 'open .glb' button and drag and drop --------------------------
+// A chosen or dropped .glb/.gltf replaces the current scene; its KHR_materials_iridescence
+// materials are drawn by StructuralColorMaterial in physical mode (src/render/gltf-viewer.ts).
+import { installGltfOpener, loadGltfFile } from './gltf-viewer.js';
+async function openGltf(file: File): Promise<void> {
+  status(`loading ${file.name}…`);
+  try {
+    const next = await loadGltfFile(ctx, file, params.illuminant);
+    if (current) current.dispose();
+    controls?.dispose();
+    current = next;
+    placeCamera(next.camera, next.target, next.distance, next.defaultAzimuthDeg, next.defaultElevationDeg);
+    controls = new OrbitControls(next.camera, canvas);
+    controls.target.copy(next.target);
+    controls.enableDamping = true;
+    controls.update();
+    resize();
+    status(`${file.name}: ${next.notes.join('; ')}`);
+  } catch (e) {
+    status(`${file.name}: ${e instanceof Error ? e.message : String(e)}`, true);
+  }
+}
+const chooseGltf = installGltfOpener((f) => { void openGltf(f); });
+gui.add({ open: chooseGltf }, 'open').name('open .glb (or drop one)');

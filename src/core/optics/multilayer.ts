@@ -1,0 +1,492 @@
+/**
+ * Multilayers and Bragg stacks (issue 4, item 2): a stack of layers, each an index and a
+ * thickness, repeated `repeat` times, between a transparent outside medium and a substrate.
+ *
+ * Physical mode: the transfer-matrix method with Abelès' characteristic matrices (Born & Wolf,
+ * Principles of Optics, §1.6.2 eq. 1.6.33 and §1.6.5 for periodic stacks; Macleod, Thin-Film
+ * Optical Filters, §2.2; Heavens, Optical Properties of Thin Solid Films, §4.6). Each layer j of
+ * index N_j, thickness d_j has, with q_j = N_j cosθ_j = √(N_j² − (n₀ sinθ₀)²) (Im q ≥ 0),
+ *   δ_j = 2π q_j d_j / λ,   η_s = q_j,   η_p = N_j² / q_j  (= N_j / cosθ_j),
+ *   M_j = [[cos δ_j, −(i/η_j) sin δ_j], [−i η_j sin δ_j, cos δ_j]]   (e^{−iωt}, N = n + iκ),
+ * and the stack M = Π M_j (outside first). With [B, C]ᵀ = M [1, η_sub]ᵀ:
+ *   r = (η₀B − C)/(η₀B + C),   T = 4 η₀ Re(η_sub) / |η₀B + C|²,   R = |r|².
+ * Unpolarised R = (Rs + Rp)/2. r_p has the sign convention of fresnel.ts (r_s = r_p at normal
+ * incidence); t is reported as the ratio of electric-field amplitudes, as in thin-film-airy.ts.
+ *
+ * Paper mode (the paper's equal-amplitude model extended to a stack): each period returns one
+ * wave, so a stack of `repeat` periods is m = repeat equal waves whose successive OPD is the
+ * optical path of one period, Δ = Σ_j 2 n_j d_j cosθ_j (real parts; a layer with no propagating
+ * wave, beyond its critical angle, adds nothing). This ignores the amplitudes entirely.
+ *
+ * Dispersion: any layer's index and the substrate's may be a DispersiveIndex (dispersion.ts).
+ * The physical mode then uses N_j(λ) at every wavelength (stackAngle precomputes the angle
+ * constants for every grid wavelength once per angle, so the per-λ loops stay allocation-free).
+ * The paper mode has one OPD per period, so it uses the indices at a single wavelength, 550 nm
+ * by default (approximation: the equal-wave model cannot carry dispersion).
+ *
+ * Units: thicknesses and wavelengths in nm; angles as cosθ in the outside medium, [0, 1].
+ */
+import { type Complex } from './complex.js';
+import {
+  checkIndexOrMaterial, DISPERSION_REFERENCE_WAVELENGTH_NM, gridIndexOf, indexAtGridSample, indexAtReference, isDispersive,
+  type DispersiveIndex, type IndexOrMaterial,
+} from './dispersion.js';
+import { checkInteger, checkNumber, ParameterError } from '../errors.js';
+import { nCosTheta } from './fresnel.js';
+import { equalWavesSpectrum, MAX_WAVES } from './interference.js';
+import { SAMPLE_COUNT, WAVELENGTHS_NM } from '../colour/spectral-grid.js';
+import { checkIndex } from './thin-film.js';
+import type { FilmAmplitudes, FilmPower } from './thin-film-airy.js';
+
+export interface Layer {
+  /** Index n or n + iκ (κ ≥ 0), or a DispersiveIndex N(λ). */
+  readonly n: IndexOrMaterial;
+  /** Physical thickness in nm, [0, LAYER_THICKNESS_MAX_NM]. */
+  readonly thicknessNm: number;
+}
+
+export interface MultilayerStack {
+  /** Outside medium index, real, (0, 10]; default 1 (air). */
+  readonly nOutside?: number;
+  /** One period, listed from the outside medium down; 1 … MAX_LAYERS layers. */
+  readonly layers: readonly Layer[];
+  /** Number of periods, integer 1 … MAX_REPEAT; default 1. */
+  readonly repeat?: number;
+  /** Substrate index n or n + iκ or a DispersiveIndex; default 1 (air). */
+  readonly nSubstrate?: IndexOrMaterial;
+}
+
+export const LAYER_THICKNESS_MAX_NM = 1e6;
+export const MAX_LAYERS = 256;
+export const MAX_REPEAT = 10000;
+
+/**
+ * A validated stack. A dispersive layer or substrate keeps its DispersiveIndex in `nD` /
+ * `nsD`, and `n` / `ns` then hold its value at the reference wavelength (550 nm);
+ * `dispersive` is true when any index disperses.
+ */
+export interface CheckedStack {
+  readonly n0: number;
+  readonly layers: readonly { n: Complex; d: number; nD?: DispersiveIndex }[];
+  readonly repeat: number;
+  readonly ns: Complex;
+  readonly nsD?: DispersiveIndex;
+  readonly dispersive?: boolean;
+}
+
+/** The stack with constant indices at lambdaNm (nm; itself when nothing disperses). */
+export function stackAtWavelength(s: CheckedStack, lambdaNm: number): CheckedStack {
+  if (!s.dispersive) return s;
+  return {
+    n0: s.n0, repeat: s.repeat,
+    layers: s.layers.map((l) => ({ n: l.nD ? l.nD.at(lambdaNm) : l.n, d: l.d })),
+    ns: s.nsD ? s.nsD.at(lambdaNm) : s.ns,
+  };
+}
+
+/** The stack with constant indices at grid sample k of WAVELENGTHS_NM (unchecked). */
+function stackAtGridSample(s: CheckedStack, k: number): CheckedStack {
+  return {
+    n0: s.n0, repeat: s.repeat,
+    layers: s.layers.map((l) => ({ n: l.nD ? indexAtGridSample(l.nD, k) : l.n, d: l.d })),
+    ns: s.nsD ? indexAtGridSample(s.nsD, k) : s.ns,
+  };
+}
+
+/** Validates a stack; every bad field throws a ParameterError naming it (e.g. `layers[1].thicknessNm`). */
+export function checkStack(stack: MultilayerStack, prefix = ''): CheckedStack {
+  if (!stack || typeof stack !== 'object') throw new ParameterError(`${prefix}stack`, 'must be an object {nOutside, layers, repeat, nSubstrate}');
+  const n0 = checkIndex(`${prefix}nOutside`, stack.nOutside ?? 1);
+  if (!Array.isArray(stack.layers) || stack.layers.length < 1 || stack.layers.length > MAX_LAYERS) {
+    throw new ParameterError(`${prefix}layers`, `must be an array of 1 … ${MAX_LAYERS} layers {n, thicknessNm}, got ${Array.isArray(stack.layers) ? `${stack.layers.length} layers` : String(stack.layers)}`);
+  }
+  let dispersive = false;
+  const layers = stack.layers.map((layer, i) => {
+    const n = checkIndexOrMaterial(`${prefix}layers[${i}].n`, layer?.n);
+    const d = checkNumber(`${prefix}layers[${i}].thicknessNm`, layer?.thicknessNm, { min: 0, max: LAYER_THICKNESS_MAX_NM, unit: 'nm' });
+    if (!isDispersive(n)) return { n, d };
+    dispersive = true;
+    return { n: indexAtReference(n), d, nD: n };
+  });
+  const repeat = checkInteger(`${prefix}repeat`, stack.repeat ?? 1, 1, MAX_REPEAT);
+  const nsAny = checkIndexOrMaterial(`${prefix}nSubstrate`, stack.nSubstrate ?? 1);
+  if (!isDispersive(nsAny)) return dispersive ? { n0, layers, repeat, ns: nsAny, dispersive } : { n0, layers, repeat, ns: nsAny };
+  return { n0, layers, repeat, ns: indexAtReference(nsAny), nsD: nsAny, dispersive: true };
+}
+
+// 2×2 complex matrices as Float64Array(8): [m11re, m11im, m12re, m12im, m21re, m21im, m22re, m22im].
+function matMul(out: Float64Array, a: Float64Array, b: Float64Array): void {
+  for (let i = 0; i < 2; i++) {
+    for (let j = 0; j < 2; j++) {
+      const a0r = a[i * 4], a0i = a[i * 4 + 1], a1r = a[i * 4 + 2], a1i = a[i * 4 + 3];
+      const b0r = b[j * 2], b0i = b[j * 2 + 1], b1r = b[4 + j * 2], b1i = b[4 + j * 2 + 1];
+      out[i * 4 + j * 2] = a0r * b0r - a0i * b0i + a1r * b1r - a1i * b1i;
+      out[i * 4 + j * 2 + 1] = a0r * b0i + a0i * b0r + a1r * b1i + a1i * b1r;
+    }
+  }
+}
+
+/**
+ * Keeps a matrix product finite: in a stop band or through thick absorbers the entries grow
+ * like e^{N·(decay per period)} and would overflow for thousands of periods. r is a ratio of
+ * entries, so the matrix may be divided by any scalar; the log of the divisor is returned so
+ * that t and T can be rescaled.
+ */
+function renormalise(m: Float64Array): number {
+  let max = 0;
+  for (let i = 0; i < 8; i++) { const a = Math.abs(m[i]); if (a > max) max = a; }
+  if (max < 1e100) return 0;
+  for (let i = 0; i < 8; i++) m[i] /= max;
+  return Math.log(max);
+}
+
+function setIdentity(m: Float64Array): void {
+  m.fill(0); m[0] = 1; m[6] = 1;
+}
+
+/**
+ * cosh and sinh of the imaginary part of δ, divided by a common factor for thick absorbing
+ * layers (Im δ > 20, where cosh would overflow past Im δ ≈ 710): the matrix is then stored
+ * divided by cosh(Im δ), whose log is returned so that t and T can be rescaled (r is a ratio of
+ * matrix elements and does not change).
+ */
+function hyperbolic(di: number): { ch: number; sh: number; logScale: number } {
+  if (Math.abs(di) <= 20) return { ch: Math.cosh(di), sh: Math.sinh(di), logScale: 0 };
+  // cosh x = e^{|x|}(1 + e^{−2|x|})/2: log cosh = |x| + log1p(e^{−2|x|}) − log 2
+  return { ch: 1, sh: Math.tanh(di), logScale: Math.abs(di) + Math.log1p(Math.exp(-2 * Math.abs(di))) - Math.LN2 };
+}
+
+/** Characteristic matrix of one layer into m, for q = N cosθ, η (admittance) and d (nm); returns its log scale. */
+function layerMatrix(m: Float64Array, q: Complex, eta: Complex, dNm: number, lambdaNm: number): number {
+  const k = (2 * Math.PI * dNm) / lambdaNm;
+  const dr = q.re * k, di = q.im * k; // δ
+  const { ch, sh, logScale } = hyperbolic(di);
+  const c = Math.cos(dr), s = Math.sin(dr);
+  const cosR = c * ch, cosI = -s * sh; // cos δ
+  const sinR = s * ch, sinI = c * sh; // sin δ
+  // sin δ / η
+  const e2 = eta.re * eta.re + eta.im * eta.im;
+  const sdr = (sinR * eta.re + sinI * eta.im) / e2, sdi = (sinI * eta.re - sinR * eta.im) / e2;
+  // η sin δ
+  const esr = eta.re * sinR - eta.im * sinI, esi = eta.re * sinI + eta.im * sinR;
+  // −i z = (z.im, −z.re)
+  m[0] = cosR; m[1] = cosI;
+  m[2] = sdi; m[3] = -sdr;
+  m[4] = esi; m[5] = -esr;
+  m[6] = cosR; m[7] = cosI;
+  return logScale;
+}
+
+/** Scratch buffers for one evaluation (not re-entrant; JS is single-threaded). */
+const P = new Float64Array(8), M = new Float64Array(8), L = new Float64Array(8), T1 = new Float64Array(8), B2 = new Float64Array(8);
+
+interface PolResult { r: Complex; tTangential: Complex; T: number }
+
+/** TMM for one polarisation. eta0 real, etaS complex; layer admittances given. */
+function tmmPolarisation(qs: readonly Complex[], etas: readonly Complex[], ds: readonly number[], repeat: number, eta0: number, etaS: Complex, lambdaNm: number, scale: number): PolResult {
+  setIdentity(P);
+  let logScale = 0;
+  for (let j = 0; j < qs.length; j++) {
+    logScale += layerMatrix(L, qs[j], etas[j], ds[j] * scale, lambdaNm);
+    matMul(T1, P, L);
+    P.set(T1);
+    logScale += renormalise(P);
+  }
+  // M = P^repeat by binary exponentiation, tracking the scale divided out (log), so that
+  // M_true = e^{logM} M.
+  setIdentity(M);
+  B2.set(P);
+  let logM = 0, logB = logScale;
+  let n = repeat;
+  while (n > 0) {
+    if (n & 1) { matMul(T1, M, B2); M.set(T1); logM += logB + renormalise(M); }
+    n >>= 1;
+    if (n > 0) { matMul(T1, B2, B2); B2.set(T1); logB = 2 * logB + renormalise(B2); }
+  }
+  // [B, C] = M [1, η_s]
+  const Br = M[0] + M[2] * etaS.re - M[3] * etaS.im, Bi = M[1] + M[2] * etaS.im + M[3] * etaS.re;
+  const Cr = M[4] + M[6] * etaS.re - M[7] * etaS.im, Ci = M[5] + M[6] * etaS.im + M[7] * etaS.re;
+  const numR = eta0 * Br - Cr, numI = eta0 * Bi - Ci;
+  const denR = eta0 * Br + Cr, denI = eta0 * Bi + Ci;
+  const den2 = denR * denR + denI * denI;
+  const r = { re: (numR * denR + numI * denI) / den2, im: (numI * denR - numR * denI) / den2 };
+  // M was stored divided by e^{logM} (thick absorbers, stop bands): t and T carry it back.
+  const tScale = Math.exp(-logM);
+  const tTangential = { re: ((2 * eta0 * denR) / den2) * tScale, im: ((-2 * eta0 * denI) / den2) * tScale };
+  const T = ((4 * eta0 * etaS.re) / den2) * tScale * tScale;
+  return { r, tTangential, T };
+}
+
+function cdiv(a: Complex, b: Complex): Complex {
+  const d = b.re * b.re + b.im * b.im;
+  return { re: (a.re * b.re + a.im * b.im) / d, im: (a.im * b.re - a.re * b.im) / d };
+}
+function csq(a: Complex): Complex {
+  return { re: a.re * a.re - a.im * a.im, im: 2 * a.re * a.im };
+}
+function cmul(a: Complex, b: Complex): Complex {
+  return { re: a.re * b.re - a.im * b.im, im: a.re * b.im + a.im * b.re };
+}
+
+/** Per-angle constants of a stack: q, η_s, η_p of every layer and of the two media. */
+export interface StackAngle {
+  readonly cosThetaI: number;
+  readonly qs: readonly Complex[];
+  readonly etaP: readonly Complex[];
+  readonly ds: readonly number[];
+  readonly eta0s: number;
+  readonly eta0p: number;
+  readonly qSub: Complex;
+  readonly etaSubP: Complex;
+  /** True when every layer's q is real (transparent, propagating): the fast real-form TMM applies. */
+  readonly lossless: boolean;
+  /**
+   * Dispersive stack only: the constants at every grid wavelength WAVELENGTHS_NM[k] (the
+   * top-level fields are then those at the reference wavelength, 550 nm). tmmPowerRaw and
+   * tmmReflectanceFast pick the entry of their λ.
+   */
+  readonly perGridSample?: readonly StackAngle[];
+}
+
+/**
+ * Precomputes the angle-dependent constants of a checked stack at cosThetaI ∈ [0, 1]. For a
+ * dispersive stack, with lambdaNm given: the constants at that wavelength only; without: those
+ * at 550 nm plus `perGridSample`, the constants at every grid wavelength.
+ */
+export function stackAngle(s: CheckedStack, cosThetaI: number, lambdaNm?: number): StackAngle {
+  if (s.dispersive) {
+    if (lambdaNm !== undefined) return constantStackAngle(stackAtWavelength(s, lambdaNm), cosThetaI);
+    const perGridSample = Array.from({ length: SAMPLE_COUNT }, (_, k) => constantStackAngle(stackAtGridSample(s, k), cosThetaI));
+    return { ...constantStackAngle(s, cosThetaI), perGridSample };
+  }
+  return constantStackAngle(s, cosThetaI);
+}
+
+/** The constants of the stack's angle at lambdaNm (a grid entry when λ is on the grid). */
+function angleAtWavelength(s: CheckedStack, a: StackAngle, lambdaNm: number): StackAngle {
+  const k = gridIndexOf(lambdaNm);
+  return k >= 0 ? a.perGridSample![k] : constantStackAngle(stackAtWavelength(s, lambdaNm), a.cosThetaI);
+}
+
+function constantStackAngle(s: CheckedStack, cosThetaI: number): StackAngle {
+  const sinThetaI = Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI));
+  const nSin = s.n0 * sinThetaI;
+  const qs = s.layers.map((l) => nCosTheta(l.n, nSin));
+  const etaP = s.layers.map((l, j) => cdiv(csq(l.n), qs[j]));
+  const qSub = nCosTheta(s.ns, nSin);
+  // At exactly grazing incidence η₀ₚ = n₀/cosθ₀ is infinite; use a tiny cosθ (R → 1 there anyway).
+  const c0 = Math.max(cosThetaI, 1e-12);
+  return { cosThetaI, qs, etaP, ds: s.layers.map((l) => l.d), eta0s: s.n0 * cosThetaI, eta0p: s.n0 / c0, qSub, etaSubP: cdiv(csq(s.ns), qSub), lossless: qs.every((q) => q.im === 0) };
+}
+
+/** Unchecked TMM at precomputed angle constants; `scale` multiplies every thickness. */
+export function tmmPowerRaw(s: CheckedStack, a: StackAngle, lambdaNm: number, scale = 1): FilmPower {
+  // Grazing incidence: |r| = 1 at the first interface, nothing enters (the admittances diverge).
+  if (a.cosThetaI === 0) return { Rs: 1, Rp: 1, R: 1, Ts: 0, Tp: 0, T: 0 };
+  if (a.perGridSample) a = angleAtWavelength(s, a, lambdaNm);
+  const sPol = tmmPolarisation(a.qs, a.qs, a.ds, s.repeat, a.eta0s, a.qSub, lambdaNm, scale);
+  const pPol = tmmPolarisation(a.qs, a.etaP, a.ds, s.repeat, a.eta0p, a.etaSubP, lambdaNm, scale);
+  const Rs = sPol.r.re ** 2 + sPol.r.im ** 2, Rp = pPol.r.re ** 2 + pPol.r.im ** 2;
+  const Ts = a.cosThetaI > 0 ? sPol.T : 0, Tp = a.cosThetaI > 0 ? pPol.T : 0;
+  return { Rs, Rp, R: (Rs + Rp) / 2, Ts, Tp, T: (Ts + Tp) / 2 };
+}
+
+/**
+ * Fast unpolarised reflectance R = (Rs + Rp)/2 of a stack at precomputed angle constants, for
+ * the texture builders: the same TMM as tmmPowerRaw, but cos δ and sin δ of each layer are
+ * computed once for both polarisations and nothing is allocated. `scale` multiplies every
+ * thickness. At cosθi = 0 (grazing) it returns the limit R = 1.
+ */
+export function tmmReflectanceFast(s: CheckedStack, a: StackAngle, lambdaNm: number, scale = 1): number {
+  if (a.cosThetaI === 0) return 1;
+  if (a.perGridSample) a = angleAtWavelength(s, a, lambdaNm);
+  if (a.lossless) return tmmReflectanceLossless(s, a, lambdaNm, scale);
+  const k = (2 * Math.PI * scale) / lambdaNm;
+  setIdentity(PS); setIdentity(PP);
+  for (let j = 0; j < a.qs.length; j++) {
+    const q = a.qs[j], d = a.ds[j];
+    const dr = q.re * k * d, di = q.im * k * d;
+    let cosR: number, cosI: number, sinR: number, sinI: number;
+    const c = Math.cos(dr), sn = Math.sin(dr);
+    if (di === 0) { cosR = c; cosI = 0; sinR = sn; sinI = 0; }
+    else { const { ch, sh } = hyperbolic(di); cosR = c * ch; cosI = -sn * sh; sinR = sn * ch; sinI = c * sh; } // common scale cancels in r
+    for (let pol = 0; pol < 2; pol++) {
+      const eta = pol === 0 ? q : a.etaP[j];
+      const acc = pol === 0 ? PS : PP;
+      const e2 = eta.re * eta.re + eta.im * eta.im;
+      const sdr = (sinR * eta.re + sinI * eta.im) / e2, sdi = (sinI * eta.re - sinR * eta.im) / e2;
+      const esr = eta.re * sinR - eta.im * sinI, esi = eta.re * sinI + eta.im * sinR;
+      L[0] = cosR; L[1] = cosI; L[2] = sdi; L[3] = -sdr; L[4] = esi; L[5] = -esr; L[6] = cosR; L[7] = cosI;
+      matMul(T1, acc, L);
+      acc.set(T1);
+      renormalise(acc);
+    }
+  }
+  let R = 0;
+  for (let pol = 0; pol < 2; pol++) {
+    const per = pol === 0 ? PS : PP;
+    const eta0 = pol === 0 ? a.eta0s : a.eta0p;
+    const etaS = pol === 0 ? a.qSub : a.etaSubP;
+    setIdentity(M); B2.set(per);
+    let n = s.repeat;
+    while (n > 0) {
+      if (n & 1) { matMul(T1, M, B2); M.set(T1); renormalise(M); }
+      n >>= 1;
+      if (n > 0) { matMul(T1, B2, B2); B2.set(T1); renormalise(B2); }
+    }
+    const Br = M[0] + M[2] * etaS.re - M[3] * etaS.im, Bi = M[1] + M[2] * etaS.im + M[3] * etaS.re;
+    const Cr = M[4] + M[6] * etaS.re - M[7] * etaS.im, Ci = M[5] + M[6] * etaS.im + M[7] * etaS.re;
+    const numR = eta0 * Br - Cr, numI = eta0 * Bi - Ci, denR = eta0 * Br + Cr, denI = eta0 * Bi + Ci;
+    R += (numR * numR + numI * numI) / (denR * denR + denI * denI);
+  }
+  return R / 2;
+}
+const PS = new Float64Array(8), PP = new Float64Array(8);
+
+/**
+ * Lossless layers with real q_j (no absorption, no evanescent layer): every characteristic
+ * matrix has the form [[a, i b], [i c, d]] with a, b, c, d real, and so has every product
+ * ([[a₁a₂ − b₁c₂, i(a₁b₂ + b₁d₂)], [i(c₁a₂ + d₁c₂), d₁d₂ − c₁b₂]]), so the period and its
+ * power need 8 real products per step instead of 32. The substrate may still be complex.
+ */
+function tmmReflectanceLossless(s: CheckedStack, a: StackAngle, lambdaNm: number, scale: number): number {
+  const k = (2 * Math.PI * scale) / lambdaNm;
+  let sa = 1, sb = 0, sc = 0, sd = 1, pa = 1, pb = 0, pc = 0, pd = 1;
+  for (let j = 0; j < a.qs.length; j++) {
+    const q = a.qs[j].re;
+    const delta = q * k * a.ds[j];
+    const cs = Math.cos(delta), sn = Math.sin(delta);
+    // s: η = q; layer [[cs, −i sn/η], [−i η sn, cs]] → b = −sn/η, c = −η sn
+    let eta = q;
+    let lb = -sn / eta, lc = -eta * sn;
+    let na = sa * cs - sb * lc, nb = sa * lb + sb * cs, nc = sc * cs + sd * lc, nd = sd * cs - sc * lb;
+    sa = na; sb = nb; sc = nc; sd = nd;
+    eta = a.etaP[j].re;
+    lb = -sn / eta; lc = -eta * sn;
+    na = pa * cs - pb * lc; nb = pa * lb + pb * cs; nc = pc * cs + pd * lc; nd = pd * cs - pc * lb;
+    pa = na; pb = nb; pc = nc; pd = nd;
+  }
+  let R = 0;
+  for (let pol = 0; pol < 2; pol++) {
+    let ba = pol === 0 ? sa : pa, bb = pol === 0 ? sb : pb, bc = pol === 0 ? sc : pc, bd = pol === 0 ? sd : pd;
+    let ma = 1, mb = 0, mc = 0, md = 1;
+    let n = s.repeat;
+    while (n > 0) {
+      if (n & 1) {
+        const na = ma * ba - mb * bc, nb = ma * bb + mb * bd, nc = mc * ba + md * bc, nd = md * bd - mc * bb;
+        ma = na; mb = nb; mc = nc; md = nd;
+        const mx = Math.max(Math.abs(ma), Math.abs(mb), Math.abs(mc), Math.abs(md));
+        if (mx > 1e100) { ma /= mx; mb /= mx; mc /= mx; md /= mx; } // r is scale-invariant (see renormalise)
+      }
+      n >>= 1;
+      if (n > 0) {
+        const na = ba * ba - bb * bc, nb = ba * bb + bb * bd, nc = bc * ba + bd * bc, nd = bd * bd - bc * bb;
+        ba = na; bb = nb; bc = nc; bd = nd;
+        const mx = Math.max(Math.abs(ba), Math.abs(bb), Math.abs(bc), Math.abs(bd));
+        if (mx > 1e100) { ba /= mx; bb /= mx; bc /= mx; bd /= mx; }
+      }
+    }
+    const eta0 = pol === 0 ? a.eta0s : a.eta0p;
+    const etaS = pol === 0 ? a.qSub : a.etaSubP;
+    // B = a + i b η_s, C = i c + d η_s
+    const Br = ma - mb * etaS.im, Bi = mb * etaS.re;
+    const Cr = md * etaS.re, Ci = mc + md * etaS.im;
+    const numR = eta0 * Br - Cr, numI = eta0 * Bi - Ci, denR = eta0 * Br + Cr, denI = eta0 * Bi + Ci;
+    R += (numR * numR + numI * numI) / (denR * denR + denI * denI);
+  }
+  return R / 2;
+}
+
+function checkCos(cosThetaI: number): number {
+  return checkNumber('cosThetaI', cosThetaI, { min: 0, max: 1 });
+}
+function checkLambda(lambdaNm: number): number {
+  return checkNumber('lambdaNm', lambdaNm, { min: 0, max: 1e6, minExclusive: true, unit: 'nm' });
+}
+
+/**
+ * Amplitudes r_s, r_p, t_s, t_p of a stack by the TMM at cosThetaI ∈ [0, 1] and λ (nm). t is
+ * the electric-field amplitude ratio (the tangential ratio times cosθ₀/cosθ_sub for p).
+ */
+export function multilayerAmplitudes(stack: MultilayerStack, cosThetaI: number, lambdaNm: number): FilmAmplitudes {
+  const l = checkLambda(lambdaNm);
+  const s = stackAtWavelength(checkStack(stack), l);
+  const a = stackAngle(s, checkCos(cosThetaI));
+  if (a.cosThetaI === 0) return { rs: { re: -1, im: 0 }, rp: { re: 1, im: 0 }, ts: { re: 0, im: 0 }, tp: { re: 0, im: 0 } };
+  const sPol = tmmPolarisation(a.qs, a.qs, a.ds, s.repeat, a.eta0s, a.qSub, l, 1);
+  const pPol = tmmPolarisation(a.qs, a.etaP, a.ds, s.repeat, a.eta0p, a.etaSubP, l, 1);
+  // E-field t_p = t_tangential · cosθ₀ / cosθ_sub, cosθ_sub = q_sub / N_sub.
+  const cosSub = cdiv(a.qSub, s.ns);
+  const tp = cmul(pPol.tTangential, cdiv({ re: cosThetaI, im: 0 }, cosSub));
+  return { rs: sPol.r, rp: pPol.r, ts: sPol.tTangential, tp };
+}
+
+/** Reflectance and transmittance (s, p, unpolarised) of a stack at one wavelength by the TMM. */
+export function multilayerPower(stack: MultilayerStack, cosThetaI: number, lambdaNm: number): FilmPower {
+  const l = checkLambda(lambdaNm);
+  const s = stackAtWavelength(checkStack(stack), l);
+  return tmmPowerRaw(s, stackAngle(s, checkCos(cosThetaI)), l);
+}
+
+/** Spectra of a stack on the package grid (360–830 nm, 1 nm), by the TMM. */
+export interface MultilayerSpectra {
+  readonly reflectance: Float64Array;
+  readonly reflectanceS: Float64Array;
+  readonly reflectanceP: Float64Array;
+  readonly transmittance: Float64Array;
+}
+
+/**
+ * Reflectance (unpolarised, s, p) and transmittance spectra of a stack at cosThetaI ∈ [0, 1]
+ * by the TMM; `thicknessScale` (> 0, default 1) multiplies every layer thickness. A
+ * DispersiveIndex is read at each grid wavelength.
+ */
+export function multilayerSpectra(stack: MultilayerStack, cosThetaI: number, thicknessScale = 1): MultilayerSpectra {
+  const s = checkStack(stack);
+  const a = stackAngle(s, checkCos(cosThetaI));
+  const scale = checkNumber('thicknessScale', thicknessScale, { min: 0, max: 1e3 });
+  const reflectance = new Float64Array(SAMPLE_COUNT), reflectanceS = new Float64Array(SAMPLE_COUNT);
+  const reflectanceP = new Float64Array(SAMPLE_COUNT), transmittance = new Float64Array(SAMPLE_COUNT);
+  for (let k = 0; k < SAMPLE_COUNT; k++) {
+    const p = tmmPowerRaw(s, a, WAVELENGTHS_NM[k], scale);
+    reflectance[k] = p.R; reflectanceS[k] = p.Rs; reflectanceP[k] = p.Rp; transmittance[k] = p.T;
+  }
+  return { reflectance, reflectanceS, reflectanceP, transmittance };
+}
+
+/**
+ * Paper mode: OPD in nm of one period at cosThetaI, Δ = Σ_j 2 Re(N_j cosθ_j) d_j (paper eq. 8
+ * summed over the period's layers). Dispersive indices are taken at lambdaNm (nm, default
+ * DISPERSION_REFERENCE_WAVELENGTH_NM = 550); constant ones ignore it.
+ */
+export function multilayerPeriodOpdNm(stack: MultilayerStack, cosThetaI: number, lambdaNm = DISPERSION_REFERENCE_WAVELENGTH_NM): number {
+  const s = stackAtWavelength(checkStack(stack), checkLambda(lambdaNm));
+  const a = stackAngle(s, checkCos(cosThetaI));
+  let opdNm = 0;
+  for (let j = 0; j < a.qs.length; j++) opdNm += 2 * a.qs[j].re * a.ds[j];
+  return opdNm;
+}
+
+/**
+ * Paper mode: R(λ) of m equal waves (default m = repeat, one wave per period) with successive
+ * OPD multilayerPeriodOpdNm (interference.ts). Approximation: equal amplitudes, no phase shifts;
+ * dispersive indices at 550 nm (one OPD for every λ).
+ */
+export function multilayerPaperSpectrum(stack: MultilayerStack, cosThetaI: number, waves?: number): { reflectance: Float64Array; opdNm: number; waves: number } {
+  const s = checkStack(stack);
+  const m = checkInteger('waves', waves ?? Math.min(s.repeat, MAX_WAVES), 1, MAX_WAVES);
+  const opdNm = multilayerPeriodOpdNm(stack, cosThetaI);
+  return { reflectance: equalWavesSpectrum(opdNm, m), opdNm, waves: m };
+}
+
+/**
+ * Peak reflectance of a quarter-wave stack (HL)^N on a substrate at normal incidence at its
+ * design wavelength, the published closed form (Macleod, Thin-Film Optical Filters, §6.1;
+ * Born & Wolf §1.6.5): Y = (n_H/n_L)^{2N} n_s, R = ((n₀ − Y)/(n₀ + Y))². H faces the outside.
+ */
+export function quarterWaveStackPeakReflectance(nHigh: number, nLow: number, pairs: number, nSubstrate: number, nOutside = 1): number {
+  checkIndex('nHigh', nHigh); checkIndex('nLow', nLow); checkIndex('nSubstrate', nSubstrate); checkIndex('nOutside', nOutside);
+  checkInteger('pairs', pairs, 1, MAX_REPEAT);
+  const y = Math.pow(nHigh / nLow, 2 * pairs) * nSubstrate / nOutside;
+  return ((1 - y) / (1 + y)) ** 2;
+}

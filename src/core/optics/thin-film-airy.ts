@@ -1,0 +1,278 @@
+/**
+ * Exact reflectance of a single film by the whole Airy sum (the physical mode of issue 4, item
+ * 1): unequal wave amplitudes from the Fresnel coefficients at both interfaces, their phase
+ * shifts (the half-wave loss that makes a very thin soap film black), all multiple reflections,
+ * s and p, and a substrate of any complex index.
+ *
+ * Medium 1 (outside, transparent, index n₀), film 2 (index N_f, thickness d), substrate 3:
+ *   r = (r₁₂ + r₂₃ e^{2iβ}) / (1 + r₁₂ r₂₃ e^{2iβ}),   t = t₁₂ t₂₃ e^{iβ} / (1 + r₁₂ r₂₃ e^{2iβ}),
+ *   β = 2π N_f d cosθ_f / λ   (so 2β = 2πΔ/λ with Δ = 2 n_f d cosθ_f, paper eq. 8),
+ * for each polarisation, and for unpolarised light R = (R_s + R_p)/2.
+ * References: Born & Wolf, Principles of Optics, §7.6.1 eq. 55–58 (and §14.4 for absorbing
+ * media); Heavens, Optical Properties of Thin Solid Films, §4.3; Macleod, Thin-Film Optical
+ * Filters, §2.3. Rouard's method (the same sum applied recursively from the substrate up) gives
+ * the reflectance of a whole stack: Heavens §4.7.
+ *
+ * Dispersion: nFilm and nSubstrate may be DispersiveIndex values (dispersion.ts); every
+ * wavelength then uses N(λ) (on the grid the pre-sampled values, elsewhere `at(λ)`). The OPD
+ * Δ reported by airyFilmOpdNm is then the one at a chosen wavelength (default 550 nm).
+ *
+ * Units: thickness and wavelength in nm, angles as cosθ in the outside medium (0…1).
+ */
+import {
+  cAbs2, cAdd, cConj, cDiv, cExp, cMul, type Complex, toComplex, ONE,
+} from './complex.js';
+import {
+  checkIndexOrMaterial, DISPERSION_REFERENCE_WAVELENGTH_NM, indexAtGridSample, indexAtReference, isDispersive,
+  type DispersiveIndex, type IndexOrMaterial,
+} from './dispersion.js';
+import { checkNumber, ParameterError } from '../errors.js';
+import { interfaceAmplitudes, nCosTheta } from './fresnel.js';
+import { SAMPLE_COUNT, WAVELENGTHS_NM } from '../colour/spectral-grid.js';
+import { checkIndex } from './thin-film.js';
+
+/** Largest film thickness accepted, nm. */
+export const FILM_THICKNESS_MAX_NM = 1e6;
+
+/** A single film between a transparent outside medium and a substrate. */
+export interface AiryFilm {
+  /** Index of the medium the light comes from, real, (0, 10]; default 1 (air). */
+  readonly nOutside?: number;
+  /** Film index n or n + iκ, or a DispersiveIndex N(λ) (dispersion.ts). */
+  readonly nFilm: IndexOrMaterial;
+  /** Substrate index n or n + iκ or a DispersiveIndex; default 1 (air: a free-standing film, a bubble). */
+  readonly nSubstrate?: IndexOrMaterial;
+  /** Film thickness d in nm, [0, FILM_THICKNESS_MAX_NM]. */
+  readonly thicknessNm: number;
+}
+
+interface CheckedFilm {
+  n0: Complex;
+  /** Film and substrate index; for a dispersive one, its value at the reference wavelength. */
+  nf: Complex;
+  ns: Complex;
+  d: number;
+  /** The dispersive indices, when given (undefined for a constant index). */
+  nfD?: DispersiveIndex;
+  nsD?: DispersiveIndex;
+}
+
+function splitIndex(n: Complex | DispersiveIndex): { c: Complex; d?: DispersiveIndex } {
+  return isDispersive(n) ? { c: indexAtReference(n), d: n } : { c: n };
+}
+
+/** The film with constant indices at lambdaNm (itself when nothing disperses). */
+function filmAtWavelength(f: CheckedFilm, lambdaNm: number): CheckedFilm {
+  if (!f.nfD && !f.nsD) return f;
+  return { n0: f.n0, d: f.d, nf: f.nfD ? f.nfD.at(lambdaNm) : f.nf, ns: f.nsD ? f.nsD.at(lambdaNm) : f.ns };
+}
+
+/** The film with constant indices at grid sample k (unchecked; itself when nothing disperses). */
+function filmAtGridSample(f: CheckedFilm, k: number): CheckedFilm {
+  if (!f.nfD && !f.nsD) return f;
+  return { n0: f.n0, d: f.d, nf: f.nfD ? indexAtGridSample(f.nfD, k) : f.nf, ns: f.nsD ? indexAtGridSample(f.nsD, k) : f.ns };
+}
+
+function checkFilm(film: AiryFilm): CheckedFilm {
+  if (!film || typeof film !== 'object') throw new ParameterError('film', 'must be an object {nOutside, nFilm, nSubstrate, thicknessNm}');
+  const n0 = checkIndex('nOutside', film.nOutside ?? 1);
+  const nf = splitIndex(checkIndexOrMaterial('nFilm', film.nFilm));
+  const ns = splitIndex(checkIndexOrMaterial('nSubstrate', film.nSubstrate ?? 1));
+  return {
+    n0: { re: n0, im: 0 },
+    nf: nf.c, ns: ns.c, nfD: nf.d, nsD: ns.d,
+    d: checkNumber('thicknessNm', film.thicknessNm, { min: 0, max: FILM_THICKNESS_MAX_NM, unit: 'nm' }),
+  };
+}
+
+function checkCos(cosThetaI: number): number {
+  return checkNumber('cosThetaI', cosThetaI, { min: 0, max: 1 });
+}
+
+function checkLambda(lambdaNm: number): number {
+  return checkNumber('lambdaNm', lambdaNm, { min: 0, max: 1e6, minExclusive: true, unit: 'nm' });
+}
+
+/** Amplitude reflection and transmission coefficients of a film (or stack) for s and p. */
+export interface FilmAmplitudes {
+  readonly rs: Complex;
+  readonly rp: Complex;
+  readonly ts: Complex;
+  readonly tp: Complex;
+}
+
+/** Power quantities for s, p and unpolarised light (R = (Rs + Rp)/2, T likewise). */
+export interface FilmPower {
+  readonly Rs: number;
+  readonly Rp: number;
+  readonly R: number;
+  readonly Ts: number;
+  readonly Tp: number;
+  readonly T: number;
+}
+
+/** e^{iβ} and e^{2iβ} for β = 2π (N cosθ) d / λ. */
+function phaseFactors(q: Complex, dNm: number, lambdaNm: number): { e1: Complex; e2: Complex } {
+  const k = (2 * Math.PI * dNm) / lambdaNm;
+  const beta = { re: q.re * k, im: q.im * k };
+  return { e1: cExp({ re: -beta.im, im: beta.re }), e2: cExp({ re: -2 * beta.im, im: 2 * beta.re }) };
+}
+
+/** The Airy sum of one layer on top of an (effective) lower interface, one polarisation. */
+function airyCombine(r12: Complex, t12: Complex, r23: Complex, t23: Complex, e1: Complex, e2: Complex): { r: Complex; t: Complex } {
+  const r23e = cMul(r23, e2);
+  const den = cAdd(ONE, cMul(r12, r23e));
+  return { r: cDiv(cAdd(r12, r23e), den), t: cDiv(cMul(cMul(t12, t23), e1), den) };
+}
+
+/**
+ * Grazing incidence (cosθi = 0): r₁₂ = −1 (s), +1 (p) with |r₁₂| = 1, nothing enters, so the
+ * whole stack reflects totally; the Airy quotient itself is 0/0 there for a vanishing phase.
+ */
+const GRAZING: FilmAmplitudes = { rs: { re: -1, im: 0 }, rp: { re: 1, im: 0 }, ts: { re: 0, im: 0 }, tp: { re: 0, im: 0 } };
+
+/** Unchecked Airy amplitudes; n0 real (Snell invariant n₀ sinθ₀). */
+function airyAmplitudesRaw(f: CheckedFilm, cosThetaI: number, lambdaNm: number): FilmAmplitudes {
+  if (cosThetaI === 0) return GRAZING;
+  const nSin = f.n0.re * Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI));
+  const i12 = interfaceAmplitudes(f.n0, f.nf, nSin);
+  const i23 = interfaceAmplitudes(f.nf, f.ns, nSin);
+  const { e1, e2 } = phaseFactors(nCosTheta(f.nf, nSin), f.d, lambdaNm);
+  const s = airyCombine(i12.rs, i12.ts, i23.rs, i23.ts, e1, e2);
+  const p = airyCombine(i12.rp, i12.tp, i23.rp, i23.tp, e1, e2);
+  return { rs: s.r, rp: p.r, ts: s.t, tp: p.t };
+}
+
+/** Power from amplitudes: R = |r|², T_s = Re(N_s cosθ_s)/(n₀cosθ₀)|t_s|², T_p with N_s* (fresnel.ts). */
+function powerRaw(a: FilmAmplitudes, n0: number, ns: Complex, cosThetaI: number): FilmPower {
+  const Rs = cAbs2(a.rs), Rp = cAbs2(a.rp);
+  const nSin = n0 * Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI));
+  const qs = nCosTheta(ns, nSin); // N_s cosθ_s
+  const cosThetaS = cDiv(qs, ns);
+  const den = n0 * cosThetaI;
+  let Ts = 0, Tp = 0;
+  if (den > 0) {
+    Ts = (qs.re / den) * cAbs2(a.ts);
+    Tp = (cMul(cConj(ns), cosThetaS).re / den) * cAbs2(a.tp);
+  }
+  return { Rs, Rp, R: (Rs + Rp) / 2, Ts, Tp, T: (Ts + Tp) / 2 };
+}
+
+/**
+ * Airy amplitudes r_s, r_p, t_s, t_p of a film at incidence cosThetaI ∈ [0, 1] (in the outside
+ * medium) and wavelength lambdaNm > 0. t is the ratio of transmitted to incident electric
+ * field amplitude in the substrate (Born & Wolf §7.6.1).
+ */
+export function airyFilmAmplitudes(film: AiryFilm, cosThetaI: number, lambdaNm: number): FilmAmplitudes {
+  const f = checkFilm(film), c = checkCos(cosThetaI), l = checkLambda(lambdaNm);
+  return airyAmplitudesRaw(filmAtWavelength(f, l), c, l);
+}
+
+/**
+ * Reflectance and transmittance of a film for s, p and unpolarised light at one wavelength.
+ * T is computed from the t coefficients with the n cosθ factors (not as 1 − R). With a
+ * transparent film R + T = 1 (for an absorbing substrate T is the power that enters it and is
+ * absorbed there); an absorbing film gives R + T < 1. Unitless, R, T ∈ [0, 1].
+ */
+export function airyFilmPower(film: AiryFilm, cosThetaI: number, lambdaNm: number): FilmPower {
+  const c = checkCos(cosThetaI);
+  const l = checkLambda(lambdaNm);
+  const f = filmAtWavelength(checkFilm(film), l);
+  return powerRaw(airyAmplitudesRaw(f, c, l), f.n0.re, f.ns, c);
+}
+
+/** Spectra of a film on the package grid (360–830 nm, 1 nm). */
+export interface FilmSpectra {
+  /** Unpolarised reflectance (Rs + Rp)/2. */
+  readonly reflectance: Float64Array;
+  readonly reflectanceS: Float64Array;
+  readonly reflectanceP: Float64Array;
+  /** Unpolarised transmittance into the substrate, from the t coefficients. */
+  readonly transmittance: Float64Array;
+}
+
+/**
+ * Reflectance (s, p, unpolarised) and transmittance spectra of a film at cosThetaI ∈ [0, 1]
+ * on the 360–830 nm grid, by the exact Airy sum. A constant index is the same at every λ; a
+ * DispersiveIndex is read at each grid wavelength.
+ */
+export function airyFilmSpectra(film: AiryFilm, cosThetaI: number): FilmSpectra {
+  const f = checkFilm(film);
+  const c = checkCos(cosThetaI);
+  const reflectance = new Float64Array(SAMPLE_COUNT), reflectanceS = new Float64Array(SAMPLE_COUNT);
+  const reflectanceP = new Float64Array(SAMPLE_COUNT), transmittance = new Float64Array(SAMPLE_COUNT);
+  for (let k = 0; k < SAMPLE_COUNT; k++) {
+    const fk = filmAtGridSample(f, k);
+    const p = powerRaw(airyAmplitudesRaw(fk, c, WAVELENGTHS_NM[k]), fk.n0.re, fk.ns, c);
+    reflectance[k] = p.R; reflectanceS[k] = p.Rs; reflectanceP[k] = p.Rp; transmittance[k] = p.T;
+  }
+  return { reflectance, reflectanceS, reflectanceP, transmittance };
+}
+
+/** Unpolarised reflectance spectrum of a film (airyFilmSpectra(...).reflectance). */
+export function airyFilmReflectanceSpectrum(film: AiryFilm, cosThetaI: number): Float64Array {
+  return airyFilmSpectra(film, cosThetaI).reflectance;
+}
+
+/**
+ * OPD in nm of the film's two first waves, Δ = 2 n_f d cosθ_f = 2 d √(n_f² − n₀² sin²θ₀)
+ * (paper eq. 8), for a transparent film (real nFilm, or its real part for an absorbing one:
+ * Re(2 N_f d cosθ_f)). Under total internal reflection at the film (n₀ sinθ₀ ≥ n_f) the phase
+ * is imaginary and this returns 0 (no propagating wave in the film). For a dispersive film Δ
+ * depends on λ: it is evaluated at lambdaNm (nm, default DISPERSION_REFERENCE_WAVELENGTH_NM =
+ * 550); a constant film ignores lambdaNm.
+ */
+export function airyFilmOpdNm(film: AiryFilm, cosThetaI: number, lambdaNm = DISPERSION_REFERENCE_WAVELENGTH_NM): number {
+  const c = checkCos(cosThetaI);
+  const f = filmAtWavelength(checkFilm(film), checkLambda(lambdaNm));
+  const q = nCosTheta(f.nf, f.n0.re * Math.sqrt(Math.max(0, 1 - c * c)));
+  return 2 * f.d * q.re;
+}
+
+/** One layer of a stack for Rouard's method: index and thickness in nm. */
+export interface RouardLayer {
+  readonly n: IndexOrMaterial;
+  readonly thicknessNm: number;
+}
+
+/**
+ * Amplitudes of a whole stack by Rouard's method (Heavens §4.7): starting at the substrate,
+ * each layer's Airy sum replaces the interface below it by one effective interface. Layers are
+ * listed from the outside medium down. This is a code path independent of the transfer-matrix
+ * method of multilayer.ts (same physics, different algebra), used to cross-check it. Inputs are
+ * validated: n0 real (0, 10], indices n + iκ, thicknesses [0, FILM_THICKNESS_MAX_NM] nm.
+ */
+export function rouardStackAmplitudes(nOutside: number, layers: readonly RouardLayer[], nSubstrate: IndexOrMaterial, cosThetaI: number, lambdaNm: number): FilmAmplitudes {
+  const n0 = checkIndex('nOutside', nOutside);
+  const c = checkCos(cosThetaI);
+  const l = checkLambda(lambdaNm);
+  const at = (n: Complex | DispersiveIndex): Complex => (isDispersive(n) ? n.at(l) : n);
+  const ns = at(checkIndexOrMaterial('nSubstrate', nSubstrate));
+  if (!Array.isArray(layers)) throw new ParameterError('layers', 'must be an array of {n, thicknessNm}');
+  const checked = layers.map((layer, i) => ({
+    n: at(checkIndexOrMaterial(`layers[${i}].n`, layer?.n)),
+    d: checkNumber(`layers[${i}].thicknessNm`, layer?.thicknessNm, { min: 0, max: FILM_THICKNESS_MAX_NM, unit: 'nm' }),
+  }));
+  if (c === 0) return GRAZING;
+  const nSin = n0 * Math.sqrt(Math.max(0, 1 - c * c));
+  // Effective coefficients of everything below medium j, starting with the substrate interface.
+  const media: Complex[] = [{ re: n0, im: 0 }, ...checked.map((x) => x.n), ns];
+  const last = media.length - 1;
+  const bottom = interfaceAmplitudes(media[last - 1], media[last], nSin);
+  let rs = bottom.rs, rp = bottom.rp, ts = bottom.ts, tp = bottom.tp;
+  for (let j = checked.length - 1; j >= 0; j--) {
+    // Layer j sits between media[j] (above) and the effective interface below it.
+    const top = interfaceAmplitudes(media[j], media[j + 1], nSin);
+    const { e1, e2 } = phaseFactors(nCosTheta(checked[j].n, nSin), checked[j].d, l);
+    const s = airyCombine(top.rs, top.ts, rs, ts, e1, e2);
+    const p = airyCombine(top.rp, top.tp, rp, tp, e1, e2);
+    rs = s.r; ts = s.t; rp = p.r; tp = p.t;
+  }
+  return { rs, rp, ts, tp };
+}
+
+/** Power quantities of rouardStackAmplitudes (T from the t coefficients into the substrate). */
+export function rouardStackPower(nOutside: number, layers: readonly RouardLayer[], nSubstrate: IndexOrMaterial, cosThetaI: number, lambdaNm: number): FilmPower {
+  const a = rouardStackAmplitudes(nOutside, layers, nSubstrate, cosThetaI, lambdaNm);
+  return powerRaw(a, nOutside, isDispersive(nSubstrate) ? nSubstrate.at(lambdaNm) : toComplex(nSubstrate), cosThetaI);
+}

@@ -1,0 +1,435 @@
+/**
+ * Texture representation of the physical (Fresnel) mode, issue 4 item 1 and item 2. The
+ * renderer stays generic: it samples 2D tables; only what the axes mean changes.
+ *
+ * Film table R(Δ, cosθi) — `buildFresnelFilmReflectanceTexture`:
+ *   u = Δ = 2 n_f d cosθ_f in nm, [0, opdMaxNm]: the same OPD the paper's pipeline already
+ *       produces (eq. 8 = eq. 9 + eq. 10 at θi = θo, micro-opd-texture.ts × the global
+ *       thickness), so the film's phase 2β = 2πΔ/λ is read off u alone;
+ *   v = cosθi ∈ [0, 1] in the outside medium (L·N, or H·N for a specular lobe): what the
+ *       Fresnel amplitudes r₁₂, r₂₃ depend on (they are independent of d).
+ * Texel = linear-sRGB colour of the unpolarised Airy reflectance (thin-film-airy.ts) under the
+ * light's spectrum (eq. 1–4 with S), unclipped; alpha = CIE Y. The film must be transparent
+ * (real n_f) and at least as dense as the outside medium (n_f ≥ n₀), so that Δ is real at every
+ * angle; the substrate may be any complex index (metal: anodised titanium, aluminium).
+ *
+ * Multilayer table R(s, cosθi) — `buildMultilayerReflectanceTexture`:
+ *   u = s, a thickness scale factor in [0, scaleMax] that multiplies every layer of the stack
+ *       (so a global "thickness" texture can hold s: thinner or thicker lamellae, one table);
+ *   v = cosθi ∈ [0, 1]. Texel from the transfer-matrix method (multilayer.ts).
+ *
+ * `quantity: 'transmittance'` stores the colour of 1 − R under the light instead: the light not
+ * reflected, which for a transparent film or stack on a transparent substrate (a bubble) is the
+ * light that passes through, to tint what is seen through it (one pass, one film).
+ *
+ * Dispersion (dispersion.ts): the film, the substrate and every layer may be a DispersiveIndex.
+ * The multilayer table then uses N_j(λ) at every wavelength. The film table's Δ axis needs one
+ * index: with a dispersive film, u is Δ = 2 n_ref d cosθ_f,ref with n_ref = n_f(λ_ref) at the
+ * reference wavelength λ_ref = FRESNEL_FILM_REFERENCE_WAVELENGTH_NM (550 nm); each texel is the
+ * film of thickness d = Δ / (2 n_ref cosθ_f,ref) (at its row's cosθi), evaluated by the exact
+ * Airy sum with n_f(λ) and n_s(λ) at every wavelength. The renderer must then compute Δ with
+ * n_ref (texture meta `nFilm`). A dispersive film must be transparent at λ_ref (κ = 0) with
+ * n_ref ≥ n₀; it may absorb at other wavelengths.
+ *
+ * Approximations: bilinear interpolation between texels (its error is measured by
+ * `measureFresnelFilmTexture` / `measureMultilayerTexture` in ΔE2000).
+ */
+import { linearSRGBToXYZ, spectrumToXYZ, xyzToLinearSRGB, xyzWeights, type Vec3 } from '../colour/colorimetry.js';
+import { deltaE2000, xyzToLab } from '../colour/colour-difference.js';
+import { formatComplexIndex, type Complex } from '../optics/complex.js';
+import {
+  checkIndexOrMaterial, DISPERSION_REFERENCE_WAVELENGTH_NM, indexAtGridSample, indexAtReference, indexLabel, isDispersive,
+  type DispersiveIndex, type IndexOrMaterial,
+} from '../optics/dispersion.js';
+import { checkChoice, checkInteger, checkNumber, ParameterError } from '../errors.js';
+import { interfaceAmplitudes, nCosTheta } from '../optics/fresnel.js';
+import { parseIlluminant, type Illuminant } from '../colour/illuminants.js';
+import { checkStack, stackAngle, tmmPowerRaw, tmmReflectanceFast, type MultilayerStack } from '../optics/multilayer.js';
+import { SAMPLE_COUNT, WAVELENGTHS_NM } from '../colour/spectral-grid.js';
+import { sampleBilinear, type TextureData } from './texture-data.js';
+import { checkIndex } from '../optics/thin-film.js';
+import { airyFilmSpectra } from '../optics/thin-film-airy.js';
+
+export const TEXTURE_QUANTITIES = ['reflectance', 'transmittance'] as const;
+
+/** Wavelength (nm) whose film index defines the film table's Δ axis for a dispersive film. */
+export const FRESNEL_FILM_REFERENCE_WAVELENGTH_NM = DISPERSION_REFERENCE_WAVELENGTH_NM;
+export type TextureQuantity = (typeof TEXTURE_QUANTITIES)[number];
+
+/**
+ * Default sizes, chosen so that the bilinear lookup stays within ΔE2000 ≤ 1 of direct
+ * evaluation at cosθi ≥ GRAZING_COS (under D65, at cell centres of every cosθi cell and 40
+ * evenly spread u cells; test/fresnel-texture.test.ts re-measures): film 1024 × 32 — soap film
+ * 0.67, oil on water 0.11, TiO2 on Ti 0.07, built in ≈ 0.5 s; multilayer 1024 × 64 — Morpho
+ * chitin/air × 10 on chitin 0.74, built in ≈ 2.2 s (one core, Node 20). Narrower resonances
+ * (more periods, higher index contrast) need larger tables: measure with
+ * measureMultilayerTexture.
+ */
+export const DEFAULT_FRESNEL_OPD_MAX_NM = 5000;
+export const DEFAULT_FRESNEL_OPD_SAMPLES = 1024;
+export const DEFAULT_FRESNEL_COS_SAMPLES = 32;
+export const DEFAULT_MULTILAYER_SCALE_MAX = 2;
+export const DEFAULT_MULTILAYER_SCALE_SAMPLES = 1024;
+export const DEFAULT_MULTILAYER_COS_SAMPLES = 64;
+
+export interface FresnelFilmTextureOptions {
+  /**
+   * Film index, real, [nOutside, 10]; default 1.33 (soap water). Or a DispersiveIndex,
+   * transparent at 550 nm with n_f(550 nm) ≥ nOutside (see the file comment for the Δ axis).
+   */
+  nFilm?: number | DispersiveIndex;
+  /** Outside medium, real, (0, 10]; default 1 (air). */
+  nOutside?: number;
+  /** Substrate n or n + iκ or a DispersiveIndex; default 1 (air: a free film, a bubble). */
+  nSubstrate?: IndexOrMaterial;
+  /** Largest Δ in nm, (0, 1e6]; default DEFAULT_FRESNEL_OPD_MAX_NM. */
+  opdMaxNm?: number;
+  /** Texels along Δ, 2 … 8192; default DEFAULT_FRESNEL_OPD_SAMPLES. */
+  opdSamples?: number;
+  /** Texels along cosθi, 2 … 1024; default DEFAULT_FRESNEL_COS_SAMPLES. */
+  cosSamples?: number;
+  /** Light spectrum (default E). */
+  illuminant?: Illuminant | string;
+  /** 'reflectance' (default) or 'transmittance' (the colour of 1 − R). */
+  quantity?: TextureQuantity;
+}
+
+function resolveIlluminant(i: Illuminant | string | undefined): Illuminant {
+  return typeof i === 'string' ? parseIlluminant(i) : i ?? parseIlluminant('E');
+}
+
+interface CheckedFilmTexture {
+  /** Film index (for a dispersive film: n_f at the reference wavelength, which defines Δ). */
+  nFilm: number; nOutside: number;
+  /** Substrate (for a dispersive one: its value at the reference wavelength). */
+  nSubstrate: Complex; opdMaxNm: number; width: number; height: number; illuminant: Illuminant; quantity: TextureQuantity;
+  nFilmD?: DispersiveIndex; nSubstrateD?: DispersiveIndex;
+}
+
+function checkFilmTextureOptions(o: FresnelFilmTextureOptions): CheckedFilmTexture {
+  const nOutside = checkIndex('nOutside', o.nOutside ?? 1);
+  let nFilm: number, nFilmD: DispersiveIndex | undefined;
+  if (isDispersive(o.nFilm)) {
+    nFilmD = checkIndexOrMaterial('nFilm', o.nFilm) as DispersiveIndex;
+    const ref = nFilmD.at(FRESNEL_FILM_REFERENCE_WAVELENGTH_NM);
+    if (ref.im !== 0) throw new ParameterError('nFilm', `must be transparent (κ = 0) at the reference wavelength ${FRESNEL_FILM_REFERENCE_WAVELENGTH_NM} nm, which defines the table's Δ axis; ${nFilmD.name} has κ = ${ref.im} there`);
+    nFilm = ref.re;
+  } else nFilm = checkIndex('nFilm', o.nFilm ?? 1.33);
+  if (nFilm < nOutside) throw new ParameterError('nFilm', `must be in [nOutside = ${nOutside}, 10]${nFilmD ? ` at ${FRESNEL_FILM_REFERENCE_WAVELENGTH_NM} nm` : ''} for the (Δ, cosθi) table (a less dense film totally reflects beyond its critical angle, where Δ is not real), got ${nFilm}`);
+  const sub = checkIndexOrMaterial('nSubstrate', o.nSubstrate ?? 1);
+  return {
+    nFilm, nOutside, nFilmD,
+    nSubstrate: indexAtReference(sub), nSubstrateD: isDispersive(sub) ? sub : undefined,
+    opdMaxNm: checkNumber('opdMaxNm', o.opdMaxNm ?? DEFAULT_FRESNEL_OPD_MAX_NM, { min: 0, max: 1e6, minExclusive: true, unit: 'nm' }),
+    width: checkInteger('opdSamples', o.opdSamples ?? DEFAULT_FRESNEL_OPD_SAMPLES, 2, 8192),
+    height: checkInteger('cosSamples', o.cosSamples ?? DEFAULT_FRESNEL_COS_SAMPLES, 2, 1024),
+    illuminant: resolveIlluminant(o.illuminant),
+    quantity: checkChoice('quantity', o.quantity ?? 'reflectance', TEXTURE_QUANTITIES),
+  };
+}
+
+function writeTexel(data: Float32Array, o: number, x: number, y: number, z: number): void {
+  const rgb = xyzToLinearSRGB([x, y, z]);
+  data[o] = rgb[0]; data[o + 1] = rgb[1]; data[o + 2] = rgb[2]; data[o + 3] = y;
+}
+
+/**
+ * Builds the film table R(Δ, cosθi) described in the file comment, by the exact Airy sum
+ * (both polarisations, all multiple reflections, phase shifts) on the 1 nm grid. The Fresnel
+ * coefficients of each row are computed once (constant indices; a dispersive film or substrate
+ * takes the dispersive loop, with the coefficients of each row and wavelength computed once);
+ * the inner loop is the Airy sum r = (r₁₂ + r₂₃ e^{iφ}) / (1 + r₁₂ r₂₃ e^{iφ}), φ = 2πΔ/λ
+ * (dispersive film: φ = 2πΔ q_f(λ) / (q_f,ref λ), q_f = N_f cosθ_f, complex where the film
+ * absorbs), inlined in real arithmetic.
+ */
+export function buildFresnelFilmReflectanceTexture(options: FresnelFilmTextureOptions = {}): TextureData {
+  const c = checkFilmTextureOptions(options);
+  if (c.nFilmD || c.nSubstrateD) return buildDispersiveFilmTexture(c);
+  const { wx, wy, wz } = xyzWeights(c.illuminant);
+  const twoPiOverLambda = new Float64Array(SAMPLE_COUNT);
+  for (let k = 0; k < SAMPLE_COUNT; k++) twoPiOverLambda[k] = (2 * Math.PI) / WAVELENGTHS_NM[k];
+  const data = new Float32Array(c.width * c.height * 4);
+  const n0: Complex = { re: c.nOutside, im: 0 }, nf: Complex = { re: c.nFilm, im: 0 };
+  const transmit = c.quantity === 'transmittance';
+  for (let j = 0; j < c.height; j++) {
+    const cosThetaI = j / (c.height - 1);
+    const nSin = c.nOutside * Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI));
+    const i12 = interfaceAmplitudes(n0, nf, nSin), i23 = interfaceAmplitudes(nf, c.nSubstrate, nSin);
+    const pols = [[i12.rs, i23.rs], [i12.rp, i23.rp]] as const;
+    for (let i = 0; i < c.width; i++) {
+      const opdNm = (i * c.opdMaxNm) / (c.width - 1);
+      let X = 0, Y = 0, Z = 0;
+      for (let k = 0; k < SAMPLE_COUNT; k++) {
+        const phi = opdNm * twoPiOverLambda[k];
+        const er = Math.cos(phi), ei = Math.sin(phi);
+        let R = 0;
+        if (j === 0) R = 2; // cosθi = 0: grazing incidence, |r₁₂| = 1, R = 1 (the Airy quotient is 0/0 at Δ = 0)
+        else for (let p = 0; p < 2; p++) {
+          const r12 = pols[p][0], r23 = pols[p][1];
+          // r₂₃ e^{iφ}
+          const ar = r23.re * er - r23.im * ei, ai = r23.re * ei + r23.im * er;
+          const numR = r12.re + ar, numI = r12.im + ai;
+          const denR = 1 + r12.re * ar - r12.im * ai, denI = r12.re * ai + r12.im * ar;
+          R += (numR * numR + numI * numI) / (denR * denR + denI * denI);
+        }
+        R *= 0.5;
+        if (transmit) R = 1 - R;
+        X += R * wx[k]; Y += R * wy[k]; Z += R * wz[k];
+      }
+      writeTexel(data, (j * c.width + i) * 4, X, Y, Z);
+    }
+  }
+  return filmTextureData(c, data);
+}
+
+/** The dispersive film table (file comment): per row and wavelength r₁₂, r₂₃ and the phase rate. */
+function buildDispersiveFilmTexture(c: CheckedFilmTexture): TextureData {
+  const { wx, wy, wz } = xyzWeights(c.illuminant);
+  const data = new Float32Array(c.width * c.height * 4);
+  const n0: Complex = { re: c.nOutside, im: 0 };
+  const nfConst: Complex = { re: c.nFilm, im: 0 };
+  const transmit = c.quantity === 'transmittance';
+  // Per wavelength of one row: r₁₂ and r₂₃ for s and p, and the phase rate φ/Δ (complex).
+  const r12sR = new Float64Array(SAMPLE_COUNT), r12sI = new Float64Array(SAMPLE_COUNT), r23sR = new Float64Array(SAMPLE_COUNT), r23sI = new Float64Array(SAMPLE_COUNT);
+  const r12pR = new Float64Array(SAMPLE_COUNT), r12pI = new Float64Array(SAMPLE_COUNT), r23pR = new Float64Array(SAMPLE_COUNT), r23pI = new Float64Array(SAMPLE_COUNT);
+  const rateR = new Float64Array(SAMPLE_COUNT), rateI = new Float64Array(SAMPLE_COUNT);
+  for (let j = 0; j < c.height; j++) {
+    const cosThetaI = j / (c.height - 1);
+    const nSin = c.nOutside * Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI));
+    // q_f,ref = n_ref cosθ_f,ref, real and > 0 for j > 0 (n_ref ≥ n₀).
+    const qRef = Math.sqrt(Math.max(0, c.nFilm * c.nFilm - nSin * nSin));
+    let absorbs = false;
+    if (j > 0) for (let k = 0; k < SAMPLE_COUNT; k++) {
+      const nf = c.nFilmD ? indexAtGridSample(c.nFilmD, k) : nfConst;
+      const ns = c.nSubstrateD ? indexAtGridSample(c.nSubstrateD, k) : c.nSubstrate;
+      const i12 = interfaceAmplitudes(n0, nf, nSin), i23 = interfaceAmplitudes(nf, ns, nSin);
+      r12sR[k] = i12.rs.re; r12sI[k] = i12.rs.im; r12pR[k] = i12.rp.re; r12pI[k] = i12.rp.im;
+      r23sR[k] = i23.rs.re; r23sI[k] = i23.rs.im; r23pR[k] = i23.rp.re; r23pI[k] = i23.rp.im;
+      const q = nCosTheta(nf, nSin);
+      const w = (2 * Math.PI) / (WAVELENGTHS_NM[k] * qRef);
+      rateR[k] = q.re * w; rateI[k] = q.im * w;
+      if (q.im !== 0) absorbs = true;
+    }
+    for (let i = 0; i < c.width; i++) {
+      const opdNm = (i * c.opdMaxNm) / (c.width - 1);
+      let X = 0, Y = 0, Z = 0;
+      for (let k = 0; k < SAMPLE_COUNT; k++) {
+        let R = 0;
+        if (j === 0) R = 1; // cosθi = 0: grazing incidence, |r₁₂| = 1, R = 1 (as in the constant table)
+        else {
+          const phi = opdNm * rateR[k];
+          const decay = absorbs && rateI[k] !== 0 ? Math.exp(-opdNm * rateI[k]) : 1; // |e^{iφ}| for complex φ (absorbing film at this λ)
+          const er = decay * Math.cos(phi), ei = decay * Math.sin(phi);
+          // s
+          let ar = r23sR[k] * er - r23sI[k] * ei, ai = r23sR[k] * ei + r23sI[k] * er;
+          let numR = r12sR[k] + ar, numI = r12sI[k] + ai;
+          let denR = 1 + r12sR[k] * ar - r12sI[k] * ai, denI = r12sR[k] * ai + r12sI[k] * ar;
+          R = (numR * numR + numI * numI) / (denR * denR + denI * denI);
+          // p
+          ar = r23pR[k] * er - r23pI[k] * ei; ai = r23pR[k] * ei + r23pI[k] * er;
+          numR = r12pR[k] + ar; numI = r12pI[k] + ai;
+          denR = 1 + r12pR[k] * ar - r12pI[k] * ai; denI = r12pR[k] * ai + r12pI[k] * ar;
+          R = 0.5 * (R + (numR * numR + numI * numI) / (denR * denR + denI * denI));
+        }
+        if (transmit) R = 1 - R;
+        X += R * wx[k]; Y += R * wy[k]; Z += R * wz[k];
+      }
+      writeTexel(data, (j * c.width + i) * 4, X, Y, Z);
+    }
+  }
+  return filmTextureData(c, data);
+}
+
+function filmTextureData(c: CheckedFilmTexture, data: Float32Array): TextureData {
+  const transmit = c.quantity === 'transmittance';
+  const what = transmit ? '1 − R (light not reflected)' : 'reflectance R';
+  const filmLabel = c.nFilmD ? `${c.nFilmD.name} (n_f(${FRESNEL_FILM_REFERENCE_WAVELENGTH_NM} nm) = ${c.nFilm})` : `${c.nFilm}`;
+  const subLabel = c.nSubstrateD ? c.nSubstrateD.name : formatComplexIndex(c.nSubstrate);
+  const dispersive = !!(c.nFilmD || c.nSubstrateD);
+  return {
+    name: transmit ? 'fresnel_film_transmittance' : 'fresnel_film_reflectance',
+    description: `Linear-sRGB colour of the exact Airy ${what} of a film n_f = ${filmLabel} in n₀ = ${c.nOutside} on n_s = ${subLabel} (s, p averaged) under illuminant ${c.illuminant.name}`,
+    width: c.width,
+    height: c.height,
+    data,
+    uAxis: { quantity: 'opd_nm', unit: 'nm', min: 0, max: c.opdMaxNm, samples: c.width, label: c.nFilmD ? `OPD Δ = 2 n_f d cosθ_f (nm), n_f at ${FRESNEL_FILM_REFERENCE_WAVELENGTH_NM} nm` : 'OPD Δ = 2 n_f d cosθ_f (nm)' },
+    vAxis: { quantity: 'cos_theta_i', unit: '1', min: 0, max: 1, samples: c.height, label: 'cosθi (outside medium)' },
+    channels: ['linear_srgb_r', 'linear_srgb_g', 'linear_srgb_b', 'cie_y'],
+    meta: {
+      mode: 'fresnel', structure: 'thin-film', quantity: c.quantity, illuminant: c.illuminant.name,
+      nFilm: c.nFilm, nOutside: c.nOutside, nSubstrate: { re: c.nSubstrate.re, im: c.nSubstrate.im },
+      ...(c.nFilmD ? { nFilmMaterial: c.nFilmD.name } : {}),
+      ...(c.nSubstrateD ? { nSubstrateMaterial: c.nSubstrateD.name } : {}),
+      ...(dispersive ? { referenceWavelengthNm: FRESNEL_FILM_REFERENCE_WAVELENGTH_NM } : {}),
+      opdMaxNm: c.opdMaxNm, polarisation: 'unpolarised, (Rs + Rp)/2',
+      colourSpace: 'linear sRGB (paper matrix), unclipped; Y of a perfect reflector = 1',
+      lookup: dispersive
+        ? `u = Δ = 2 n_f d cosθ_f with n_f = nFilm, the film index at ${FRESNEL_FILM_REFERENCE_WAVELENGTH_NM} nm (eq. 8, = eq. 9 + eq. 10 at θi = θo), v = cosθi; indices vary with λ`
+        : 'u = Δ (eq. 8, = eq. 9 + eq. 10 at θi = θo), v = cosθi; indices constant over λ',
+    },
+  };
+}
+
+export interface MultilayerTextureOptions {
+  /** The stack (one period, repeat, substrate, outside medium), see multilayer.ts. */
+  stack: MultilayerStack;
+  /** Largest thickness scale factor, (0, 100]; default DEFAULT_MULTILAYER_SCALE_MAX. */
+  scaleMax?: number;
+  /** Texels along the scale factor, 2 … 8192; default DEFAULT_MULTILAYER_SCALE_SAMPLES. */
+  scaleSamples?: number;
+  /** Texels along cosθi, 2 … 1024; default DEFAULT_MULTILAYER_COS_SAMPLES. */
+  cosSamples?: number;
+  illuminant?: Illuminant | string;
+  quantity?: TextureQuantity;
+}
+
+/**
+ * Builds the multilayer table R(s, cosθi): u = thickness scale factor s ∈ [0, scaleMax] (every
+ * layer's thickness × s; s = 1 is the stack as given), v = cosθi ∈ [0, 1], by the TMM.
+ * Colour as in the film table. Cost grows with layers × log₂(repeat) per texel and λ.
+ */
+export function buildMultilayerReflectanceTexture(options: MultilayerTextureOptions): TextureData {
+  if (!options || typeof options !== 'object') throw new ParameterError('options', 'must be an object with a stack');
+  const stack = checkStack(options.stack, 'stack.');
+  const scaleMax = checkNumber('scaleMax', options.scaleMax ?? DEFAULT_MULTILAYER_SCALE_MAX, { min: 0, max: 100, minExclusive: true });
+  const width = checkInteger('scaleSamples', options.scaleSamples ?? DEFAULT_MULTILAYER_SCALE_SAMPLES, 2, 8192);
+  const height = checkInteger('cosSamples', options.cosSamples ?? DEFAULT_MULTILAYER_COS_SAMPLES, 2, 1024);
+  const illuminant = resolveIlluminant(options.illuminant);
+  const quantity = checkChoice('quantity', options.quantity ?? 'reflectance', TEXTURE_QUANTITIES);
+  const transmit = quantity === 'transmittance';
+  const { wx, wy, wz } = xyzWeights(illuminant);
+  const data = new Float32Array(width * height * 4);
+  for (let j = 0; j < height; j++) {
+    const a = stackAngle(stack, j / (height - 1));
+    for (let i = 0; i < width; i++) {
+      const scale = (i * scaleMax) / (width - 1);
+      let X = 0, Y = 0, Z = 0;
+      for (let k = 0; k < SAMPLE_COUNT; k++) {
+        let R = tmmReflectanceFast(stack, a, WAVELENGTHS_NM[k], scale);
+        if (transmit) R = 1 - R;
+        X += R * wx[k]; Y += R * wy[k]; Z += R * wz[k];
+      }
+      writeTexel(data, (j * width + i) * 4, X, Y, Z);
+    }
+  }
+  const periodNm = stack.layers.reduce((s, l) => s + l.d, 0);
+  return {
+    name: transmit ? 'multilayer_transmittance' : 'multilayer_reflectance',
+    description: `Linear-sRGB colour of the TMM ${transmit ? '1 − R' : 'reflectance'} of ${stack.repeat} × [${stack.layers.map((l) => `${indexLabel(l.nD ?? l.n)}:${l.d}`).join(', ')}] on ${indexLabel(stack.nsD ?? stack.ns)} under ${illuminant.name}`,
+    width, height, data,
+    uAxis: { quantity: 'thickness_scale', unit: '1', min: 0, max: scaleMax, samples: width, label: 'thickness scale s (all layers × s)' },
+    vAxis: { quantity: 'cos_theta_i', unit: '1', min: 0, max: 1, samples: height, label: 'cosθi (outside medium)' },
+    channels: ['linear_srgb_r', 'linear_srgb_g', 'linear_srgb_b', 'cie_y'],
+    meta: {
+      mode: 'fresnel', structure: 'multilayer', quantity, illuminant: illuminant.name,
+      layers: stack.layers.map((l) => ({ n: { re: l.n.re, im: l.n.im }, ...(l.nD ? { material: l.nD.name } : {}), thicknessNm: l.d })), repeat: stack.repeat,
+      nOutside: stack.n0, nSubstrate: { re: stack.ns.re, im: stack.ns.im }, ...(stack.nsD ? { nSubstrateMaterial: stack.nsD.name } : {}), periodThicknessNm: periodNm, scaleMax,
+      ...(stack.dispersive ? { referenceWavelengthNm: DISPERSION_REFERENCE_WAVELENGTH_NM, indices: 'vary with λ; n fields are the values at referenceWavelengthNm' } : {}),
+      polarisation: 'unpolarised, (Rs + Rp)/2',
+      colourSpace: 'linear sRGB (paper matrix), unclipped; Y of a perfect reflector = 1',
+    },
+  };
+}
+
+/** Result of a lookup-vs-direct measurement. */
+export interface TextureErrorReport {
+  /** Largest ΔE2000 over the probed cell centres, the corner cell included. */
+  readonly maxDeltaE2000: number;
+  /**
+   * Largest ΔE2000 at cosθi ≥ GRAZING_COS (θi ≤ 81.4°): the accuracy claim of the tables. In the
+   * grazing band cosθi < GRAZING_COS the reflectance climbs to R = 1 at cosθi = 0 within about
+   * one row, and at the corner (u → 0, cosθi → 0) it is discontinuous (a vanishing film reflects
+   * nothing, grazing light is totally reflected), so R depends on about u / cosθi there and a
+   * table linear in cosθi cannot resolve it; maxDeltaE2000 includes that band.
+   */
+  readonly maxDeltaE2000NonGrazing: number;
+  /** The excluded band: cosθi < grazingCosBelow. */
+  readonly grazingCosBelow: number;
+  readonly meanDeltaE2000: number;
+  /** Axis coordinates (u, v) of the largest error at cosθi ≥ GRAZING_COS. */
+  readonly worstAt: readonly [number, number];
+  readonly probes: number;
+}
+
+/** CIELAB of a linear-sRGB texel relative to the light's white (Y = 1). */
+export function texelToLab(rgb: readonly number[], whiteXYZ: readonly number[]): Vec3 {
+  return xyzToLab(linearSRGBToXYZ(rgb), whiteXYZ);
+}
+
+/** Lower end of the cosθi range covered by maxDeltaE2000NonGrazing (θi ≤ 81.4°). */
+export const GRAZING_COS = 0.15;
+
+function probeGrid(tex: TextureData, uCells: number, f: (u: number, v: number) => Vec3, whiteXYZ: Vec3): TextureErrorReport {
+  let max = 0, maxNoCorner = 0, sum = 0, count = 0;
+  let worst: [number, number] = [0, 0];
+  const cellsU = tex.width - 1, cellsV = tex.height - 1;
+  const stride = Math.max(1, Math.floor(cellsU / Math.max(1, uCells)));
+  const du = (tex.uAxis.max - tex.uAxis.min) / cellsU, dv = (tex.vAxis.max - tex.vAxis.min) / cellsV;
+  for (let jc = 0; jc < cellsV; jc++) {
+    const v = tex.vAxis.min + (jc + 0.5) * dv;
+    for (let ic = 0; ic < cellsU; ic += stride) {
+      const u = tex.uAxis.min + (ic + 0.5) * du; // cell centre: the worst case of bilinear interpolation
+      const lookup = sampleBilinear(tex, u, v);
+      const e = deltaE2000(texelToLab(lookup, whiteXYZ), xyzToLab(f(u, v), whiteXYZ));
+      sum += e; count++;
+      if (e > max) max = e;
+      if (v >= GRAZING_COS && e > maxNoCorner) { maxNoCorner = e; worst = [u, v]; }
+    }
+  }
+  return { maxDeltaE2000: max, maxDeltaE2000NonGrazing: maxNoCorner, grazingCosBelow: GRAZING_COS, meanDeltaE2000: sum / count, worstAt: worst, probes: count };
+}
+
+/**
+ * Film thickness d in nm of the film table's texel (Δ, cosθi): d = Δ / (2 n_f cosθ_f),
+ * cosθ_f = √(1 − (n₀/n_f)² (1 − cos²θi)) (Snell), with n_f the table's `nFilm` (for a
+ * dispersive film, its index at FRESNEL_FILM_REFERENCE_WAVELENGTH_NM). opdNm ≥ 0, cosThetaI in
+ * [0, 1], nFilm ≥ nOutside > 0.
+ */
+export function fresnelFilmThicknessNm(opdNm: number, cosThetaI: number, nFilm: number, nOutside = 1): number {
+  checkNumber('opdNm', opdNm, { min: 0, unit: 'nm' });
+  checkNumber('cosThetaI', cosThetaI, { min: 0, max: 1 });
+  checkIndex('nOutside', nOutside);
+  checkNumber('nFilm', nFilm, { min: nOutside, max: 10 });
+  const sin2 = ((nOutside / nFilm) ** 2) * (1 - cosThetaI * cosThetaI);
+  return opdNm / (2 * nFilm * Math.sqrt(1 - sin2));
+}
+
+/**
+ * Measures a film table against direct evaluation: at the centre of every cell along cosθi and
+ * of `uCells` evenly spread cells along Δ (default all), ΔE2000 between the bilinear lookup and
+ * the colour of airyFilmSpectra (the checked, object-based Airy code, not the table's inlined
+ * loop) for the thickness d = Δ / (2 n_f cosθ_f). Returns max, mean and where the max is.
+ */
+export function measureFresnelFilmTexture(tex: TextureData, options: FresnelFilmTextureOptions = {}, uCells = Infinity): TextureErrorReport {
+  const c = checkFilmTextureOptions(options);
+  const white = spectrumToXYZ(new Float64Array(SAMPLE_COUNT).fill(1), c.illuminant);
+  return probeGrid(tex, Math.min(uCells, tex.width - 1), (opdNm, cosThetaI) => {
+    const s = airyFilmSpectra({ nOutside: c.nOutside, nFilm: c.nFilmD ?? c.nFilm, nSubstrate: c.nSubstrateD ?? c.nSubstrate, thicknessNm: fresnelFilmThicknessNm(opdNm, cosThetaI, c.nFilm, c.nOutside) }, cosThetaI);
+    const R = c.quantity === 'transmittance' ? s.reflectance.map((x) => 1 - x) : s.reflectance;
+    return spectrumToXYZ(R, c.illuminant);
+  }, white);
+}
+
+/**
+ * Measures a multilayer table against direct TMM evaluation (multilayerSpectra path through
+ * tmmPowerRaw at the exact s and cosθi) at cell centres; see measureFresnelFilmTexture.
+ */
+export function measureMultilayerTexture(tex: TextureData, options: MultilayerTextureOptions, uCells = Infinity): TextureErrorReport {
+  const stack = checkStack(options.stack, 'stack.');
+  const illuminant = resolveIlluminant(options.illuminant);
+  const transmit = (options.quantity ?? 'reflectance') === 'transmittance';
+  const white = spectrumToXYZ(new Float64Array(SAMPLE_COUNT).fill(1), illuminant);
+  return probeGrid(tex, Math.min(uCells, tex.width - 1), (scale, cosThetaI) => {
+    const a = stackAngle(stack, cosThetaI);
+    const R = new Float64Array(SAMPLE_COUNT);
+    for (let k = 0; k < SAMPLE_COUNT; k++) { const r = tmmPowerRaw(stack, a, WAVELENGTHS_NM[k], scale).R; R[k] = transmit ? 1 - r : r; }
+    return spectrumToXYZ(R, illuminant);
+  }, white);
+}
+
+/** Wall-clock time of fn in ms (performance.now), with its result. */
+export function timed<T>(fn: () => T): { result: T; ms: number } {
+  const t0 = performance.now();
+  const result = fn();
+  return { result, ms: performance.now() - t0 };
+}
