@@ -1,30 +1,87 @@
 /**
- * structural-color physics core: plain TypeScript, no three.js. The renderer, the CLI and the
- * tests all build their textures from these functions.
+ * `structural-color`: the physics core. Plain TypeScript, no three.js, no Node built-ins: runs in
+ * Node and in browsers. Spectra are sampled on the 360–830 nm grid every 1 nm (SAMPLE_COUNT
+ * values, WAVELENGTHS_NM); lengths are nanometres and angles radians unless a name says `Deg`;
+ * colours are CIE 1931 XYZ (Y = 1 for the white of the light) or linear sRGB.
+ *
+ * The public list, by topic. Everything not listed here is internal and may change.
  */
-export * from './errors.js';
-export * from './colour/spectral-grid.js';
-export * from './colour/illuminants.js';
-export * from './colour/colorimetry.js';
-export * from './colour/colour-difference.js';
-export * from './colour/gamut.js';
-export * from './optics/interference.js';
-export * from './optics/thin-film.js';
-export * from './optics/grating.js';
-export * from './textures/texture-data.js';
-export * from './textures/reflectance-texture.js';
-export * from './textures/micro-opd-texture.js';
-export * from './textures/intensity-texture.js';
-export * from './textures/thickness-maps.js';
-export * from './textures/textures.js';
-export * from './textures/reflectance-prefilter.js';
-export * from './optics/complex.js';
-export * from './optics/dispersion.js';
-export * from './optics/fresnel.js';
-export * from './optics/thin-film-airy.js';
-export * from './optics/multilayer.js';
-export * from './textures/fresnel-texture.js';
-export * from './colour/light-spectrum-error.js';
-export * from './measure/accuracy.js';
-export * from './optics/combined.js';
-export * from './optics/multilayer-paper.js';
+
+// ── Errors and validation ───────────────────────────────────────────────────────────────────
+export { ParameterError, checkNumber, checkInteger, checkChoice, checkAngleDeg } from './errors.js';
+
+// ── Vocabulary shared by the API, the CLI and the viewer ────────────────────────────────────
+export {
+  AMPLITUDE_MODELS, LIGHT_PATHS, SHADING_MODES, COLOUR_MODES,
+  type AmplitudeModel, type LightPath, type ShadingMode, type ColourMode,
+} from './vocabulary.js';
+
+// ── Wavelength grid and light spectra (colour/) ─────────────────────────────────────────────
+export { LAMBDA_MIN_NM, LAMBDA_MAX_NM, LAMBDA_STEP_NM, SAMPLE_COUNT, WAVELENGTHS_NM, sampleSpectrum, type Spectrum } from './colour/spectral-grid.js';
+export {
+  ILLUMINANT_NAMES, BLACKBODY_MIN_K, BLACKBODY_MAX_K, parseIlluminant, blackbodySpectrum, blackbodyRelativeRadiance, illuminantASpectrum,
+  type Illuminant,
+} from './colour/illuminants.js';
+
+// ── Colorimetry (colour/): CIE 1931 2°, sRGB, CIELAB, ΔE2000 ────────────────────────────────
+export {
+  CMF_XBAR, CMF_YBAR, CMF_ZBAR, XYZ_TO_LINEAR_SRGB, LINEAR_SRGB_TO_XYZ,
+  spectrumToXYZ, xyzToLinearSRGB, linearSRGBToXYZ, illuminantToLinearSRGB, type Vec3,
+} from './colour/colorimetry.js';
+export { xyzToLab, deltaE2000 } from './colour/colour-difference.js';
+export { linearSRGBToGamut, linearToSRGBEncoded, linearSRGBTo8Bit } from './colour/gamut.js';
+
+// ── Interference (optics/): the paper's m equal waves, thin films, gratings ─────────────────
+export { MAX_WAVES, equalWavesReflectance, equalWavesSpectrum } from './optics/interference.js';
+export {
+  N_MIN, N_MAX, checkIndex, thinFilmOpd, thinFilmOpdInPerNm, thinFilmOpdOutPerNm, thinFilmOpdSpecular, thinFilmIsTotallyReflected,
+} from './optics/thin-film.js';
+export { gratingOpd, gratingOpdPerNm, diffractionOrderAngle, singleSlitIntensity } from './optics/grating.js';
+
+// ── Refractive indices (optics/): complex indices and the dispersion catalogue ──────────────
+export { complex, parseComplexIndex, formatComplexIndex, checkComplexIndex, type Complex, type ComplexIndex } from './optics/complex.js';
+export {
+  DISPERSION_REFERENCE_WAVELENGTH_NM, MATERIAL_NAMES, material, isMaterialName, isDispersive, dispersiveIndex, constantDispersiveIndex,
+  sellmeierIndex, cauchyIndex, lorentzDrudeIndex, interpolateNkTable, refractiveIndexAt, indexAtReference, indexLabel,
+  parseIndexOrMaterial, checkIndexOrMaterial,
+  type DispersiveIndex, type IndexOrMaterial, type MaterialName,
+} from './optics/dispersion.js';
+
+// ── Physical amplitudes (optics/): Fresnel, the Airy sum, transfer matrices, combined ───────
+export { fresnelAmplitudes, fresnelPower, brewsterAngleRad, INDEX_550NM, type FresnelAmplitudes, type FresnelPower } from './optics/fresnel.js';
+export {
+  FILM_THICKNESS_MAX_NM, airyFilmAmplitudes, airyFilmPower, airyFilmSpectra, airyFilmReflectanceSpectrum, airyFilmOpdNm,
+  rouardStackAmplitudes, rouardStackPower,
+  type AiryFilm, type FilmAmplitudes, type FilmPower, type FilmSpectra, type RouardLayer,
+} from './optics/thin-film-airy.js';
+export {
+  LAYER_THICKNESS_MAX_NM, MAX_LAYERS, MAX_REPEAT, checkStack, multilayerAmplitudes, multilayerPower, multilayerSpectra,
+  multilayerPeriodOpdNm, multilayerPaperSpectrum, quarterWaveStackPeakReflectance,
+  type Layer, type MultilayerStack, type MultilayerSpectra,
+} from './optics/multilayer.js';
+export { equalWavePeriod, type EqualWavePeriod } from './optics/multilayer-paper.js';
+export {
+  combinedStructureSpectrum, buildCombinedTexture,
+  type ElementSpec, type CombinedStructure, type CombinedSpectrum, type CombinedTextureOptions,
+} from './optics/combined.js';
+
+// ── The paper's textures (textures/) ────────────────────────────────────────────────────────
+export { axisValue, sampleBilinear, type TextureAxis, type TextureData } from './textures/texture-data.js';
+export {
+  DEFAULT_OPD_MAX_NM, DEFAULT_MAX_WAVES, DEFAULT_OPD_SAMPLES, buildReflectanceTexture, type ReflectanceTextureOptions,
+} from './textures/reflectance-texture.js';
+export {
+  buildThinFilmOpdTables, buildGratingOpdTables, buildConstantOpdTables, microOpdPerNm, type MicroOpdTables, type MicroTableSize,
+} from './textures/micro-opd-texture.js';
+export { buildIntensityTexture, type IntensityTextureOptions } from './textures/intensity-texture.js';
+export {
+  THICKNESS_MAX_NM, THICKNESS_MAP_NAMES, buildThicknessMap, thicknessMapFromGrey, type ThicknessMapName, type ThicknessMapOptions,
+} from './textures/thickness-maps.js';
+export { buildDefaultTextures, buildLiveTextures, type DefaultTextureSet } from './textures/textures.js';
+export { buildReflectanceIntegralTexture, filteredReflectance } from './textures/reflectance-prefilter.js';
+export {
+  TEXTURE_QUANTITIES, FRESNEL_FILM_REFERENCE_WAVELENGTH_NM, DEFAULT_FRESNEL_OPD_MAX_NM, DEFAULT_FRESNEL_OPD_SAMPLES, DEFAULT_FRESNEL_COS_SAMPLES,
+  DEFAULT_MULTILAYER_SCALE_MAX, DEFAULT_MULTILAYER_SCALE_SAMPLES, DEFAULT_MULTILAYER_COS_SAMPLES,
+  buildFresnelFilmReflectanceTexture, buildMultilayerReflectanceTexture, fresnelFilmThicknessNm,
+  type TextureQuantity, type FresnelFilmTextureOptions, type MultilayerTextureOptions,
+} from './textures/fresnel-texture.js';

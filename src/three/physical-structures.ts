@@ -110,7 +110,7 @@ function filmMaterial(o: PhysicalFilmOptions, quantity: TextureQuantity): Struct
     components: [{ tables: buildThinFilmOpdTables(c.nFilm, c.nOutside), scaleNm: c.maxNm, axis: 'tangent', waves: 1, useGlobalMap: true }],
     globalMap: c.map,
     reflectanceSource: (illuminant) => physicalFilmTexture({ nFilm: c.film, nOutside: c.nOutside, nSubstrate: c.nSubstrate, opdMaxNm: c.opdMaxNm, illuminant, quantity }),
-    reflectanceAxis: 'cos',
+    amplitudes: 'physical',
     lightPath: o.lightPath ?? 'exact',
     illuminant: o.illuminant ?? 'D65',
     shading: o.shading, envMap: o.envMap, envIntensity: o.envIntensity, strength: o.strength, shininess: o.shininess,
@@ -192,7 +192,7 @@ export function createPhysicalMultilayerMaterial(o: PhysicalMultilayerOptions): 
   return new StructuralColorMaterial({
     components: [{ tables: buildConstantOpdTables(0.5, 0.5), scaleNm: s, axis: 'tangent', waves: 1, useGlobalMap: false }],
     reflectanceSource: (illuminant) => physicalMultilayerTexture(o.stack, illuminant),
-    reflectanceAxis: 'cos',
+    amplitudes: 'physical',
     lightPath: o.lightPath ?? 'exact',
     illuminant: o.illuminant ?? 'D65',
     shading: o.shading, envMap: o.envMap, envIntensity: o.envIntensity, strength: o.strength, shininess: o.shininess,

@@ -26,34 +26,27 @@
  * Invalid values throw ParameterError and leave the material unchanged.
  */
 import * as THREE from 'three';
-import { checkChoice, checkInteger, checkNumber, illuminantToLinearSRGB, parseIlluminant, ParameterError, type MicroOpdTables, type TextureData } from '../core/index.js';
+import {
+  buildReflectanceIntegralTexture, buildThinFilmOpdTables, checkChoice, checkInteger, checkNumber, illuminantToLinearSRGB, parseIlluminant, ParameterError,
+  AMPLITUDE_MODELS, COLOUR_MODES, LIGHT_PATHS, SHADING_MODES,
+  type AmplitudeModel, type ColourMode, type LightPath, type MicroOpdTables, type ShadingMode, type TextureData,
+} from '../core/index.js';
 import { assembleShader } from './shader-assembly.js';
-import { buildReflectanceIntegralTexture } from '../core/index.js';
+import { globalMapFrom, microOpdTablesFrom, type MicroOpdTablesInput } from './texture-input.js';
 import { constantTexture, illuminantRatio, opdTableMeta, packedOpdTexture, isIsotropic, sharedReflectanceFor, spectralWeightsTexture, toDataTexture } from './gpu-textures.js';
 
-export type ShadingMode = 'per-pixel' | 'per-vertex';
-export type ColourMode = 'lookup' | 'spectral';
+export type { AmplitudeModel, ColourMode, LightPath, ShadingMode };
+export { AMPLITUDE_MODELS, COLOUR_MODES, LIGHT_PATHS, SHADING_MODES };
+/** Which surface direction is a component's U: the tangent or the bitangent. */
 export type StructureAxis = 'tangent' | 'bitangent';
-export const SHADING_MODES: readonly ShadingMode[] = ['per-pixel', 'per-vertex'];
-export const COLOUR_MODES: readonly ColourMode[] = ['lookup', 'spectral'];
 export const STRUCTURE_AXES: readonly StructureAxis[] = ['tangent', 'bitangent'];
-/**
- * How the light's spectrum enters (issue 4 item 4). 'paper': the reflectance texture built under
- * E times the light's RGB (paper §3.2; exact only for spectrally flat R). 'exact': a reflectance
- * texture built under the light's own spectrum (one per light, cached), white-balanced like the
- * spectral reference.
- */
-export type LightPath = 'paper' | 'exact';
-export const LIGHT_PATHS: readonly LightPath[] = ['paper', 'exact'];
-/** What the reflectance texture's second axis holds: m (the paper's equal waves) or cosθi (physical amplitudes). */
-export type ReflectanceAxis = 'waves' | 'cos';
-export const REFLECTANCE_AXES: readonly ReflectanceAxis[] = ['waves', 'cos'];
 /** Builds (or returns from a cache) the reflectance texture for a light spectrum name. Must be cheap on repeat calls. */
 export type ReflectanceSource = (illuminant: string) => TextureData;
 
 /** One structure component: Δ = scaleNm · (global value if useGlobalMap) · (table_in(L) + table_out(E)). */
 export interface StructureComponent {
-  tables: MicroOpdTables;
+  /** The micro OPD tables: the core's TextureData pair, or two THREE.Textures (channels: texture-input.ts microOpdTableFromTexture). */
+  tables: MicroOpdTablesInput;
   /** Film thickness for global value 1, or grating pitch, nm, in (0, 100000]. */
   scaleNm: number;
   /** Which surface direction is the structure's U (paper Fig. 2). */
@@ -73,15 +66,25 @@ export interface IntensitySpec {
   component: number;
 }
 
+/**
+ * Options of StructuralColorMaterial. Every one has a default, so `new StructuralColorMaterial()`
+ * (what three.js's `clone()` calls) is a soap film: n 1.33, 1400 nm, m = 2, no global texture.
+ */
 export interface StructuralColorMaterialOptions {
-  components: StructureComponent[];
-  globalMap?: TextureData | null;
+  /** One or two structure components (two multiply, e.g. a CD's tracks × pits). @default a 1400 nm soap film */
+  components?: StructureComponent[];
+  /**
+   * The global texture: R = the factor the scale of components with useGlobalMap is multiplied
+   * by (a film's thickness / scaleNm), ≥ 0. TextureData or a THREE.Texture (DataTexture or an
+   * image; read once on the CPU for the OPD range check). @default null (factor 1)
+   */
+  globalMap?: TextureData | THREE.Texture | null;
   /** A fixed reflectance texture (then lightPath must be 'paper'); default: reflectanceSource. */
   reflectance?: TextureData;
   /** Reflectance textures per light spectrum (default: the paper's R(Δ, m), cached per light). */
   reflectanceSource?: ReflectanceSource;
-  /** Second axis of the reflectance texture: 'waves' (default, rows m) or 'cos' (rows cosθi ∈ [0, 1]). */
-  reflectanceAxis?: ReflectanceAxis;
+  /** The amplitude model the reflectance texture holds: 'paper' (rows m) or 'physical' (rows cosθi ∈ [0, 1]). @default 'paper' */
+  amplitudes?: AmplitudeModel;
   /** 'paper' (default) or 'exact', see LightPath. */
   lightPath?: LightPath;
   /**
@@ -121,11 +124,22 @@ export interface StructuralColorMaterialOptions {
 
 const MAX_SCALE_NM = 100000;
 
-function checkComponent(c: StructureComponent, i: number, maxWaves: number): void {
-  if (!c || !c.tables || !c.tables.opdIn || !c.tables.opdOut) throw new ParameterError(`components[${i}].tables`, 'must be {opdIn, opdOut} micro OPD tables');
+/** A component with its tables as the core's TextureData; ParameterError on bad values. */
+interface CheckedComponent extends StructureComponent { tables: MicroOpdTables }
+
+function checkComponent(c: StructureComponent, i: number, maxWaves: number): CheckedComponent {
+  if (!c) throw new ParameterError(`components[${i}]`, 'must be a structure component {tables, scaleNm, axis, waves, useGlobalMap}');
+  const tables = microOpdTablesFrom(c.tables, `components[${i}].tables`);
   checkNumber(`components[${i}].scaleNm`, c.scaleNm, { min: 0, max: MAX_SCALE_NM, minExclusive: true, unit: 'nm' });
   checkChoice(`components[${i}].axis`, c.axis, STRUCTURE_AXES);
   checkInteger(`components[${i}].waves`, c.waves, 1, maxWaves);
+  checkBoolean(`components[${i}].useGlobalMap`, c.useGlobalMap);
+  return { ...c, tables };
+}
+
+/** The structure `new StructuralColorMaterial()` draws: a soap film (n 1.33 in air), 1400 nm at global value 1, m = 2. */
+function defaultComponents(): StructureComponent[] {
+  return [{ tables: buildThinFilmOpdTables(1.33, 1), scaleNm: 1400, axis: 'tangent', waves: 2, useGlobalMap: true }];
 }
 
 /** A boolean option or setter value; ParameterError otherwise. */
@@ -162,30 +176,38 @@ function integralOf(t: TextureData): TextureData {
 
 export class StructuralColorMaterial extends THREE.ShaderMaterial {
   readonly isStructuralColorMaterial = true;
-  private _components: StructureComponent[];
-  private _globalMap: TextureData | null;
-  private _reflectance: TextureData;
-  private _intensity: IntensitySpec | null;
-  private _illuminant: string;
-  private _shading: ShadingMode;
-  private _mode: ColourMode;
-  private _spectralSamples: number;
-  private _mirrorLights: boolean;
+  private _components!: CheckedComponent[];
+  private _globalMap!: TextureData | null;
+  private _reflectance!: TextureData;
+  private _intensity!: IntensitySpec | null;
+  private _illuminant!: string;
+  private _shading!: ShadingMode;
+  private _mode!: ColourMode;
+  private _spectralSamples!: number;
+  private _mirrorLights!: boolean;
   private _owned = new Map<string, THREE.Texture>();
-  private _source: ReflectanceSource | null;
-  private _fixedReflectance: TextureData | null;
-  private _axis: ReflectanceAxis;
-  private _lightPath: LightPath;
-  private _filterOpd: boolean;
-  private _transmission: boolean;
+  private _source!: ReflectanceSource | null;
+  private _fixedReflectance!: TextureData | null;
+  private _axis!: AmplitudeModel;
+  private _unclipped = false;
+  private _lightPath!: LightPath;
+  private _filterOpd!: boolean;
+  private _transmission!: boolean;
   /** GPU copies of the reflectance (and integral) textures, per TextureData: switching the light back is free. */
   private _reflectanceGpu = new Map<TextureData, { r: THREE.DataTexture; i: THREE.DataTexture }>();
 
-  constructor(o: StructuralColorMaterialOptions) {
+  constructor(options: StructuralColorMaterialOptions = {}) {
     super();
     this.type = 'StructuralColorMaterial';
-    if (!o || !Array.isArray(o.components) || o.components.length < 1 || o.components.length > 2) throw new ParameterError('components', 'must be an array of 1 or 2 structure components');
-    this._axis = checkChoice('reflectanceAxis', o.reflectanceAxis ?? 'waves', REFLECTANCE_AXES);
+    this.init(options);
+  }
+
+  /** Sets every field from options (the constructor, and copy() with the source's state). */
+  private init(options: StructuralColorMaterialOptions): void {
+    const o = { ...options, components: options.components ?? defaultComponents() };
+    if (o === null || typeof o !== 'object') throw new ParameterError('options', 'must be an object of StructuralColorMaterialOptions');
+    if (!Array.isArray(o.components) || o.components.length < 1 || o.components.length > 2) throw new ParameterError('components', 'must be an array of 1 or 2 structure components');
+    this._axis = checkChoice('amplitudes', o.amplitudes ?? 'paper', AMPLITUDE_MODELS);
     this._lightPath = checkChoice('lightPath', o.lightPath ?? 'paper', LIGHT_PATHS);
     if (o.reflectance && o.reflectanceSource) throw new ParameterError('reflectance', 'give either reflectance or reflectanceSource, not both');
     if (o.reflectance && this._lightPath === 'exact') throw new ParameterError('lightPath', "'exact' needs a reflectanceSource (a fixed reflectance texture has one light)");
@@ -196,10 +218,9 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     this._illuminant = parseIlluminant(o.illuminant ?? 'E').name;
     this._reflectance = this.reflectanceData(this._lightPath, this._illuminant);
     // the physical mode's rows are cosθi, not waves: m is unused there (any whole m ≥ 1 is accepted)
-    const maxWaves = this._axis === 'waves' ? this._reflectance.height : 256;
-    o.components.forEach((c, i) => checkComponent(c, i, maxWaves));
-    this._components = o.components.map((c) => ({ ...c }));
-    this._globalMap = o.globalMap ?? null;
+    const maxWaves = this._axis === 'paper' ? this._reflectance.height : 256;
+    this._components = o.components.map((c, i) => checkComponent(c, i, maxWaves));
+    this._globalMap = globalMapFrom(o.globalMap, 'globalMap');
     this._intensity = o.intensity ?? null;
     if (this._intensity) this.checkIntensity(this._intensity);
     this._components.forEach((c, i) => this.checkFits(i, c.scaleNm, c.useGlobalMap ? this._globalMap : null, c.tables));
@@ -238,7 +259,8 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
       });
     }
     this.defines = { NUM_COMPONENTS: this._components.length, SPECTRAL_SAMPLES: this._spectralSamples };
-    if (o.unclipped) this.defines.UNCLIPPED_OUTPUT = '';
+    this._unclipped = o.unclipped === true;
+    if (this._unclipped) this.defines.UNCLIPPED_OUTPUT = '';
     this.transparent = o.transparent ?? false;
     this.premultipliedAlpha = true;
     if (this._transmission) {
@@ -260,6 +282,43 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     this.envMap = o.envMap ?? null;
     this.rebuildTextures();
     this.applyDefines();
+  }
+
+  /**
+   * The options that rebuild this material as it is now (structure, textures, parameters). The
+   * data (tables, maps, reflectance source) is shared, not copied: it is immutable plain data.
+   */
+  toOptions(): StructuralColorMaterialOptions {
+    return {
+      components: this._components.map((c) => ({ ...c })),
+      globalMap: this._globalMap,
+      ...(this._fixedReflectance ? { reflectance: this._fixedReflectance } : { reflectanceSource: this._source! }),
+      amplitudes: this._axis, lightPath: this._lightPath, filterOpd: this._filterOpd, transmissionPass: this._transmission,
+      intensity: this._intensity ? { ...this._intensity } : null,
+      illuminant: this._illuminant, shading: this._shading, mode: this._mode, spectralSamples: this._spectralSamples,
+      envMap: this.envMap, envIntensity: this.envIntensity, strength: this.strength, shininess: this.shininess,
+      opacity: this.opacity, transparent: this.transparent, side: this.side, mirrorLights: this._mirrorLights, unclipped: this._unclipped,
+    };
+  }
+
+  /**
+   * three.js's copy(): this material becomes an independent copy of source (its own GPU
+   * textures, the same plain data), with every Material property (blending, depth, name,
+   * userData…) copied by three.js. `clone()` is `new StructuralColorMaterial().copy(this)`.
+   */
+  override copy(source: StructuralColorMaterial): this {
+    if (!(source instanceof StructuralColorMaterial)) throw new ParameterError('source', 'must be a StructuralColorMaterial');
+    if (this._owned) this.disposeTextures();
+    super.copy(source);
+    this.init(source.toOptions());
+    // Material.copy's fields that init sets from options come back from the source as they are
+    this.blending = source.blending; this.blendSrc = source.blendSrc; this.blendDst = source.blendDst; this.blendEquation = source.blendEquation;
+    this.blendSrcAlpha = source.blendSrcAlpha; this.blendDstAlpha = source.blendDstAlpha; this.depthWrite = source.depthWrite; this.transparent = source.transparent;
+    return this;
+  }
+
+  override clone(): this {
+    return new (this.constructor as new () => this)().copy(this);
   }
 
   // ---- textures -------------------------------------------------------------------------
@@ -355,6 +414,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   }
 
   private checkFits(i: number, scaleNm: number, map: TextureData | null, tables: MicroOpdTables, reflectance: TextureData = this._reflectance): void {
+    if (!reflectance) return; // during init, before the reflectance texture exists
     if (this._batch) return;
     const factor = maxMicroFactor(tables.opdIn) + maxMicroFactor(tables.opdOut);
     const g = map ? mapMax(map) : 1;
@@ -382,7 +442,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   /** A colour mode valid for this material: 'spectral' (the equal-wave reference) needs a waves-axis texture. */
   private checkMode(m: ColourMode): ColourMode {
     const v = checkChoice('mode', m, COLOUR_MODES);
-    if (v === 'spectral' && this._axis === 'cos') throw new ParameterError('mode', "'spectral' (the equal-wave reference) is not available for a physical (cosθi-axis) material");
+    if (v === 'spectral' && this._axis === 'physical') throw new ParameterError('mode', "'spectral' (the equal-wave reference) is not available for a material in the physical amplitude model");
     return v;
   }
 
@@ -402,7 +462,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
       USE_ENV: this.uniforms.uEnvMap.value !== null,
       MIRROR_LIGHTS: this._mirrorLights,
       ISOTROPIC_STRUCTURE: this._components.every((c) => isIsotropic(c.tables.opdIn) && isIsotropic(c.tables.opdOut)),
-      REFLECTANCE_COS_AXIS: this._axis === 'cos',
+      REFLECTANCE_COS_AXIS: this._axis === 'physical',
       FILTER_OPD: this._filterOpd && this._reflectance.uAxis.quantity === 'opd_nm',
       TRANSMISSION_PASS: this._transmission,
     };
@@ -426,7 +486,8 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
 
   // ---- parameters (uniforms: no recompilation) --------------------------------------------
 
-  get components(): readonly Readonly<StructureComponent>[] { return this._components; }
+  /** The structure components (tables as the core's TextureData). */
+  get components(): readonly Readonly<StructureComponent & { tables: MicroOpdTables }>[] { return this._components; }
 
   /** Scale of component i (film thickness for global value 1, or pitch), nm, (0, 100000]. */
   setScale(i: number, nm: number): void {
@@ -449,15 +510,15 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   /** Waves m of component i, integer in [1, rows of the reflectance texture]. */
   setWaves(i: number, m: number): void {
     checkInteger('component', i, 0, this._components.length - 1);
-    checkInteger(`components[${i}].waves`, m, 1, this._axis === 'waves' ? this._reflectance.height : 256);
+    checkInteger(`components[${i}].waves`, m, 1, this._axis === 'paper' ? this._reflectance.height : 256);
     this._components[i].waves = m;
     this.uniforms[`uWaves${i}`].value = m;
   }
 
-  /** Replaces component i's micro OPD tables (e.g. after an n_film change); disposes the old textures. */
-  setTables(i: number, tables: MicroOpdTables): void {
+  /** Replaces component i's micro OPD tables (e.g. after an n_film change; TextureData or THREE.Textures); disposes the old textures. */
+  setTables(i: number, input: MicroOpdTablesInput): void {
     checkInteger('component', i, 0, this._components.length - 1);
-    if (!tables || !tables.opdIn || !tables.opdOut) throw new ParameterError('tables', 'must be {opdIn, opdOut} micro OPD tables');
+    const tables = microOpdTablesFrom(input, 'tables');
     const c = this._components[i];
     this.checkFits(i, c.scaleNm, c.useGlobalMap ? this._globalMap : null, tables);
     this._components[i].tables = tables;
@@ -467,8 +528,8 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
 
   /** The global texture (thickness distribution) or null; on ↔ off recompiles, a swap does not. */
   get globalMap(): TextureData | null { return this._globalMap; }
-  set globalMap(map: TextureData | null) {
-    if (map !== null && (!map || !(map.data instanceof Float32Array))) throw new ParameterError('globalMap', 'must be a TextureData or null');
+  set globalMap(input: TextureData | THREE.Texture | null) {
+    const map = globalMapFrom(input, 'globalMap');
     this._components.forEach((c, i) => { if (c.useGlobalMap) this.checkFits(i, c.scaleNm, map, c.tables); });
     this._globalMap = map;
     this.uniforms.uGlobalMap.value = this.own('global', map ? toDataTexture(map, THREE.LinearFilter, THREE.RepeatWrapping, 1) : constantTexture(1));
@@ -507,8 +568,8 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     this.uploadLight();
   }
 
-  /** What the reflectance texture's rows are: 'waves' (m) or 'cos' (cosθi, physical amplitudes). */
-  get reflectanceAxis(): ReflectanceAxis { return this._axis; }
+  /** The amplitude model: 'paper' (texture rows are m) or 'physical' (rows are cosθi). Fixed at construction. */
+  get amplitudes(): AmplitudeModel { return this._axis; }
 
   /** Footprint filtering of the lookup along Δ (a define: switching recompiles). */
   get filterOpd(): boolean { return this._filterOpd; }
@@ -571,10 +632,15 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
 
   /** Disposes the material and every texture it owns (the environment is not owned). */
   override dispose(): void {
+    this.disposeTextures();
+    super.dispose();
+  }
+
+  private disposeTextures(): void {
     for (const t of this._owned.values()) t.dispose();
     this._owned.clear();
     for (const g of this._reflectanceGpu.values()) { g.r.dispose(); g.i.dispose(); }
     this._reflectanceGpu.clear();
-    super.dispose();
+    this._reflectance = undefined as unknown as TextureData;
   }
 }

@@ -10,7 +10,7 @@ import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { HarnessSession } from '../../src/apps/node/browser.js';
 import { accuracyFilmQueries, createBrowserThreeIridescenceProbe, threeIridescenceCase } from '../../src/apps/node/three-iridescence-probe.js';
-import { runAccuracy, threeIridescenceCpuProbe, type ThreeIridescenceQuery } from '../../src/core/measure/accuracy.js';
+import { runAccuracy, threeIridescenceCpuProbe, type ThreeIridescenceQuery } from '../../src/apps/accuracy/accuracy-report.js';
 import { ParameterError } from '../../src/core/index.js';
 import { deltaE, session } from './helpers.js';
 

@@ -4,7 +4,7 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
-import { ACCURACY_CASES, runAccuracy, threeJsEvalIridescence } from '../../src/core/measure/accuracy.js';
+import { ACCURACY_CASES, runAccuracy, threeJsEvalIridescence } from '../../src/apps/accuracy/accuracy-report.js';
 import { spectrumToXYZ, xyzToLinearSRGB, type Vec3 } from '../../src/core/colour/colorimetry.js';
 import { ParameterError } from '../../src/core/errors.js';
 import { parseIlluminant } from '../../src/core/colour/illuminants.js';

@@ -9,9 +9,9 @@
  * the CPU port's column.
  */
 import type { Command } from 'commander';
-import { parseIlluminant } from '../../core/colour/illuminants.js';
-import { ACCURACY_CASES, runAccuracy, type AccuracyReport, type DeltaEStats } from '../../core/measure/accuracy.js';
-import { ParameterError } from '../../core/errors.js';
+import { parseIlluminant } from '../../core/index.js';
+import { ACCURACY_CASES, runAccuracy, type AccuracyReport, type DeltaEStats } from '../accuracy/accuracy-report.js';
+import { ParameterError } from '../../core/index.js';
 import { action, UsageError } from './errors.js';
 import { HARNESS_PAGE, WEB_ROOT } from '../node/browser.js';
 import { browserAvailable, openThreeIridescenceProbe } from '../node/three-iridescence-probe.js';

@@ -6,7 +6,7 @@
  * nothing else heavy runs: the renderer is software (SwiftShader) and shares the machine's cores.
  */
 import type { Command } from 'commander';
-import { checkInteger } from '../../core/errors.js';
+import { checkInteger } from '../../core/index.js';
 import { openHarnessForCli } from './render.js';
 import { action, parseNumberOption } from './errors.js';
 

@@ -8,9 +8,9 @@
 import type { Command } from 'commander';
 import { readFileSync, writeFileSync, existsSync, statSync } from 'node:fs';
 import { PNG } from 'pngjs';
-import { checkChoice, checkInteger, checkNumber, ParameterError } from '../../core/errors.js';
-import { parseIlluminant } from '../../core/colour/illuminants.js';
-import { THICKNESS_MAP_NAMES } from '../../core/textures/thickness-maps.js';
+import { checkChoice, checkInteger, checkNumber, ParameterError } from '../../core/index.js';
+import { parseIlluminant } from '../../core/index.js';
+import { THICKNESS_MAP_NAMES } from '../../core/index.js';
 import { openHarness, type HarnessSession } from '../node/browser.js';
 import { action, parseNumberOption, UsageError } from './errors.js';
 

@@ -16,18 +16,18 @@
  * a material index as {material, at_550nm: {re, im}}.
  */
 import type { Command } from 'commander';
-import { checkAngleDeg, checkChoice, checkInteger, checkNumber } from '../../core/errors.js';
-import { parseIlluminant } from '../../core/colour/illuminants.js';
-import { spectrumToXYZ, xyzToLinearSRGB } from '../../core/colour/colorimetry.js';
-import { equalWavesSpectrum, MAX_WAVES } from '../../core/optics/interference.js';
-import { checkIndex, thinFilmOpd, thinFilmIsTotallyReflected } from '../../core/optics/thin-film.js';
-import { gratingOpd } from '../../core/optics/grating.js';
-import { SAMPLE_COUNT, WAVELENGTHS_NM } from '../../core/colour/spectral-grid.js';
-import { ParameterError } from '../../core/errors.js';
-import { type Complex } from '../../core/optics/complex.js';
-import { DISPERSION_REFERENCE_WAVELENGTH_NM, isDispersive, isMaterialName, material, MATERIAL_NAMES, parseIndexOrMaterial, type DispersiveIndex } from '../../core/optics/dispersion.js';
-import { airyFilmOpdNm, airyFilmSpectra } from '../../core/optics/thin-film-airy.js';
-import { MAX_REPEAT, MAX_LAYERS, LAYER_THICKNESS_MAX_NM, multilayerPeriodOpdNm, multilayerSpectra, type Layer } from '../../core/optics/multilayer.js';
+import { checkAngleDeg, checkChoice, checkInteger, checkNumber } from '../../core/index.js';
+import { parseIlluminant } from '../../core/index.js';
+import { spectrumToXYZ, xyzToLinearSRGB } from '../../core/index.js';
+import { equalWavesSpectrum, MAX_WAVES } from '../../core/index.js';
+import { checkIndex, thinFilmOpd, thinFilmIsTotallyReflected } from '../../core/index.js';
+import { gratingOpd } from '../../core/index.js';
+import { SAMPLE_COUNT, WAVELENGTHS_NM } from '../../core/index.js';
+import { ParameterError } from '../../core/index.js';
+import { type Complex } from '../../core/index.js';
+import { DISPERSION_REFERENCE_WAVELENGTH_NM, isDispersive, isMaterialName, material, MATERIAL_NAMES, parseIndexOrMaterial, type DispersiveIndex } from '../../core/index.js';
+import { airyFilmOpdNm, airyFilmSpectra } from '../../core/index.js';
+import { MAX_REPEAT, MAX_LAYERS, LAYER_THICKNESS_MAX_NM, multilayerPeriodOpdNm, multilayerSpectra, type Layer } from '../../core/index.js';
 import { action, parseNumberOption } from './errors.js';
 
 export const STRUCTURES = ['thin-film', 'grating', 'multilayer'] as const;

@@ -3,14 +3,14 @@
  * OpenEXR and raw float32, with manifest.json (see src/node/texture-export.ts).
  */
 import type { Command } from 'commander';
-import { checkInteger, checkNumber } from '../../core/errors.js';
-import { parseIlluminant } from '../../core/colour/illuminants.js';
-import { buildIntensityTexture } from '../../core/textures/intensity-texture.js';
-import { buildGratingOpdTables, buildThinFilmOpdTables, microOpdPerNm } from '../../core/textures/micro-opd-texture.js';
-import { buildReflectanceTexture, DEFAULT_MAX_WAVES, DEFAULT_OPD_MAX_NM, DEFAULT_OPD_SAMPLES } from '../../core/textures/reflectance-texture.js';
-import { buildThicknessMap, THICKNESS_MAP_NAMES } from '../../core/textures/thickness-maps.js';
-import { checkIndex } from '../../core/optics/thin-film.js';
-import type { TextureData } from '../../core/textures/texture-data.js';
+import { checkInteger, checkNumber } from '../../core/index.js';
+import { parseIlluminant } from '../../core/index.js';
+import { buildIntensityTexture } from '../../core/index.js';
+import { buildGratingOpdTables, buildThinFilmOpdTables, microOpdPerNm } from '../../core/index.js';
+import { buildReflectanceTexture, DEFAULT_MAX_WAVES, DEFAULT_OPD_MAX_NM, DEFAULT_OPD_SAMPLES } from '../../core/index.js';
+import { buildThicknessMap, THICKNESS_MAP_NAMES } from '../../core/index.js';
+import { checkIndex } from '../../core/index.js';
+import type { TextureData } from '../../core/index.js';
 import { readThicknessMapPng } from '../node/png.js';
 import { exportTextures, type ExportItem } from '../node/texture-export.js';
 import { action, parseNumberOption } from './errors.js';

@@ -12,12 +12,12 @@
  */
 import * as THREE from 'three';
 import { buildReflectanceTexture, checkInteger, deltaE2000, linearSRGBToXYZ, xyzToLab, type TextureData } from '../../core/index.js';
-import { createPhysicalFilmMaterial } from '../../three/physical-structures.js';
-import { StructuralColorMaterial } from '../../three/structural-color-material.js';
+import { createPhysicalFilmMaterial } from '../../three/index.js';
+import { StructuralColorMaterial } from '../../three/index.js';
 import { buildThinFilmOpdTables } from '../../core/index.js';
 import { getScene, renderContext } from './harness.js';
 import { placeCamera, type SceneName, type StructuralScene } from '../scenes/index.js';
-import { createThinFilmMaterial } from '../../three/structures.js';
+import { createThinFilmMaterial } from '../../three/index.js';
 import { thicknessMapData } from '../scenes/common.js';
 
 export const BENCH_MODES = [

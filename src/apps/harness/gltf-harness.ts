@@ -8,13 +8,13 @@
 import * as THREE from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
 import { ParameterError } from '../../core/index.js';
-import { checkGlError } from '../../three/environment.js';
+import { checkGlError } from '../../three/index.js';
 import { renderContext } from './harness.js';
-import { loadIridescentGltf, type GltfIridescenceOptions } from '../../three/gltf-iridescence.js';
+import { loadIridescentGltf, type GltfIridescenceOptions } from '../../three/index.js';
 import { gltfScene } from '../viewer/gltf-viewer.js';
 import { placeCamera } from '../scenes/index.js';
 import { checkInteger } from '../../core/index.js';
-import { StructuralColorMaterial } from '../../three/structural-color-material.js';
+import { StructuralColorMaterial } from '../../three/index.js';
 
 const toB64 = (b: ArrayBuffer) => { const u = new Uint8Array(b); let s = ''; for (let i = 0; i < u.length; i += 0x8000) s += String.fromCharCode(...u.subarray(i, i + 0x8000)); return btoa(s); };
 const fromB64 = (s: string) => { const bin = atob(s); const u = new Uint8Array(bin.length); for (let i = 0; i < bin.length; i++) u[i] = bin.charCodeAt(i); return u.buffer; };

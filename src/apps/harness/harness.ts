@@ -7,11 +7,12 @@ import * as THREE from 'three';
 import {
   checkChoice, checkInteger, checkNumber, material, thicknessMapFromGrey, ParameterError,
 } from '../../core/index.js';
-import { checkGlError, createRenderContext, type RenderContext } from '../../three/environment.js';
+import { checkGlError, createRenderContext, type RenderContext } from '../../three/index.js';
 import { SCENES, SCENE_NAMES, placeCamera, type SceneName, type SceneParams, type StructuralScene } from '../scenes/index.js';
-import { createCompactDiscMaterial, createThinFilmMaterial } from '../../three/structures.js';
-import type { StructuralColorMaterial, ColourMode, ShadingMode, LightPath } from '../../three/structural-color-material.js';
-import { createPhysicalFilmMaterial, createPhysicalFilmTransmissionMaterial, createPhysicalMultilayerMaterial } from '../../three/physical-structures.js';
+import { createCompactDiscMaterial, createThinFilmMaterial } from '../../three/index.js';
+import type { StructuralColorMaterial } from '../../three/index.js';
+import type { ColourMode, ShadingMode, LightPath } from '../../core/index.js';
+import { createPhysicalFilmMaterial, createPhysicalFilmTransmissionMaterial, createPhysicalMultilayerMaterial } from '../../three/index.js';
 import type { ComplexIndex, MultilayerStack } from '../../core/index.js';
 
 export interface RenderRequest {

@@ -5,8 +5,8 @@
  */
 import { readFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
-import { thicknessMapFromGrey, type ThicknessMapOptions } from '../../core/textures/thickness-maps.js';
-import type { TextureData } from '../../core/textures/texture-data.js';
+import { thicknessMapFromGrey, type ThicknessMapOptions } from '../../core/index.js';
+import type { TextureData } from '../../core/index.js';
 import { UsageError } from './usage-error.js';
 
 /** Loads a PNG as a thickness map (TextureData, v = 0 at the bottom row of the image). */

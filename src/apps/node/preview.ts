@@ -3,8 +3,8 @@
  * the texture drawn over labelled axes, with a colour bar for scalar tables. Previews are for
  * people; the float data (EXR / raw float32) is what engines read.
  */
-import { linearSRGBTo8Bit } from '../../core/colour/gamut.js';
-import type { TextureData } from '../../core/textures/texture-data.js';
+import { linearSRGBTo8Bit } from '../../core/index.js';
+import type { TextureData } from '../../core/index.js';
 import { Raster } from './raster.js';
 
 const INK = [20, 20, 20];

@@ -10,7 +10,7 @@ import { mkdirSync, mkdtempSync, renameSync, rmSync, statSync, writeFileSync } f
 import { join } from 'node:path';
 import { DataTexture, FloatType, RGBAFormat } from 'three';
 import { EXRExporter } from 'three/examples/jsm/exporters/EXRExporter.js';
-import type { TextureData } from '../../core/textures/texture-data.js';
+import type { TextureData } from '../../core/index.js';
 import { UsageError } from './usage-error.js';
 import { encodePng } from './png.js';
 import { renderPreview, type PreviewOptions } from './preview.js';

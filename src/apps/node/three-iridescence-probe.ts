@@ -7,11 +7,11 @@
  */
 import type { Page } from 'playwright-core';
 import { existsSync } from 'node:fs';
-import { type ThreeIridescenceProbe, type ThreeIridescenceQuery, ACCURACY_CASES } from '../../core/measure/accuracy.js';
-import { illuminantToLinearSRGB, type Vec3 } from '../../core/colour/colorimetry.js';
-import { ParameterError } from '../../core/errors.js';
-import { fresnelPower } from '../../core/optics/fresnel.js';
-import { parseIlluminant } from '../../core/colour/illuminants.js';
+import { type ThreeIridescenceProbe, type ThreeIridescenceQuery, ACCURACY_CASES } from '../accuracy/accuracy-report.js';
+import { illuminantToLinearSRGB, type Vec3 } from '../../core/index.js';
+import { ParameterError } from '../../core/index.js';
+import { fresnelPower } from '../../core/index.js';
+import { parseIlluminant } from '../../core/index.js';
 import { chromiumPath, openHarness, type HarnessSession } from './browser.js';
 
 /** The page-side case (mirror of ThreeIridescenceCase in three-iridescence-readback.ts). */

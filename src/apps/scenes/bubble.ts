@@ -4,10 +4,10 @@
  * environment reflections and two lights. The thickness map switches live (a texture swap).
  */
 import * as THREE from 'three';
-import type { RenderContext } from '../../three/environment.js';
-import { createThinFilmMaterial, filmScaleNm, setFilmIndex } from '../../three/structures.js';
-import { createPhysicalFilmMaterial, createPhysicalFilmTransmissionMaterial, physicalThicknessMap } from '../../three/physical-structures.js';
-import type { StructuralColorMaterial } from '../../three/structural-color-material.js';
+import type { RenderContext } from '../../three/index.js';
+import { createThinFilmMaterial, filmScaleNm, setFilmIndex } from '../../three/index.js';
+import { createPhysicalFilmMaterial, createPhysicalFilmTransmissionMaterial, physicalThicknessMap } from '../../three/index.js';
+import type { StructuralColorMaterial } from '../../three/index.js';
 import { buildThinFilmOpdTables, type TextureData } from '../../core/index.js';
 import { addSunAndLamp, applySurfaceParams, checkParams, createBackdrop, DEFAULT_PARAMS, disposeObject, thicknessMapData, type SceneName, type SceneParams, type StructuralScene } from './common.js';
 

@@ -4,8 +4,9 @@
  * sinc² highlight (eq. 12) — colour streaks through the centre that move with the view.
  */
 import * as THREE from 'three';
-import type { RenderContext } from '../../three/environment.js';
-import { createCompactDiscMaterial } from '../../three/structures.js';
+import type { RenderContext } from '../../three/index.js';
+import { createCompactDiscMaterial } from '../../three/index.js';
+import { BLURAY_DISC, DVD_DISC } from '../../three/index.js';
 import { addSunAndLamp, applySurfaceParams, checkParams, DEFAULT_PARAMS, disposeObject, type SceneParams, type StructuralScene } from './common.js';
 
 /**
@@ -31,14 +32,14 @@ export function createCdScene(ctx: RenderContext, initial: Partial<SceneParams> 
   return createDiscScene(ctx, 'cd', {}, initial);
 }
 
-/** DVD: 740 nm track pitch (ECMA-267); pits 400–1870 nm long: pit pitch 1000 nm (our choice); slit 600 nm. */
+/** A DVD (the library's DVD_DISC preset). */
 export function createDvdScene(ctx: RenderContext, initial: Partial<SceneParams> = {}): StructuralScene {
-  return createDiscScene(ctx, 'dvd', { trackPitchNm: 740, pitPitchNm: 1000, slitWidthNm: 600 }, initial);
+  return createDiscScene(ctx, 'dvd', DVD_DISC, initial);
 }
 
-/** Blu-ray: 320 nm track pitch (λ/d > 1 for visible light at normal incidence: colour only at grazing angles); pit pitch 450 nm, slit 300 nm (our choices). */
+/** A Blu-ray disc (the library's BLURAY_DISC preset). */
 export function createBlurayScene(ctx: RenderContext, initial: Partial<SceneParams> = {}): StructuralScene {
-  return createDiscScene(ctx, 'bluray', { trackPitchNm: 320, pitPitchNm: 450, slitWidthNm: 300 }, initial);
+  return createDiscScene(ctx, 'bluray', BLURAY_DISC, initial);
 }
 
 function createDiscScene(ctx: RenderContext, name: 'cd' | 'dvd' | 'bluray', discDefaults: Partial<SceneParams>, initial: Partial<SceneParams>): StructuralScene {

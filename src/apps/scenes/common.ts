@@ -4,8 +4,9 @@
  */
 import * as THREE from 'three';
 import { buildThicknessMap, checkChoice, checkInteger, checkNumber, parseIlluminant, THICKNESS_MAP_NAMES, ParameterError, type TextureData, type ThicknessMapName } from '../../core/index.js';
-import type { RenderContext } from '../../three/environment.js';
-import { SHADING_MODES, COLOUR_MODES, LIGHT_PATHS, type ColourMode, type LightPath, type ShadingMode, type StructuralColorMaterial } from '../../three/structural-color-material.js';
+import type { RenderContext } from '../../three/index.js';
+import type { StructuralColorMaterial } from '../../three/index.js';
+import { SHADING_MODES, COLOUR_MODES, LIGHT_PATHS, type ColourMode, type LightPath, type ShadingMode } from '../../core/index.js';
 
 /** The film's amplitude model: the paper's equal waves, or Fresnel/Airy (physical, issue 4 item 1). */
 export type Amplitudes = 'paper' | 'fresnel';

@@ -17,96 +17,16 @@
  * N·L lobe) and the discs evaluate every light.
  */
 import * as THREE from 'three';
-import type { RenderContext } from '../../three/environment.js';
+import type { RenderContext } from '../../three/index.js';
 import {
-  buildCombinedTexture, buildGratingOpdTables, buildThinFilmOpdTables, checkNumber, equalWavePeriod, indexAtReference, material, ParameterError, parseIlluminant, type DispersiveIndex, type IndexOrMaterial, type MultilayerStack, type TextureData,
+  buildThinFilmOpdTables, checkNumber, equalWavePeriod, indexAtReference, ParameterError, parseIlluminant, type DispersiveIndex, type IndexOrMaterial, type MultilayerStack, type TextureData,
 } from '../../core/index.js';
-import { StructuralColorMaterial } from '../../three/structural-color-material.js';
-import { createPhysicalFilmMaterial, createPhysicalMultilayerMaterial, MULTILAYER_SCALE_MAX, physicalThicknessMap } from '../../three/physical-structures.js';
+import {
+  createHolographicFoilMaterial, createMorphoWingMaterial, ANODISED_TITANIUM_FILM, BRAGG_STACK, FOIL_GRATING_WAVES, FOIL_LACQUER, JEWEL_BEETLE_STACK, MORPHO_RIDGE_PITCH_NM, OIL_SLICK_FILM,
+} from '../../three/index.js';
+import { StructuralColorMaterial } from '../../three/index.js';
+import { createPhysicalFilmMaterial, createPhysicalMultilayerMaterial, MULTILAYER_SCALE_MAX, physicalThicknessMap } from '../../three/index.js';
 import { addSunAndLamp, checkParams, DEFAULT_PARAMS, disposeObject, thicknessMapData, type Amplitudes, type SceneName, type SceneParams, type StructuralScene } from './common.js';
-
-/**
- * Morpho lamellae (issue 4's example stack; after Vukusic et al. 1999, Proc. R. Soc. B 266:1403,
- * and Kinoshita et al. 2002, Proc. R. Soc. B 269:1417): chitin (n 1.56) 80 nm / air 120 nm, 10
- * periods. The lamellae are shelves on the ridges, not continuous sheets: a layer at one
- * height is chitin over only part of the scale. Approximation (labelled): the chitin layer is
- * an effective medium, the area-weighted mean of chitin and air, n = 1 + f (1.56 − 1), with
- * chitin fill f = MORPHO_LAMELLA_FILL (our choice). Without it the stack is a near-perfect
- * mirror from 440 to 570 nm (cyan); with it the band narrows to the wing's blue (peak 445 nm).
- */
-export const MORPHO_CHITIN_N = 1.56;
-export const MORPHO_LAMELLA_FILL = 0.5;
-export const MORPHO_STACK: MultilayerStack = {
-  nOutside: 1,
-  layers: [{ n: 1 + MORPHO_LAMELLA_FILL * (MORPHO_CHITIN_N - 1), thicknessNm: 80 }, { n: 1.0, thicknessNm: 120 }],
-  repeat: 10,
-  nSubstrate: 1 + MORPHO_LAMELLA_FILL * (MORPHO_CHITIN_N - 1),
-};
-/** Ridge spacing of the Morpho scale's grating, nm (our choice within the reported 0.6–1.4 µm) and the ridges a coherent spot covers. */
-export const MORPHO_RIDGE_PITCH_NM = 1200;
-export const MORPHO_RIDGE_WAVES = 4;
-/**
- * Jewel beetle (Chrysochroa-like green elytra; literature-like values after Stavenga et al.
- * 2011, J. Exp. Biol. 214: chitin n ≈ 1.55 and melanised chitin n ≈ 1.68, period ≈ 170 nm,
- * about 10–20 periods): chitin 1.55 × 90 nm / melanoprotein 1.68 × 78 nm, 12 periods.
- */
-export const JEWEL_BEETLE_LAYERS = [{ n: 1.55, thicknessNm: 90 }, { n: 1.68, thicknessNm: 78 }] as const;
-export const JEWEL_BEETLE_PERIODS = 12;
-/** The beetle's stack in the physical mode: on chitin (n 1.55, the endocuticle below), in air. */
-export const JEWEL_BEETLE_STACK: MultilayerStack = { nOutside: 1, layers: JEWEL_BEETLE_LAYERS, repeat: JEWEL_BEETLE_PERIODS, nSubstrate: 1.55 };
-/** Quarter-wave Bragg mirror for λ0 = 550 nm: TiO2 2.35 / SiO2 1.46, d = λ0 / 4n, 8 periods. */
-export const BRAGG_LAMBDA0_NM = 550;
-export const BRAGG_LAYERS = [{ n: 2.35, thicknessNm: 550 / (4 * 2.35) }, { n: 1.46, thicknessNm: 550 / (4 * 1.46) }] as const;
-export const BRAGG_PERIODS = 8;
-/** The mirror as a stack: TiO2/SiO2 quarter-wave pairs on glass (n 1.52), in air. */
-export const BRAGG_STACK: MultilayerStack = { nOutside: 1, layers: BRAGG_LAYERS, repeat: BRAGG_PERIODS, nSubstrate: 1.52 };
-/**
- * Anodised titanium with dispersion (core dispersion.ts): titanium n(λ) + iκ(λ) from Johnson &
- * Christy 1974 (2.54 + 3.43i at 549 nm), the oxide TiO2 from Sarkar et al. 2019 (n(550) = 2.16;
- * anodic oxide is amorphous or anatase TiO2: this film's values stand in for it, an
- * approximation).
- */
-export const TITANIUM_MATERIAL = 'titanium';
-export const ANODIC_OXIDE_MATERIAL = 'tio2';
-/** Water under the oil slick: Daimon & Masumura 2007 (20 °C); the oil is n = 1.5, constant (no oil in the catalogue). */
-export const OIL_INDEX = 1.5;
-
-const morphoTextures = new Map<string, TextureData>();
-/**
- * The Morpho wing's combined table R(Δg, cosθe) for m coherent ridges under a light (~1 s each,
- * cached per page): the ridge grating's array factor × the lamellar stack's transfer-matrix
- * reflectance, integrated against the light's spectrum (so the exact light path works).
- */
-function morphoData(ridgeWaves: number, illuminant: string): TextureData {
-  const key = `${ridgeWaves}|${illuminant}`;
-  let t = morphoTextures.get(key);
-  if (!t) {
-    t = buildCombinedTexture({ waves: ridgeWaves, element: { kind: 'multilayer', stack: MORPHO_STACK }, illuminant });
-    morphoTextures.set(key, t);
-  }
-  return t;
-}
-
-/**
- * Holographic foil (a film on a grating, issue 4 item 3): an embossed aluminium grating (pitch
- * 1000 nm, FOIL_GRATING_WAVES coherent grooves) under a lacquer film (n 1.5, 250 nm), our
- * choices for a generic metallised foil. Element factor = the lacquer on dispersive aluminium
- * (Rakić 1998) by the Airy sum, array factor = the grooves.
- */
-export const FOIL_PITCH_NM = 1000;
-export const FOIL_GRATING_WAVES = 8;
-export const FOIL_LACQUER = { nFilm: 1.5, thicknessNm: 250 } as const;
-const foilTextures = new Map<string, TextureData>();
-/** The foil's combined table R(Δg, cosθe) for m grooves, a lacquer thickness and a light (~1 s each, cached per page). */
-function foilData(waves: number, lacquerNm: number, illuminant: string): TextureData {
-  const key = `${waves}|${lacquerNm}|${illuminant}`;
-  let t = foilTextures.get(key);
-  if (!t) {
-    t = buildCombinedTexture({ waves, element: { kind: 'film', film: { nFilm: FOIL_LACQUER.nFilm, nSubstrate: material('aluminium'), thicknessNm: lacquerNm } }, illuminant });
-    foilTextures.set(key, t);
-  }
-  return t;
-}
 
 /** A foil sheet bent in two waves (so the grooves meet the light at many angles), 2.4 × 1.6, grooves along Y (U = +X). */
 export function createFoilGeometry(): THREE.BufferGeometry {
@@ -226,7 +146,7 @@ function buildScene(ctx: RenderContext, spec: SceneSpec, initial: Partial<SceneP
       m.strength = params.strength;
       m.envIntensity = params.envIntensity;
       m.shininess = params.shininess;
-      if (m.reflectanceAxis === 'waves') m.mode = params.mode;
+      if (m.amplitudes === 'paper') m.mode = params.mode;
     },
     setMaterialOverride(m) { override = m; mesh.material = m ?? current; },
     dispose() {
@@ -311,12 +231,7 @@ const SPECS: Record<string, SceneSpec> = {
     geometry: createWingGeometry,
     variants: {
       fresnel: {
-        create: (ctx, p) => new StructuralColorMaterial({
-          // the ridge grating across the wing (U = tangent), element factor = the lamellar stack (physical TMM)
-          components: [{ tables: buildGratingOpdTables(), scaleNm: MORPHO_RIDGE_PITCH_NM * p.thicknessScale, axis: 'tangent', waves: 1, useGlobalMap: false }],
-          reflectanceSource: (illuminant) => morphoData(p.waves, illuminant), reflectanceAxis: 'cos', lightPath: p.lightPath,
-          illuminant: p.illuminant, envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess, side: THREE.DoubleSide,
-        }),
+        create: (ctx, p) => createMorphoWingMaterial({ ridgeWaves: p.waves, ridgePitchNm: MORPHO_RIDGE_PITCH_NM * p.thicknessScale, lightPath: p.lightPath, illuminant: p.illuminant, envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess, side: THREE.DoubleSide }),
         key: (p) => String(p.waves),
         check: (m, p) => m.checkScale(0, MORPHO_RIDGE_PITCH_NM * p.thicknessScale),
         apply: (m, p) => m.setScale(0, MORPHO_RIDGE_PITCH_NM * p.thicknessScale),
@@ -330,11 +245,7 @@ const SPECS: Record<string, SceneSpec> = {
     geometry: createFoilGeometry,
     variants: {
       fresnel: {
-        create: (ctx, p) => new StructuralColorMaterial({
-          components: [{ tables: buildGratingOpdTables(), scaleNm: FOIL_PITCH_NM, axis: 'tangent', waves: 1, useGlobalMap: false }],
-          reflectanceSource: (illuminant) => foilData(p.waves, FOIL_LACQUER.thicknessNm * p.thicknessScale, illuminant), reflectanceAxis: 'cos', lightPath: p.lightPath,
-          illuminant: p.illuminant, envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess, side: THREE.DoubleSide,
-        }),
+        create: (ctx, p) => createHolographicFoilMaterial({ grooveWaves: p.waves, lacquerThicknessNm: FOIL_LACQUER.thicknessNm * p.thicknessScale, lightPath: p.lightPath, illuminant: p.illuminant, envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess, side: THREE.DoubleSide }),
         key: (p) => `${p.waves}|${p.thicknessScale}`,
         // the lacquer is an element factor (built into the table): its thickness is checked by the core (≤ 1 mm)
         check: (_m, p) => { checkNumber('thicknessScale', p.thicknessScale, { min: 0, max: 8, minExclusive: true }); },
@@ -359,7 +270,7 @@ const SPECS: Record<string, SceneSpec> = {
     },
   }, {
     // oil 1.5 on water 1.33, up to 600 nm (the film adds over the dark asphalt: transparent, additive)
-    nFilm: OIL_INDEX, nSubstrate: material('water'), minNm: 0, maxNm: 600, additive: true,
+    nFilm: OIL_SLICK_FILM.nFilm, nSubstrate: OIL_SLICK_FILM.nSubstrate, minNm: OIL_SLICK_FILM.thicknessMinNm, maxNm: OIL_SLICK_FILM.thicknessMaxNm, additive: true,
   }),
   'anodised-titanium': filmSpec({
     name: 'anodised-titanium', background: 0x15171a, distance: 4.2, azimuthDeg: 20, elevationDeg: 15,
@@ -367,7 +278,7 @@ const SPECS: Record<string, SceneSpec> = {
     geometry: () => { const g = new THREE.TorusGeometry(0.8, 0.32, 96, 192); g.computeTangents(); return g; },
   }, {
     // TiO2 on titanium, both dispersive, 20–250 nm: the anodising colours (gold, purple, blue, …)
-    nFilm: material(ANODIC_OXIDE_MATERIAL), nSubstrate: material(TITANIUM_MATERIAL), minNm: 20, maxNm: 250, additive: false,
+    nFilm: ANODISED_TITANIUM_FILM.nFilm, nSubstrate: ANODISED_TITANIUM_FILM.nSubstrate, minNm: ANODISED_TITANIUM_FILM.thicknessMinNm, maxNm: ANODISED_TITANIUM_FILM.thicknessMaxNm, additive: false,
   }),
 };
 

@@ -6,10 +6,10 @@
  * materials see it as scene.environment; the film materials get it as envMap).
  */
 import * as THREE from 'three';
-import type { RenderContext } from '../../three/environment.js';
-import { loadIridescentGltf, type GltfIridescenceResult } from '../../three/gltf-iridescence.js';
+import type { RenderContext } from '../../three/index.js';
+import { loadIridescentGltf, type GltfIridescenceResult } from '../../three/index.js';
 import { DEFAULT_PARAMS, type SceneName, type SceneParams, type StructuralScene } from '../scenes/index.js';
-import type { StructuralColorMaterial } from '../../three/structural-color-material.js';
+import type { StructuralColorMaterial } from '../../three/index.js';
 
 /** Wraps a loaded asset as a StructuralScene; only the light spectrum of the scene parameters applies to it. */
 export function gltfScene(ctx: RenderContext, r: GltfIridescenceResult, fileName: string): StructuralScene & { notes: string[] } {

@@ -17,20 +17,20 @@
  * Airy method (rouardStackPower). Colours under one illuminant (default D65), CIELAB relative
  * to its white, on the 1 nm grid.
  */
-import { illuminantToLinearSRGB, linearSRGBToXYZ, spectrumToXYZ, type Vec3 } from '../colour/colorimetry.js';
-import { deltaE2000, xyzToLab } from '../colour/colour-difference.js';
-import { checkComplexIndex, type Complex, type ComplexIndex } from '../optics/complex.js';
-import { indexAtReference, material, type DispersiveIndex, type MaterialName } from '../optics/dispersion.js';
-import { ParameterError } from '../errors.js';
-import { fresnelPower, INDEX_550NM } from '../optics/fresnel.js';
-import { buildFresnelFilmReflectanceTexture, buildMultilayerReflectanceTexture } from '../textures/fresnel-texture.js';
-import { parseIlluminant, type Illuminant } from '../colour/illuminants.js';
-import { equalWavesSpectrum } from '../optics/interference.js';
-import { multilayerPeriodOpdNm, multilayerSpectra, type Layer } from '../optics/multilayer.js';
-import { buildReflectanceTexture } from '../textures/reflectance-texture.js';
-import { SAMPLE_COUNT, WAVELENGTHS_NM } from '../colour/spectral-grid.js';
-import { sampleBilinear, type TextureData } from '../textures/texture-data.js';
-import { rouardStackPower } from '../optics/thin-film-airy.js';
+import { illuminantToLinearSRGB, linearSRGBToXYZ, spectrumToXYZ, type Vec3 } from '../../core/index.js';
+import { deltaE2000, xyzToLab } from '../../core/index.js';
+import { checkComplexIndex, type Complex, type ComplexIndex } from '../../core/index.js';
+import { indexAtReference, material, type DispersiveIndex, type MaterialName } from '../../core/index.js';
+import { ParameterError } from '../../core/index.js';
+import { fresnelPower, INDEX_550NM } from '../../core/index.js';
+import { buildFresnelFilmReflectanceTexture, buildMultilayerReflectanceTexture } from '../../core/index.js';
+import { parseIlluminant, type Illuminant } from '../../core/index.js';
+import { equalWavesSpectrum } from '../../core/index.js';
+import { multilayerPeriodOpdNm, multilayerSpectra, type Layer } from '../../core/index.js';
+import { buildReflectanceTexture } from '../../core/index.js';
+import { SAMPLE_COUNT, WAVELENGTHS_NM } from '../../core/index.js';
+import { sampleBilinear, type TextureData } from '../../core/index.js';
+import { rouardStackPower } from '../../core/index.js';
 
 /** A film case: one film, a thickness sweep, a set of incidence angles. */
 export interface FilmCase {

@@ -1,0 +1,52 @@
+/**
+ * `structural-color/three`: structural colour for three.js (a peer dependency). Materials, the
+ * structures as ready factories, the scenes' structures as presets, THREE.Texture input, glTF
+ * support and the GLSL as strings.
+ *
+ *   import { createThinFilmMaterial } from 'structural-color/three';
+ *
+ * The public list, by topic. Everything not listed here is internal and may change.
+ */
+
+// ── The material ────────────────────────────────────────────────────────────────────────────
+export {
+  StructuralColorMaterial, STRUCTURE_AXES,
+  type StructuralColorMaterialOptions, type StructureComponent, type IntensitySpec, type StructureAxis, type ReflectanceSource,
+} from './structural-color-material.js';
+
+// ── Structures (the paper's, and physical amplitudes) ───────────────────────────────────────
+export { createThinFilmMaterial, setFilmIndex, filmScaleNm, createCompactDiscMaterial, type FilmOptions, type DiscOptions } from './structures.js';
+export {
+  createPhysicalFilmMaterial, createPhysicalFilmTransmissionMaterial, setPhysicalFilmThickness, physicalThicknessMap,
+  createPhysicalMultilayerMaterial, MULTILAYER_SCALE_MAX,
+  type PhysicalFilmOptions, type PhysicalMultilayerOptions,
+} from './physical-structures.js';
+
+// ── Presets: the scenes' structures ─────────────────────────────────────────────────────────
+export {
+  createMorphoWingMaterial, createHolographicFoilMaterial, createCombinedMaterial,
+  createJewelBeetleMaterial, createDielectricMirrorMaterial, createMultilayerPresetMaterial,
+  createOilSlickMaterial, createAnodisedTitaniumMaterial, createSubstrateFilmMaterial,
+  createDvdMaterial, createBlurayMaterial,
+  MORPHO_STACK, MORPHO_RIDGE_PITCH_NM, JEWEL_BEETLE_STACK, BRAGG_STACK, OIL_SLICK_FILM, ANODISED_TITANIUM_FILM,
+  FOIL_LACQUER, FOIL_PITCH_NM, FOIL_GRATING_WAVES, DVD_DISC, BLURAY_DISC,
+  type PresetMaterialOptions, type MorphoWingOptions, type HolographicFoilOptions, type CombinedMaterialOptions,
+  type MultilayerPresetOptions, type SubstrateFilm, type SubstrateFilmPresetOptions,
+} from './presets.js';
+
+// ── Textures: THREE.Texture in, DataTexture out ─────────────────────────────────────────────
+export { globalMapFromTexture, microOpdTableFromTexture, type MicroOpdTablesInput } from './texture-input.js';
+export { toDataTexture } from './gpu-textures.js';
+
+// ── glTF (KHR_materials_iridescence) ────────────────────────────────────────────────────────
+export {
+  loadIridescentGltf, replaceIridescentMaterials, checkIridescenceExtensions, metalIndexFromF0, GltfIridescenceError,
+  KHR_IRIDESCENCE_DEFAULTS, GLTF_THICKNESS_MAX_NM, GLTF_FILM_IOR_RANGE,
+  type GltfIridescenceOptions, type GltfIridescenceResult, type IridescentReplacement,
+} from './gltf-iridescence.js';
+
+// ── Rendering helpers ───────────────────────────────────────────────────────────────────────
+export { buildEnvironment, createRenderContext, checkGlError, type RenderContext } from './environment.js';
+
+// ── GLSL (strings) ──────────────────────────────────────────────────────────────────────────
+export { GLSL_CHUNKS, assembleShader } from './shader-assembly.js';
