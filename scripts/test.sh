@@ -5,7 +5,9 @@ cd "$(dirname "$0")/.."
 [ -d node_modules ] || npm ci
 bash scripts/ensure-chromium.sh
 npm run build --silent
+# the tests and scripts type-check against the sources
+npx tsc -p tsconfig.test.json
 # Node's test runner over the unit, CLI and browser tests; one file at a time keeps the
 # software-rendered browser tests off each other's cores.
 shopt -s nullglob
-node --import tsx --test --test-concurrency=1 test/unit/*.test.ts test/cli/*.test.ts test/browser/*.test.ts
+node --import tsx --test --test-concurrency=1 test/unit/*.test.ts test/cli/*.test.ts test/browser/*.test.ts test/consumer/*.test.ts

@@ -9,9 +9,10 @@ import assert from 'node:assert/strict';
 import type { HarnessSession } from '../../src/apps/node/browser.js';
 import { call, cpuFilmRGB, deltaE, session } from './helpers.js';
 import {
-  airyFilmReflectanceSpectrum, compareLightPaths, indexAtReference, material, equalWavesSpectrum, illuminantToLinearSRGB, parseIlluminant, spectrumToXYZ, thinFilmOpd, xyzToLinearSRGB,
+  airyFilmReflectanceSpectrum, indexAtReference, material, equalWavesSpectrum, illuminantToLinearSRGB, parseIlluminant, spectrumToXYZ, thinFilmOpd, xyzToLinearSRGB,
   type ComplexIndex,
 } from '../../src/core/index.js';
+import { compareLightPaths } from '../../src/core/colour/light-spectrum-error.js';
 
 let s: HarnessSession;
 before(async () => { s = await session(); });

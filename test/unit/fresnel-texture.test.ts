@@ -28,7 +28,7 @@ test('film texels are the colours of the exact Airy spectra at the texel coordin
       const cosThetaF = Math.sqrt(1 - (1 - cosThetaI ** 2) / o.nFilm ** 2);
       const R = airyFilmSpectra({ ...o, thicknessNm: opdNm / (2 * o.nFilm * cosThetaF) }, cosThetaI).reflectance;
       const xyz = spectrumToXYZ(R, D65), rgb = xyzToLinearSRGB(xyz);
-      const at = (j * tex.width + i) * 4;
+      const at: number = (j * tex.width + i) * 4;
       for (let c = 0; c < 3; c++) assert.ok(Math.abs(tex.data[at + c] - rgb[c]) < 2e-6, `texel (${i}, ${j}) channel ${c}: ${tex.data[at + c]} vs ${rgb[c]}`);
       assert.ok(Math.abs(tex.data[at + 3] - xyz[1]) < 2e-6, 'alpha = Y');
     }

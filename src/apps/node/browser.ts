@@ -38,7 +38,7 @@ async function loadChromium(): Promise<typeof import('playwright-core').chromium
 }
 
 const TYPES: Record<string, string> = {
-  '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.css': 'text/css', '.json': 'application/json',
+  '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.mjs': 'text/javascript; charset=utf-8', '.css': 'text/css', '.json': 'application/json',
   '.png': 'image/png', '.wasm': 'application/wasm', '.map': 'application/json',
 };
 
@@ -46,7 +46,7 @@ export interface StaticServer { url: string; close(): Promise<void> }
 
 /** Serves `root` on 127.0.0.1 at a free port; only files under root, GET/HEAD only. */
 export async function startStaticServer(root = WEB_ROOT): Promise<StaticServer> {
-  if (!existsSync(join(root, HARNESS_PAGE))) throw new BrowserUnavailableError(`${join(root, HARNESS_PAGE)} not found: run \`npm run build\` first (it builds the pages with vite)`);
+  if (root === WEB_ROOT && !existsSync(join(root, HARNESS_PAGE))) throw new BrowserUnavailableError(`${join(root, HARNESS_PAGE)} not found: run \`npm run build\` first (it builds the pages with vite)`);
   const base = resolve(root);
   const server: Server = createServer(async (req, res) => {
     try {
