@@ -4,7 +4,7 @@
  * R(Δ, cosθi) from the core's exact Airy sum (Fresnel amplitudes at both interfaces, s and p
  * averaged, phase shifts, every multiple reflection, any substrate). The OPD is the paper's own
  * (Δ = 2 n_f d cosθ_f = d · (micro_in + micro_out) at the mirror angle), so the shader differs
- * from the paper's mode only in the row coordinate (the REFLECTANCE_COS_AXIS define).
+ * from the paper's mode only in the row coordinate (the PHYSICAL_AMPLITUDES define).
  *
  * Thickness follows glTF KHR_materials_iridescence: d = mix(thicknessMinNm, thicknessMaxNm, t)
  * with t the thickness map's G channel (the core's procedural maps hold t in R, G and B alike);

@@ -15,7 +15,7 @@
  * them never recompiles. Defines switch features only: PER_VERTEX_OPD, SPECTRAL_REFERENCE,
  * NUM_COMPONENTS, USE_GLOBAL_MAP, USE_INTENSITY, USE_ENV, UNCLIPPED_OUTPUT, MIRROR_LIGHTS,
  * ISOTROPIC_STRUCTURE (set from the data: no table varies along D·U, e.g. a film),
- * REFLECTANCE_COS_AXIS (the texture's rows are cosθi: physical amplitudes, issue 4 item 1),
+ * PHYSICAL_AMPLITUDES (the texture's rows are cosθi: physical amplitudes, issue 4 item 1),
  * FILTER_OPD (footprint filtering along Δ, item 5; on by default) and TRANSMISSION_PASS (the
  * 1 − R tint of what is behind a film).
  *
@@ -462,7 +462,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
       USE_ENV: this.uniforms.uEnvMap.value !== null,
       MIRROR_LIGHTS: this._mirrorLights,
       ISOTROPIC_STRUCTURE: this._components.every((c) => isIsotropic(c.tables.opdIn) && isIsotropic(c.tables.opdOut)),
-      REFLECTANCE_COS_AXIS: this._axis === 'physical',
+      PHYSICAL_AMPLITUDES: this._axis === 'physical',
       FILTER_OPD: this._filterOpd && this._reflectance.uAxis.quantity === 'opd_nm',
       TRANSMISSION_PASS: this._transmission,
     };

@@ -94,7 +94,7 @@ test('bench --json prints every bubble mode and every structure scene with media
     // the ratio is the two medians' (rounded to 3 decimals each)
     assert.ok(Math.abs(x.ratio_to_three_physical - x.median_ms / x.three_physical_ms) < 0.01 * x.ratio_to_three_physical + 0.002, JSON.stringify(x));
   }
-  assert.equal(st.find((x) => x.scene === 'jewel-beetle')!.amplitudes, 'fresnel');
+  assert.equal(st.find((x) => x.scene === 'jewel-beetle')!.amplitudes, 'physical');
   const aa = (JSON.parse(r.stdout) as { aliasing: { case: string; mean_de_unfiltered: number; mean_de_filtered: number; pixels: number }[] }).aliasing;
   assert.deepEqual(aa.map((a) => a.case), ['thick-film-sphere', 'cd']);
   for (const a of aa) assert.ok(a.pixels > 100 && Number.isFinite(a.mean_de_filtered) && Number.isFinite(a.mean_de_unfiltered), JSON.stringify(a));

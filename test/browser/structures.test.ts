@@ -99,7 +99,7 @@ test('structure scenes reject bad parameters with ParameterError', async () => {
   for (const [scene, params, name] of [
     ['morpho-wing', { amplitudes: 'paper' }, 'amplitudes'],
     ['morpho-wing', { waves: 40 }, 'waves'],
-    ['jewel-beetle', { amplitudes: 'fresnel', thicknessScale: 3 }, 'components[0].scaleNm'],
+    ['jewel-beetle', { amplitudes: 'physical', thicknessScale: 3 }, 'components[0].scaleNm'],
     ['dielectric-mirror', { thicknessScale: 40 }, 'components[0].scaleNm'],
     ['oil-slick', { thicknessScale: 20 }, 'components[0].scaleNm'],
     ['jewel-beetle', { waves: 0 }, 'waves'],
@@ -150,13 +150,13 @@ test('jewel beetle and dielectric mirror switch amplitudes at run time: the two 
       return r.data;
     };
     const byDefault = await call<{ data: number[] }>(s, 'renderFloat', { scene, width: 32, height: 32 });
-    const fresnel = await shot('fresnel'), paper = await shot('paper');
+    const fresnel = await shot('physical'), paper = await shot('paper');
     assert.deepEqual(byDefault.data, fresnel, `${scene} opens in the physical mode`);
     let diff = 0;
     for (let i = 0; i < paper.length; i++) diff = Math.max(diff, Math.abs(paper[i] - fresnel[i]));
     assert.ok(diff > 0.05, `${scene}: paper and physical amplitudes differ (max channel diff ${diff})`);
     // and back: the physical picture again, bit for bit
-    assert.deepEqual(await shot('fresnel'), fresnel, `${scene}: switching back restores the physical picture`);
+    assert.deepEqual(await shot('physical'), fresnel, `${scene}: switching back restores the physical picture`);
   }
 });
 

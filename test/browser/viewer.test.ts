@@ -58,7 +58,7 @@ test('viewer: physical amplitudes, the exact light path, the D65 | F11 split vie
   };
   await select('scene', 'soap-bubble');
   await page.waitForFunction(() => /^soap-bubble/.test(document.getElementById('status')?.textContent ?? ''));
-  await select('amplitudes (films, multilayers)', 'fresnel');
+  await select('amplitudes (films, multilayers)', 'physical');
   await select('light path', 'exact');
   const split = await idOf('split: D65 | F11');
   assert.ok(split, 'panel has the split-view toggle');
@@ -72,11 +72,11 @@ test('viewer: physical amplitudes, the exact light path, the D65 | F11 split vie
   await page.uncheck(`input[aria-labelledby="${split}"]`);
   // the jewel beetle opens in the physical mode and switches to the paper's equal waves and back
   await select('scene', 'jewel-beetle');
-  await page.waitForFunction(() => /^jewel-beetle.*amplitudes fresnel/.test(document.getElementById('status')?.textContent ?? ''));
+  await page.waitForFunction(() => /^jewel-beetle.*amplitudes physical/.test(document.getElementById('status')?.textContent ?? ''));
   await select('amplitudes (films, multilayers)', 'paper');
   await page.waitForFunction(() => /^jewel-beetle.*amplitudes paper/.test(document.getElementById('status')?.textContent ?? ''));
-  await select('amplitudes (films, multilayers)', 'fresnel');
-  await page.waitForFunction(() => /^jewel-beetle.*amplitudes fresnel/.test(document.getElementById('status')?.textContent ?? ''));
+  await select('amplitudes (films, multilayers)', 'physical');
+  await page.waitForFunction(() => /^jewel-beetle.*amplitudes physical/.test(document.getElementById('status')?.textContent ?? ''));
   await page.waitForTimeout(300);
   assert.deepEqual(errors, []);
   assert.doesNotMatch(await page.getAttribute('#status', 'class') ?? '', /error/);

@@ -153,3 +153,23 @@ test('an app bundled by vite renders a bubble', async () => {
 test('a page with an import map and no bundler renders a bubble', async () => {
   assertBubble('import map', await openApp('import-map.html'));
 });
+
+test('the oldest three.js of the peer range (0.180.0) renders the same app', async () => {
+  const old = join(dir, 'app-three-0.180');
+  cpSync(join(EXAMPLES, 'three-app'), old, { recursive: true });
+  const install = run('npm', ['install', '--prefer-offline', '--no-audit', '--no-fund', '--ignore-scripts', tarball, 'three@0.180.0', `esbuild@${version('esbuild')}`], old);
+  assert.equal(install.status, 0, `npm install three@0.180.0: ${install.stderr}`);
+  const b = run('npm', ['run', '--silent', 'build:esbuild'], old);
+  assert.equal(b.status, 0, b.stdout + b.stderr);
+  const oldServer = await startStaticServer(old);
+  const saved = server;
+  try {
+    server = oldServer;
+    const r = await openApp('bundle.html?bundle=dist-esbuild/main.js');
+    assert.equal(r.result.threeRevision, '180');
+    assertBubble('three 0.180', r);
+  } finally {
+    server = saved;
+    await oldServer.close();
+  }
+});

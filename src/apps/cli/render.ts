@@ -14,16 +14,11 @@ import { THICKNESS_MAP_NAMES } from '../../core/index.js';
 import { openHarness, type HarnessSession } from '../node/browser.js';
 import { action, parseNumberOption, UsageError } from './errors.js';
 
-// kept in step with src/render/scenes/common.ts SCENE_NAMES (that module imports three.js, which the CLI does not load)
-export const RENDER_SCENES = ['soap-bubble', 'star-bubble', 'cd', 'dvd', 'bluray', 'morpho-wing', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium', 'holographic-foil'] as const;
-/** Scenes without a thickness (the discs). */
-const DISC_SCENES: readonly string[] = ['cd', 'dvd', 'bluray'];
-/** Scenes whose thickness comes from a map. */
-const MAP_SCENES: readonly string[] = ['soap-bubble', 'star-bubble', 'oil-slick', 'anodised-titanium'];
-export const SHADINGS = ['per-pixel', 'per-vertex'] as const;
-/** Kept in step with src/render/scenes/common.ts AMPLITUDES and structural-color-material.ts LIGHT_PATHS. */
-export const RENDER_AMPLITUDES = ['paper', 'fresnel'] as const;
-export const RENDER_LIGHT_PATHS = ['paper', 'exact'] as const;
+import { SCENE_NAMES as RENDER_SCENES, DISC_SCENES, MAP_SCENES, type GltfRenderRequest as PageGltfRequest, type RenderRequest as PageRenderRequest, type SceneParamsJson } from '../harness/protocol.js';
+import { AMPLITUDE_MODELS, LIGHT_PATHS as RENDER_LIGHT_PATHS, SHADING_MODES as SHADINGS } from '../../core/index.js';
+export { RENDER_SCENES };
+/** The scenes' amplitude models ('physical' is the scenes' name of the physical model). */
+export const RENDER_AMPLITUDES = ['paper', 'physical'] as const;
 /** Largest glTF file accepted, bytes (it travels to the page as base64). */
 export const GLTF_MAX_BYTES = 256 * 1024 * 1024;
 
@@ -44,26 +39,6 @@ export interface RenderOptions {
   waves?: string;
 }
 
-/** What the page's renderGltf() takes (src/render/gltf-harness.ts), besides the asset. */
-export interface PageGltfRequest {
-  width: number;
-  height: number;
-  illuminant?: string;
-  cameraAzimuthDeg?: number;
-  cameraElevationDeg?: number;
-}
-
-/** What the page's render() takes (src/render/harness.ts RenderRequest). */
-export interface PageRenderRequest {
-  scene: string;
-  width: number;
-  height: number;
-  params: Record<string, unknown>;
-  thicknessGrey?: { width: number; height: number; data: number[]; source: string };
-  cameraAzimuthDeg?: number;
-  cameraElevationDeg?: number;
-}
-
 /** Grey levels in [0, 1] of a PNG (mean of R, G, B of the encoded values; row 0 = top). */
 export function readGreyPng(file: string): { width: number; height: number; data: number[]; source: string } {
   if (!existsSync(file)) throw new UsageError(`--thickness-map: no such file ${file} (or use one of ${THICKNESS_MAP_NAMES.join(', ')})`);
@@ -78,7 +53,7 @@ export function readGreyPng(file: string): { width: number; height: number; data
 export function renderRequest(o: RenderOptions): PageRenderRequest {
   const scene = checkChoice('--scene', o.scene, RENDER_SCENES);
   const { width, height } = checkOutput(o);
-  const params: Record<string, unknown> = {};
+  const params: Record<string, unknown> & SceneParamsJson = {};
   if (o.illuminant !== undefined) params.illuminant = parseIlluminant(o.illuminant, '--illuminant').name;
   if (o.shading !== undefined) params.shading = checkChoice('--shading', o.shading, SHADINGS);
   if (o.amplitudes !== undefined) params.amplitudes = checkChoice('--amplitudes', o.amplitudes, RENDER_AMPLITUDES);
@@ -219,7 +194,7 @@ export function registerRender(program: Command): void {
     .option('--camera-azimuth-deg <deg>', 'camera azimuth about the vertical, degrees (default 0)')
     .option('--camera-elevation-deg <deg>', 'camera elevation, degrees, −89 … 89 (default 8 for bubbles, 40 for the CD)')
     .option('--shading <mode>', 'per-pixel | per-vertex OPD (default per-pixel)')
-    .option('--amplitudes <model>', 'paper (equal waves) | fresnel (physical: Airy sum, transfer matrices); default: the scene\'s (paper for the bubbles and discs, fresnel for the multilayers, films on substrates and the Morpho wing)')
+    .option('--amplitudes <model>', 'paper (equal waves) | physical (Fresnel amplitudes: Airy sum, transfer matrices); default: the scene\'s (paper for the bubbles and discs, physical for the multilayers, films on substrates and the Morpho wing)')
     .option('--light-path <path>', 'paper (texture under E × light RGB) | exact (texture under the light\'s spectrum) (default paper)')
     .option('--waves <m>', 'equal waves m of the paper mode, periods of a multilayer, coherent ridges of the Morpho wing, grooves of the holographic foil, 1 … 32 (default: the scene\'s)')
     .action(action(async (opts: RenderOptions) => {

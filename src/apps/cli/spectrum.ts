@@ -2,11 +2,11 @@
  * `structural-color spectrum`: one structure at one geometry, as JSON — the reflectance
  * spectrum on the 360–830 nm grid, its OPD, XYZ (paper eq. 1–4) and unclipped linear sRGB.
  *
- * `--amplitudes paper` (default) is the paper's model of m equal waves; `--amplitudes fresnel`
+ * `--amplitudes paper` (default) is the paper's model of m equal waves; `--amplitudes physical`
  * is the physical mode: the exact Airy sum for a thin film (thin-film-airy.ts) or the
  * transfer-matrix method for `--structure multilayer` (multilayer.ts), s and p averaged, with a
  * substrate `--n-substrate` (real or complex, `0.96+6.69i`). `--n-substrate` without an explicit
- * `--amplitudes` selects fresnel (the paper mode has no substrate) and says so on stderr. The
+ * `--amplitudes` selects the physical amplitudes (the paper mode has no substrate) and says so on stderr. The
  * physical mode is specular (θout = θin). `--structure multilayer --layers n:nm,n:nm,… --repeat
  * N` is a periodic stack; in paper mode it is m = N equal waves whose OPD is that of one period.
  *
@@ -31,7 +31,7 @@ import { MAX_REPEAT, MAX_LAYERS, LAYER_THICKNESS_MAX_NM, multilayerPeriodOpdNm, 
 import { action, parseNumberOption } from './errors.js';
 
 export const STRUCTURES = ['thin-film', 'grating', 'multilayer'] as const;
-export const AMPLITUDES = ['paper', 'fresnel'] as const;
+export const AMPLITUDE_MODELS = ['paper', 'physical'] as const;
 
 /**
  * Parses `--layers` text `n:thicknessNm,n:thicknessNm,…` (n real, complex `n+κi` or a material
@@ -76,7 +76,7 @@ function parsePaperFilmIndex(parameter: string, text: string | undefined): { n: 
   if (text !== undefined && isMaterialName(text)) {
     const m = material(text, parameter);
     const v = m.at(DISPERSION_REFERENCE_WAVELENGTH_NM);
-    if (v.im !== 0) throw new ParameterError(parameter, `${m.name} absorbs (κ = ${v.im} at ${DISPERSION_REFERENCE_WAVELENGTH_NM} nm); an absorbing film needs --amplitudes fresnel`);
+    if (v.im !== 0) throw new ParameterError(parameter, `${m.name} absorbs (κ = ${v.im} at ${DISPERSION_REFERENCE_WAVELENGTH_NM} nm); an absorbing film needs --amplitudes physical`);
     return { n: checkIndex(parameter, v.re), json: materialJson(m) };
   }
   const n = checkIndex(parameter, parseNumberOption(parameter, text) ?? 1.33);
@@ -109,12 +109,12 @@ interface SpectrumOptions {
   repeat?: string;
 }
 
-/** The stderr note printed when --n-substrate selects the fresnel mode. */
-export const SUBSTRATE_SELECTS_FRESNEL_NOTE = 'structural-color: note: --n-substrate selects --amplitudes fresnel (the paper mode has equal amplitudes, so no substrate)';
+/** The stderr note printed when --n-substrate selects the physical amplitudes. */
+export const SUBSTRATE_SELECTS_PHYSICAL_NOTE = 'structural-color: note: --n-substrate selects --amplitudes physical (the paper mode has equal amplitudes, so no substrate)';
 
 /**
  * Computes the `spectrum` JSON object from raw option strings (exported for tests). Without
- * an explicit --amplitudes, --n-substrate selects fresnel and `note` receives one line saying
+ * an explicit --amplitudes, --n-substrate selects the physical amplitudes and `note` receives one line saying
  * so (default: written to stderr).
  */
 export function computeSpectrum(o: SpectrumOptions, note: (line: string) => void = (line) => { process.stderr.write(`${line}\n`); }): Record<string, unknown> {
@@ -122,13 +122,13 @@ export function computeSpectrum(o: SpectrumOptions, note: (line: string) => void
   if (structure !== 'multilayer') rejectOptions(o, ['layers', 'repeat'], 'is only used with --structure multilayer');
   if (o.amplitudes === undefined && o.nSubstrate !== undefined) {
     if (structure === 'grating') throw new ParameterError('--n-substrate', 'is not used with --structure grating (the grating has the paper mode only, equal amplitudes, no substrate)');
-    const result = computePhysicalOrMultilayer(structure, 'fresnel', o);
-    note(SUBSTRATE_SELECTS_FRESNEL_NOTE); // only once the fresnel result exists: an error is then the only line
+    const result = computePhysicalOrMultilayer(structure, 'physical', o);
+    note(SUBSTRATE_SELECTS_PHYSICAL_NOTE); // only once the physical result exists: an error is then the only line
     return result;
   }
-  const amplitudes = checkChoice('--amplitudes', o.amplitudes ?? 'paper', AMPLITUDES);
-  if (amplitudes === 'paper') rejectOptions(o, ['nSubstrate'], 'is only used with --amplitudes fresnel (the paper mode has equal amplitudes, so no substrate); drop --amplitudes paper or --n-substrate');
-  if (structure === 'multilayer' || amplitudes === 'fresnel') return computePhysicalOrMultilayer(structure, amplitudes, o);
+  const amplitudes = checkChoice('--amplitudes', o.amplitudes ?? 'paper', AMPLITUDE_MODELS);
+  if (amplitudes === 'paper') rejectOptions(o, ['nSubstrate'], 'is only used with --amplitudes physical (the paper mode has equal amplitudes, so no substrate); drop --amplitudes paper or --n-substrate');
+  if (structure === 'multilayer' || amplitudes === 'physical') return computePhysicalOrMultilayer(structure, amplitudes, o);
   const illuminant = parseIlluminant(o.illuminant, '--illuminant');
   const thetaInDeg = parseNumberOption('--theta-in-deg', o.thetaInDeg) ?? 0;
   const thetaIn = checkAngleDeg('--theta-in-deg', thetaInDeg);
@@ -173,15 +173,15 @@ export function computeSpectrum(o: SpectrumOptions, note: (line: string) => void
   };
 }
 
-/** --amplitudes fresnel (thin film, multilayer) and --structure multilayer (both modes). */
-function computePhysicalOrMultilayer(structure: (typeof STRUCTURES)[number], amplitudes: (typeof AMPLITUDES)[number], o: SpectrumOptions): Record<string, unknown> {
-  if (structure === 'grating') throw new ParameterError('--amplitudes', 'fresnel applies to --structure thin-film and multilayer; a grating has the paper mode only (choose --amplitudes paper)');
+/** --amplitudes physical (thin film, multilayer) and --structure multilayer (both modes). */
+function computePhysicalOrMultilayer(structure: (typeof STRUCTURES)[number], amplitudes: (typeof AMPLITUDE_MODELS)[number], o: SpectrumOptions): Record<string, unknown> {
+  if (structure === 'grating') throw new ParameterError('--amplitudes', 'physical applies to --structure thin-film and multilayer; a grating has the paper mode only (choose --amplitudes paper)');
   const illuminant = parseIlluminant(o.illuminant ?? 'E', '--illuminant');
   const thetaInDeg = parseNumberOption('--theta-in-deg', o.thetaInDeg) ?? 0;
   const thetaIn = checkAngleDeg('--theta-in-deg', thetaInDeg);
   const thetaOutDeg = parseNumberOption('--theta-out-deg', o.thetaOutDeg) ?? thetaInDeg;
   checkAngleDeg('--theta-out-deg', thetaOutDeg);
-  const mode = amplitudes === 'fresnel' ? 'the physical (fresnel) mode' : 'a multilayer';
+  const mode = amplitudes === 'physical' ? 'the physical mode' : 'a multilayer';
   if (thetaOutDeg !== thetaInDeg) throw new ParameterError('--theta-out-deg', `${mode} is specular: must equal --theta-in-deg (${thetaInDeg}), got ${thetaOutDeg}`);
   const cosThetaI = Math.cos(thetaIn);
   const nOutside = checkIndex('--n-outside', parseNumberOption('--n-outside', o.nOutside) ?? 1);
@@ -192,7 +192,7 @@ function computePhysicalOrMultilayer(structure: (typeof STRUCTURES)[number], amp
   let waves: number | null = null;
   const extra: Record<string, unknown> = {};
   if (structure === 'thin-film') {
-    rejectOptions(o, ['waves'], 'is not used with --amplitudes fresnel (the Airy sum adds every multiple reflection)');
+    rejectOptions(o, ['waves'], 'is not used with --amplitudes physical (the Airy sum adds every multiple reflection)');
     const thickness = checkNumber('--thickness-nm', parseNumberOption('--thickness-nm', o.thicknessNm) ?? 500, { min: 0, max: 100000, unit: 'nm' });
     const nFilm = parseIndexOrMaterial('--n-film', o.nFilm ?? '1.33');
     const film = { nOutside, nFilm, nSubstrate, thicknessNm: thickness };
@@ -210,8 +210,8 @@ function computePhysicalOrMultilayer(structure: (typeof STRUCTURES)[number], amp
     const repeat = checkInteger('--repeat', parseNumberOption('--repeat', o.repeat) ?? 1, 1, MAX_REPEAT);
     const stack = { nOutside, layers, repeat, nSubstrate };
     opdNm = multilayerPeriodOpdNm(stack, cosThetaI);
-    if (amplitudes === 'fresnel') {
-      rejectOptions(o, ['waves'], 'is not used with --amplitudes fresnel (the transfer-matrix method adds every multiple reflection)');
+    if (amplitudes === 'physical') {
+      rejectOptions(o, ['waves'], 'is not used with --amplitudes physical (the transfer-matrix method adds every multiple reflection)');
       const spectra = multilayerSpectra(stack, cosThetaI);
       reflectance = spectra.reflectance;
       Object.assign(extra, { reflectance_s: Array.from(spectra.reflectanceS), reflectance_p: Array.from(spectra.reflectanceP), transmittance: Array.from(spectra.transmittance) });
@@ -247,12 +247,12 @@ export function registerSpectrum(program: Command): void {
     .command('spectrum')
     .description('Reflectance spectrum, OPD, XYZ and linear sRGB of one structure at one geometry, as JSON')
     .option('--structure <name>', 'thin-film | grating | multilayer', 'thin-film')
-    .option('--amplitudes <mode>', 'paper (m equal waves, the paper) | fresnel (exact Fresnel amplitudes, Airy sum / transfer matrices, s and p averaged; thin film and multilayer). Default paper, or fresnel when --n-substrate is given')
-    .option('--n-substrate <n>', `substrate index below the film or stack: real or complex n+κi (e.g. 1.5, 0.96+6.69i; n in (0, 10], κ in [0, 10]) or a material (${MATERIAL_NAMES.join(', ')}; N(λ) per wavelength). Fresnel mode only, and selects it when --amplitudes is not given; default 1, air`)
+    .option('--amplitudes <model>', 'paper (m equal waves, the paper) | physical (exact Fresnel amplitudes, Airy sum / transfer matrices, s and p averaged; thin film and multilayer). Default paper, or physical when --n-substrate is given')
+    .option('--n-substrate <n>', `substrate index below the film or stack: real or complex n+κi (e.g. 1.5, 0.96+6.69i; n in (0, 10], κ in [0, 10]) or a material (${MATERIAL_NAMES.join(', ')}; N(λ) per wavelength). --amplitudes physical only, and selects it when --amplitudes is not given; default 1, air`)
     .option('--layers <list>', `multilayer period, n:thickness_nm,… from the outside down (e.g. 1.56:80,1.0:120 or tio2:58.5,sio2:94.2; n real, n+κi or a material), 1 … ${MAX_LAYERS} layers, thickness 0 … 1e6 nm`)
     .option('--repeat <N>', `number of periods of --layers, 1 … ${MAX_REPEAT} (default 1; paper mode: m = N waves)`)
     .option('--thickness-nm <nm>', 'film thickness d, nm, 0 … 100000 (thin film; default 500)')
-    .option('--n-film <n>', `film refractive index, (0, 10] (default 1.33, soap water), or a material (${MATERIAL_NAMES.join(', ')}); with --amplitudes fresnel also n+κi, κ in [0, 10], and a material's N(λ) per wavelength (paper mode: its n at 550 nm)`)
+    .option('--n-film <n>', `film refractive index, (0, 10] (default 1.33, soap water), or a material (${MATERIAL_NAMES.join(', ')}); with --amplitudes physical also n+κi, κ in [0, 10], and a material's N(λ) per wavelength (paper mode: its n at 550 nm)`)
     .option('--n-outside <n>', 'index of the surrounding medium, (0, 10] (default 1, air)')
     .option('--pitch-nm <nm>', 'grating pitch d, nm, (0, 1e6] (grating; default 1600, a CD track)')
     .option('--theta-in-deg <deg>', 'angle of incidence, degrees, (−90, 90) (default 0)')

@@ -108,7 +108,7 @@ export async function runBench(options: { sizes?: number[]; frames?: number; war
   ourPhysical.depthWrite = false;
   const threeIridescence = threePhysical(ours, { thicknessMap: thicknessTex }), three = threePhysical(ours);
   // the scene's own physical bubble: its transmission pass (1 − R tint) and its reflection
-  s.setParams({ amplitudes: 'fresnel' });
+  s.setParams({ amplitudes: 'physical' });
   const use = (m: THREE.Material | null) => () => s.setMaterialOverride(m);
   const setups: Record<BenchMode, () => void> = {
     'structural-color': use(ours), 'structural-color-exact-light': use(exactLight), 'structural-color-unfiltered': use(unfiltered),

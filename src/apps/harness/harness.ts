@@ -15,27 +15,8 @@ import type { ColourMode, ShadingMode, LightPath } from '../../core/index.js';
 import { createPhysicalFilmMaterial, createPhysicalFilmTransmissionMaterial, createPhysicalMultilayerMaterial } from '../../three/index.js';
 import type { ComplexIndex, MultilayerStack } from '../../core/index.js';
 
-export interface RenderRequest {
-  scene: SceneName;
-  width?: number;
-  height?: number;
-  /** Scene parameters (defaults: the scene's own). */
-  params?: Partial<SceneParams>;
-  /** A user thickness map as grey levels in [0, 1], row 0 = top (as a PNG stores it). */
-  thicknessGrey?: { width: number; height: number; data: number[]; source: string };
-  cameraAzimuthDeg?: number;
-  cameraElevationDeg?: number;
-  /** Names of scene objects to hide for this frame (tests: 'backdrop'). */
-  hide?: string[];
-}
-
-export interface RenderResult {
-  /** PNG of the frame, base64 (no data: prefix). */
-  pngBase64: string;
-  width: number;
-  height: number;
-  errors: string[];
-}
+export type { RenderRequest, RenderResult } from './protocol.js';
+import type { RenderRequest, RenderResult } from './protocol.js';
 
 let ctx: RenderContext | null = null;
 const scenes = new Map<SceneName, StructuralScene>();
@@ -62,7 +43,7 @@ function prepare(req: RenderRequest): { s: StructuralScene; w: number; h: number
   const w = checkInteger('width', req.width ?? 512, 16, 4096);
   const h = checkInteger('height', req.height ?? 512, 16, 4096);
   const s = sceneFor(req.scene);
-  const params: Partial<SceneParams> = { ...s.defaults, ...(req.params ?? {}) };
+  const params = { ...s.defaults, ...(req.params ?? {}) } as Partial<SceneParams>; // setParams validates every field
   if (req.thicknessGrey) {
     const g = req.thicknessGrey;
     params.thicknessMap = thicknessMapFromGrey(g.width, g.height, g.data, g.source);

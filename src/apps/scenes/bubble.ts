@@ -99,7 +99,7 @@ function createBubbleScene(ctx: RenderContext, name: SceneName, geometry: THREE.
       const nextScale = filmScaleNm(nextMap, next.thicknessScale);
       const nextTables = next.nFilm !== params.nFilm ? buildThinFilmOpdTables(next.nFilm, 1) : undefined; // ~4 ms
       material.checkScale(0, nextScale, nextMap, nextTables);
-      if (next.amplitudes === 'fresnel') physicalMaterials().refl.checkScale(0, nextScale, derivedMap(nextMap), nextTables);
+      if (next.amplitudes === 'physical') physicalMaterials().refl.checkScale(0, nextScale, derivedMap(nextMap), nextTables);
       // validated above: apply the tables, map and scale together (each alone may not fit)
       material.batch(() => {
         if (p.nFilm !== undefined && p.nFilm !== params.nFilm) {
@@ -113,7 +113,7 @@ function createBubbleScene(ctx: RenderContext, name: SceneName, geometry: THREE.
       material.setWaves(0, params.waves);
       material.lightPath = params.lightPath;
       material.illuminant = params.illuminant;
-      if (params.amplitudes === 'fresnel') {
+      if (params.amplitudes === 'physical') {
         const pm = physicalMaterials();
         const scale = filmScaleNm(material.globalMap, params.thicknessScale);
         for (const m of [pm.refl, pm.trans]) {
@@ -134,8 +134,8 @@ function createBubbleScene(ctx: RenderContext, name: SceneName, geometry: THREE.
       material.opacity = params.opacity;
     },
     setMaterialOverride(m) {
-      mesh.material = m ?? (params.amplitudes === 'fresnel' && physical ? physical.refl : material);
-      if (physical) physical.tint.visible = !m && params.amplitudes === 'fresnel';
+      mesh.material = m ?? (params.amplitudes === 'physical' && physical ? physical.refl : material);
+      if (physical) physical.tint.visible = !m && params.amplitudes === 'physical';
     },
     dispose() {
       const i = ctx.onRestore.indexOf(restore);

@@ -6,14 +6,11 @@ import * as THREE from 'three';
 import { buildThicknessMap, checkChoice, checkInteger, checkNumber, parseIlluminant, THICKNESS_MAP_NAMES, ParameterError, type TextureData, type ThicknessMapName } from '../../core/index.js';
 import type { RenderContext } from '../../three/index.js';
 import type { StructuralColorMaterial } from '../../three/index.js';
-import { SHADING_MODES, COLOUR_MODES, LIGHT_PATHS, type ColourMode, type LightPath, type ShadingMode } from '../../core/index.js';
+import { SHADING_MODES, COLOUR_MODES, LIGHT_PATHS, AMPLITUDE_MODELS, type AmplitudeModel, type ColourMode, type LightPath, type ShadingMode } from '../../core/index.js';
+export type { AmplitudeModel };
 
-/** The film's amplitude model: the paper's equal waves, or Fresnel/Airy (physical, issue 4 item 1). */
-export type Amplitudes = 'paper' | 'fresnel';
-export const AMPLITUDES: readonly Amplitudes[] = ['paper', 'fresnel'];
-
-export const SCENE_NAMES = ['soap-bubble', 'star-bubble', 'cd', 'dvd', 'bluray', 'morpho-wing', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium', 'holographic-foil'] as const;
-export type SceneName = (typeof SCENE_NAMES)[number];
+export { SCENE_NAMES, type SceneName } from '../harness/protocol.js';
+import type { SceneName } from '../harness/protocol.js';
 
 /** Every parameter of the scenes (the viewer's panel, the CLI's options). */
 export interface SceneParams {
@@ -41,8 +38,8 @@ export interface SceneParams {
   shininess: number;
   /** Bubble opacity. */
   opacity: number;
-  /** Film amplitudes (bubbles): 'paper' (equal waves) or 'fresnel' (physical, transmitted light tinted by 1 − R). */
-  amplitudes: Amplitudes;
+  /** Film amplitudes (bubbles): 'paper' (equal waves) or 'physical' (physical, transmitted light tinted by 1 − R). */
+  amplitudes: AmplitudeModel;
   /** How the light spectrum enters: 'paper' (texture under E × light RGB) or 'exact' (texture under the light). */
   lightPath: LightPath;
 }
@@ -70,7 +67,7 @@ export function checkParams(p: Partial<SceneParams>): void {
   if (p.envIntensity !== undefined) checkNumber('envIntensity', p.envIntensity, { min: 0, max: 100 });
   if (p.shininess !== undefined) checkNumber('shininess', p.shininess, { min: 0, max: 10000 });
   if (p.opacity !== undefined) checkNumber('opacity', p.opacity, { min: 0, max: 1 });
-  if (p.amplitudes !== undefined) checkChoice('amplitudes', p.amplitudes, AMPLITUDES);
+  if (p.amplitudes !== undefined) checkChoice('amplitudes', p.amplitudes, AMPLITUDE_MODELS);
   if (p.lightPath !== undefined) checkChoice('lightPath', p.lightPath, LIGHT_PATHS);
 }
 

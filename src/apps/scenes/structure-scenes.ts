@@ -26,7 +26,7 @@ import {
 } from '../../three/index.js';
 import { StructuralColorMaterial } from '../../three/index.js';
 import { createPhysicalFilmMaterial, createPhysicalMultilayerMaterial, MULTILAYER_SCALE_MAX, physicalThicknessMap } from '../../three/index.js';
-import { addSunAndLamp, checkParams, DEFAULT_PARAMS, disposeObject, thicknessMapData, type Amplitudes, type SceneName, type SceneParams, type StructuralScene } from './common.js';
+import { addSunAndLamp, checkParams, DEFAULT_PARAMS, disposeObject, thicknessMapData, type AmplitudeModel, type SceneName, type SceneParams, type StructuralScene } from './common.js';
 
 /** A foil sheet bent in two waves (so the grooves meet the light at many angles), 2.4 × 1.6, grooves along Y (U = +X). */
 export function createFoilGeometry(): THREE.BufferGeometry {
@@ -72,8 +72,8 @@ interface SceneSpec {
   /** The scene's defaults over DEFAULT_PARAMS (its amplitudes must be one of `variants`). */
   initial: Partial<SceneParams>;
   geometry(): THREE.BufferGeometry;
-  /** The amplitude models the scene has: 'paper' (equal waves) and/or 'fresnel' (physical). */
-  variants: Partial<Record<Amplitudes, MaterialVariant>>;
+  /** The amplitude models the scene has: 'paper' (equal waves) and/or 'physical' (physical). */
+  variants: Partial<Record<AmplitudeModel, MaterialVariant>>;
   /** Objects for context (backdrop, asphalt…). */
   extras?(scene: THREE.Scene): void;
 }
@@ -87,7 +87,7 @@ function buildScene(ctx: RenderContext, spec: SceneSpec, initial: Partial<SceneP
   scene.environment = ctx.envMap;
   spec.extras?.(scene);
   // one live material per amplitude model, rebuilt when its key changes
-  const live = new Map<Amplitudes, { key: string; material: StructuralColorMaterial }>();
+  const live = new Map<AmplitudeModel, { key: string; material: StructuralColorMaterial }>();
   const variantFor = (p: SceneParams): MaterialVariant => {
     const v = spec.variants[p.amplitudes];
     if (!v) throw new ParameterError('amplitudes', `${spec.name} has ${Object.keys(spec.variants).map((a) => `'${a}'`).join(' | ')} amplitudes only, got '${p.amplitudes}'`);
@@ -174,10 +174,10 @@ function paperMultilayer(ctx: RenderContext, layers: readonly { n: number; thick
 
 /**
  * A multilayer scene with both amplitude models: 'paper' (m = waves equal waves per period,
- * core equalWavePeriod) and 'fresnel' (the transfer-matrix table R(s, cosθi) of the stack with
+ * core equalWavePeriod) and 'physical' (the transfer-matrix table R(s, cosθi) of the stack with
  * repeat = waves periods; each period count builds its table once, ~0.5 s).
  */
-function multilayerSpec(name: SceneName, stack: MultilayerStack, amplitudes: Amplitudes, geometry: () => THREE.BufferGeometry, view: { distance: number; azimuthDeg: number; elevationDeg: number }): SceneSpec {
+function multilayerSpec(name: SceneName, stack: MultilayerStack, amplitudes: AmplitudeModel, geometry: () => THREE.BufferGeometry, view: { distance: number; azimuthDeg: number; elevationDeg: number }): SceneSpec {
   const layers = stack.layers as readonly { n: number; thicknessNm: number }[];
   const per = equalWavePeriod(layers);
   return {
@@ -190,7 +190,7 @@ function multilayerSpec(name: SceneName, stack: MultilayerStack, amplitudes: Amp
         check: (m, p) => m.checkScale(0, per.periodNm * p.thicknessScale),
         apply: (m, p) => { m.setScale(0, per.periodNm * p.thicknessScale); m.setWaves(0, p.waves); },
       },
-      fresnel: {
+      physical: {
         create: (ctx, p) => createPhysicalMultilayerMaterial({ stack: { ...stack, repeat: p.waves }, thicknessScale: Math.min(p.thicknessScale, MULTILAYER_SCALE_MAX), illuminant: p.illuminant, lightPath: p.lightPath, envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess, mirrorLights: true }),
         key: (p) => String(p.waves),
         check: (m, p) => m.checkScale(0, p.thicknessScale),
@@ -227,10 +227,10 @@ const SPECS: Record<string, SceneSpec> = {
     // which destroys the interference between ridges (Kinoshita et al. 2002, Proc. R. Soc. B 269:
     // 1417), so the wing shows the lamellae's blue over a wide range of angles instead of a
     // grating's rainbow; waves > 1 shows the rainbow an ideal ridge grating would add.
-    initial: { strength: 0.6, envIntensity: 0.5, shininess: 0, thicknessScale: 1, waves: 1, amplitudes: 'fresnel' },
+    initial: { strength: 0.6, envIntensity: 0.5, shininess: 0, thicknessScale: 1, waves: 1, amplitudes: 'physical' },
     geometry: createWingGeometry,
     variants: {
-      fresnel: {
+      physical: {
         create: (ctx, p) => createMorphoWingMaterial({ ridgeWaves: p.waves, ridgePitchNm: MORPHO_RIDGE_PITCH_NM * p.thicknessScale, lightPath: p.lightPath, illuminant: p.illuminant, envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess, side: THREE.DoubleSide }),
         key: (p) => String(p.waves),
         check: (m, p) => m.checkScale(0, MORPHO_RIDGE_PITCH_NM * p.thicknessScale),
@@ -241,10 +241,10 @@ const SPECS: Record<string, SceneSpec> = {
   'holographic-foil': {
     name: 'holographic-foil', background: 0x101216, distance: 3.6, azimuthDeg: 0, elevationDeg: 10,
     // waves = the grooves that interfere; thicknessScale = the lacquer thickness multiplier
-    initial: { strength: 1.2, envIntensity: 0.35, shininess: 0, thicknessScale: 1, waves: FOIL_GRATING_WAVES, amplitudes: 'fresnel' },
+    initial: { strength: 1.2, envIntensity: 0.35, shininess: 0, thicknessScale: 1, waves: FOIL_GRATING_WAVES, amplitudes: 'physical' },
     geometry: createFoilGeometry,
     variants: {
-      fresnel: {
+      physical: {
         create: (ctx, p) => createHolographicFoilMaterial({ grooveWaves: p.waves, lacquerThicknessNm: FOIL_LACQUER.thicknessNm * p.thicknessScale, lightPath: p.lightPath, illuminant: p.illuminant, envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess, side: THREE.DoubleSide }),
         key: (p) => `${p.waves}|${p.thicknessScale}`,
         // the lacquer is an element factor (built into the table): its thickness is checked by the core (≤ 1 mm)
@@ -255,11 +255,11 @@ const SPECS: Record<string, SceneSpec> = {
   },
   // both multilayers switch between the paper's equal waves and the physical transfer matrices;
   // both open in the physical mode (the one without the paper's missing half-wave loss)
-  'jewel-beetle': multilayerSpec('jewel-beetle', JEWEL_BEETLE_STACK, 'fresnel', sphere(0.7, 0.55, 1.2), { distance: 4.4, azimuthDeg: 30, elevationDeg: 30 }),
-  'dielectric-mirror': multilayerSpec('dielectric-mirror', BRAGG_STACK, 'fresnel', () => { const g = new THREE.CircleGeometry(1, 96); g.computeTangents(); return g; }, { distance: 3.6, azimuthDeg: 0, elevationDeg: 0 }),
+  'jewel-beetle': multilayerSpec('jewel-beetle', JEWEL_BEETLE_STACK, 'physical', sphere(0.7, 0.55, 1.2), { distance: 4.4, azimuthDeg: 30, elevationDeg: 30 }),
+  'dielectric-mirror': multilayerSpec('dielectric-mirror', BRAGG_STACK, 'physical', () => { const g = new THREE.CircleGeometry(1, 96); g.computeTangents(); return g; }, { distance: 3.6, azimuthDeg: 0, elevationDeg: 0 }),
   'oil-slick': filmSpec({
     name: 'oil-slick', background: 0x1a1d22, distance: 3.6, azimuthDeg: 0, elevationDeg: 35,
-    initial: { thicknessMap: 'swirl', thicknessScale: 1, strength: 1, envIntensity: 1, shininess: 150, amplitudes: 'fresnel' },
+    initial: { thicknessMap: 'swirl', thicknessScale: 1, strength: 1, envIntensity: 1, shininess: 150, amplitudes: 'physical' },
     geometry: () => { const g = new THREE.PlaneGeometry(3, 3).rotateX(-Math.PI / 2); g.computeTangents(); return g; },
     extras: (scene) => {
       // wet asphalt under the water: dark and rough (a plain three.js material)
@@ -274,7 +274,7 @@ const SPECS: Record<string, SceneSpec> = {
   }),
   'anodised-titanium': filmSpec({
     name: 'anodised-titanium', background: 0x15171a, distance: 4.2, azimuthDeg: 20, elevationDeg: 15,
-    initial: { thicknessMap: 'rings', thicknessScale: 1, strength: 1, envIntensity: 1, shininess: 60, amplitudes: 'fresnel' },
+    initial: { thicknessMap: 'rings', thicknessScale: 1, strength: 1, envIntensity: 1, shininess: 60, amplitudes: 'physical' },
     geometry: () => { const g = new THREE.TorusGeometry(0.8, 0.32, 96, 192); g.computeTangents(); return g; },
   }, {
     // TiO2 on titanium, both dispersive, 20–250 nm: the anodising colours (gold, purple, blue, …)
@@ -284,7 +284,7 @@ const SPECS: Record<string, SceneSpec> = {
 
 /**
  * A film on a substrate whose thickness follows the scene's map over [minNm, maxNm] ×
- * thicknessScale, in both amplitude models: 'fresnel' (the exact Airy sum on the substrate,
+ * thicknessScale, in both amplitude models: 'physical' (the exact Airy sum on the substrate,
  * physical-structures.ts) and 'paper' (m = waves equal waves; the paper's model knows no
  * substrate, so the substrate index does not enter).
  */
@@ -301,7 +301,7 @@ function filmSpec(view: Omit<SceneSpec, 'variants'>, f: { nFilm: number | Disper
   return {
     ...view,
     variants: {
-      fresnel: {
+      physical: {
         create: (ctx, p) => blend(createPhysicalFilmMaterial({ nFilm: f.nFilm, nSubstrate: f.nSubstrate, thicknessMap: thicknessMapData(p.thicknessMap), thicknessMinNm: f.minNm * p.thicknessScale, thicknessMaxNm: f.maxNm * p.thicknessScale, illuminant: p.illuminant, lightPath: p.lightPath, envMap: ctx.envMap, envIntensity: p.envIntensity, strength: p.strength, shininess: p.shininess, opdMaxNm: 5000, mirrorLights: true, ...look })),
         check, apply,
       },

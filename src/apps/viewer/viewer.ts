@@ -77,7 +77,7 @@ common.add(ui, 'illuminantKind', [...ILLUMINANT_NAMES, 'blackbody']).name('light
 common.add(ui, 'blackbodyK', 1000, 20000, 100).name('blackbody (K)').onChange(() => { if (ui.illuminantKind === 'blackbody') applyParams({ illuminant: illuminantName() }); });
 common.add(params, 'shading', ['per-pixel', 'per-vertex']).name('OPD').onChange((v: SceneParams['shading']) => applyParams({ shading: v }));
 common.add(params, 'mode', ['lookup', 'spectral']).name('colour').onChange((v: SceneParams['mode']) => applyParams({ mode: v }));
-common.add(params, 'amplitudes', ['paper', 'fresnel']).name('amplitudes (films, multilayers)').onChange((v: SceneParams['amplitudes']) => applyParams({ amplitudes: v }));
+common.add(params, 'amplitudes', ['paper', 'physical']).name('amplitudes (films, multilayers)').onChange((v: SceneParams['amplitudes']) => applyParams({ amplitudes: v }));
 common.add(params, 'lightPath', ['paper', 'exact']).name('light path').onChange((v: SceneParams['lightPath']) => applyParams({ lightPath: v }));
 common.add(ui, 'compareLights').name('split: D65 | F11');
 common.add(params, 'strength', 0, 5, 0.01).name('light strength').onChange((v: number) => applyParams({ strength: v }));

@@ -161,7 +161,7 @@ export function buildCombinedTexture(options: CombinedTextureOptions): TextureDa
     vAxis: { quantity: 'cos_theta_element', unit: '1', min: 0, max: 1, samples: height, label: 'cosθe = L·H (element)' },
     channels: ['linear_srgb_r', 'linear_srgb_g', 'linear_srgb_b', 'cie_y'],
     meta: {
-      mode: 'fresnel', structure: 'combined', waves, element: kind, illuminant: illuminant.name, opdMaxNm,
+      mode: 'physical', structure: 'combined', waves, element: kind, illuminant: illuminant.name, opdMaxNm,
       approximation: 'product theorem (element × array factor), scalar far field, layered element at the half-vector angle',
       colourSpace: 'linear sRGB (paper matrix), unclipped; Y of a perfect reflector = 1',
     },

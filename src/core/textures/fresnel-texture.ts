@@ -256,7 +256,7 @@ function filmTextureData(c: CheckedFilmTexture, data: Float32Array): TextureData
     vAxis: { quantity: 'cos_theta_i', unit: '1', min: 0, max: 1, samples: c.height, label: 'cosθi (outside medium)' },
     channels: ['linear_srgb_r', 'linear_srgb_g', 'linear_srgb_b', 'cie_y'],
     meta: {
-      mode: 'fresnel', structure: 'thin-film', quantity: c.quantity, illuminant: c.illuminant.name,
+      mode: 'physical', structure: 'thin-film', quantity: c.quantity, illuminant: c.illuminant.name,
       nFilm: c.nFilm, nOutside: c.nOutside, nSubstrate: { re: c.nSubstrate.re, im: c.nSubstrate.im },
       ...(c.nFilmD ? { nFilmMaterial: c.nFilmD.name } : {}),
       ...(c.nSubstrateD ? { nSubstrateMaterial: c.nSubstrateD.name } : {}),
@@ -321,7 +321,7 @@ export function buildMultilayerReflectanceTexture(options: MultilayerTextureOpti
     vAxis: { quantity: 'cos_theta_i', unit: '1', min: 0, max: 1, samples: height, label: 'cosθi (outside medium)' },
     channels: ['linear_srgb_r', 'linear_srgb_g', 'linear_srgb_b', 'cie_y'],
     meta: {
-      mode: 'fresnel', structure: 'multilayer', quantity, illuminant: illuminant.name,
+      mode: 'physical', structure: 'multilayer', quantity, illuminant: illuminant.name,
       layers: stack.layers.map((l) => ({ n: { re: l.n.re, im: l.n.im }, ...(l.nD ? { material: l.nD.name } : {}), thicknessNm: l.d })), repeat: stack.repeat,
       nOutside: stack.n0, nSubstrate: { re: stack.ns.re, im: stack.ns.im }, ...(stack.nsD ? { nSubstrateMaterial: stack.nsD.name } : {}), periodThicknessNm: periodNm, scaleMax,
       ...(stack.dispersive ? { referenceWavelengthNm: DISPERSION_REFERENCE_WAVELENGTH_NM, indices: 'vary with λ; n fields are the values at referenceWavelengthNm' } : {}),

@@ -1,6 +1,6 @@
 // reflectanceLookup — R(|Δ|, v) from the reflectance texture (paper §3.2, Fig. 7): the linear
 // sRGB colour of the structure at OPD Δ (nm). v is the row: m equal waves (whole number: the
-// centre of row m, never interpolated), or with REFLECTANCE_COS_AXIS cosθi ∈ [0, 1] (physical
+// centre of row m, never interpolated), or with PHYSICAL_AMPLITUDES cosθi ∈ [0, 1] (physical
 // amplitudes, rows interpolated). The material validates at set time that Δ stays within the
 // texture's Δmax, so the clamp below only guards rounding.
 // FILTER_OPD (anti-aliasing): with the pixel's Δ footprint w above a threshold, the box mean
@@ -13,14 +13,14 @@
 #include "reflectance-integral.glsl"
 vec3 reflectanceLookup( float opdNm, float v, float footprintNm ) {
 	float n = uReflectanceMeta.y;
-#ifdef REFLECTANCE_COS_AXIS
+#ifdef PHYSICAL_AMPLITUDES
 	float y = ( clamp( v, 0.0, 1.0 ) * ( uReflectanceMeta.z - 1.0 ) + 0.5 ) / uReflectanceMeta.z;
 #else
 	float y = ( v - 0.5 ) / uReflectanceMeta.z;
 #endif
 	float a = abs( opdNm );
 #ifdef FILTER_OPD
-#ifdef REFLECTANCE_COS_AXIS
+#ifdef PHYSICAL_AMPLITUDES
 	float minFootprint = 2.0 * uReflectanceMeta.x / ( n - 1.0 );
 #else
 	float minFootprint = max( 2.0 * uReflectanceMeta.x / ( n - 1.0 ), 47.5 / v );

@@ -7,7 +7,7 @@
 // MIRROR_LIGHTS (an approximation, for mirror-like structures with a narrow lobe): every light
 // uses the OPD of the mirror direction reflect(−E, N) — inside a narrow highlight L is close to
 // it — so a pixel does one OPD + reflectance lookup in all instead of one per light.
-// REFLECTANCE_COS_AXIS (physical amplitudes): the texture's rows are cosθi — N·E for the mirror
+// PHYSICAL_AMPLITUDES (physical amplitudes): the texture's rows are cosθi — N·E for the mirror
 // direction, L·H for a light (the incidence angle on the facet H that mirrors L into E).
 // FILTER_OPD: the Δ footprint of the pixel is fwidth of each lookup's own Δ (the mirror
 // direction's for the environment and MIRROR_LIGHTS), taken before any per-pixel branch.

@@ -2,13 +2,13 @@
 // every component at its OPD, multiplied (the CD's two gratings, after Sun et al.), times the
 // slit intensity when the structure has one. Linear sRGB, for a white light of Y = 1 under E
 // (paper light path), under the light spectrum itself (exact path, SPECTRAL_REFERENCE).
-// cosI = cosθi for a physical (REFLECTANCE_COS_AXIS) texture; footprint = the pixel's Δ range
+// cosI = cosθi for a physical (PHYSICAL_AMPLITUDES) texture; footprint = the pixel's Δ range
 // per component (nm) for FILTER_OPD.
 vec3 structureColour( vec4 opd, float cosI, vec2 footprint ) {
 #ifdef SPECTRAL_REFERENCE
 	vec3 c = spectralReflectance( opd );
 #else
-#ifdef REFLECTANCE_COS_AXIS
+#ifdef PHYSICAL_AMPLITUDES
 	vec3 c = reflectanceLookup( opd.x, cosI, footprint.x );
 #if NUM_COMPONENTS > 1
 	c *= reflectanceLookup( opd.y, cosI, footprint.y );

@@ -1,4 +1,4 @@
-// `spectrum --amplitudes fresnel`, `--n-substrate`, `--structure multilayer`: output, published
+// `spectrum --amplitudes physical`, `--n-substrate`, `--structure multilayer`: output, published
 // values, the unchanged paper default, and option errors (named, with the range; exit 2).
 import test from 'node:test';
 import assert from 'node:assert/strict';
@@ -33,11 +33,11 @@ test('default (paper) mode is unchanged: m = 2 equal waves at Δ = 2 n d cosθ',
 });
 
 test('fresnel thin film: a soap film of 0 nm is black; a bare aluminium mirror gives ((n−1)²+κ²)/((n+1)²+κ²)', () => {
-  const black = computeSpectrum({ ...base, amplitudes: 'fresnel', thicknessNm: '0' }) as Record<string, any>;
+  const black = computeSpectrum({ ...base, amplitudes: 'physical', thicknessNm: '0' }) as Record<string, any>;
   assert.ok(black.reflectance.every((r: number) => r < 1e-30));
   assert.ok(black.xyz.every((v: number) => Math.abs(v) < 1e-12));
-  assert.equal(black.amplitudes, 'fresnel'); assert.equal(black.waves, null);
-  const al = computeSpectrum({ ...base, amplitudes: 'fresnel', thicknessNm: '0', nSubstrate: '0.96+6.69i' }) as Record<string, any>;
+  assert.equal(black.amplitudes, 'physical'); assert.equal(black.waves, null);
+  const al = computeSpectrum({ ...base, amplitudes: 'physical', thicknessNm: '0', nSubstrate: '0.96+6.69i' }) as Record<string, any>;
   const published = ((0.96 - 1) ** 2 + 6.69 ** 2) / ((0.96 + 1) ** 2 + 6.69 ** 2);
   al.reflectance.forEach((r: number) => close(r, published, 1e-12, 'Al'));
   assert.deepEqual(al.n_substrate, { re: 0.96, im: 6.69 });
@@ -46,14 +46,14 @@ test('fresnel thin film: a soap film of 0 nm is black; a bare aluminium mirror g
   xyz.forEach((v, i) => close(v, al.xyz[i], 1e-12, 'xyz'));
   assert.equal(al.reflectance_s.length, 471); assert.equal(al.reflectance_p.length, 471); assert.equal(al.transmittance.length, 471);
   // quarter-wave MgF2 on glass at 550 nm: ((ns − nf²)/(ns + nf²))²
-  const ar = computeSpectrum({ ...base, amplitudes: 'fresnel', nFilm: '1.38', thicknessNm: String(550 / (4 * 1.38)), nSubstrate: '1.52' }) as Record<string, any>;
+  const ar = computeSpectrum({ ...base, amplitudes: 'physical', nFilm: '1.38', thicknessNm: String(550 / (4 * 1.38)), nSubstrate: '1.52' }) as Record<string, any>;
   close(ar.reflectance[550 - 360], ((1.52 - 1.38 ** 2) / (1.52 + 1.38 ** 2)) ** 2, 1e-12, 'AR');
 });
 
 test('multilayer: fresnel quarter-wave stack peak = closed form; paper mode = repeat equal waves of one period', () => {
   const nH = 2.4, nL = 1.46, N = 6;
   const layers = `${nH}:${550 / (4 * nH)},${nL}:${550 / (4 * nL)}`;
-  const f = computeSpectrum({ structure: 'multilayer', illuminant: 'E', amplitudes: 'fresnel', layers, repeat: String(N), nSubstrate: '1.5' }) as Record<string, any>;
+  const f = computeSpectrum({ structure: 'multilayer', illuminant: 'E', amplitudes: 'physical', layers, repeat: String(N), nSubstrate: '1.5' }) as Record<string, any>;
   const y = (nH / nL) ** (2 * N) * 1.5;
   close(f.reflectance[550 - 360], ((1 - y) / (1 + y)) ** 2, 1e-12, 'Bragg');
   assert.equal(f.repeat, N); assert.equal(f.layers.length, 2);
@@ -67,16 +67,16 @@ test('multilayer: fresnel quarter-wave stack peak = closed form; paper mode = re
 test('bad new options: ParameterError naming the option', () => {
   const cases: [Record<string, string>, RegExp][] = [
     [{ amplitudes: 'exact' }, /^--amplitudes$/],
-    [{ amplitudes: 'fresnel', nSubstrate: '0.96-6.69i' }, /^--n-substrate$/],
-    [{ amplitudes: 'fresnel', nSubstrate: 'glass' }, /^--n-substrate$/],
-    [{ amplitudes: 'fresnel', nSubstrate: '0' }, /^--n-substrate$/],
-    [{ amplitudes: 'fresnel', nSubstrate: 'NaN' }, /^--n-substrate$/],
-    [{ amplitudes: 'paper', nSubstrate: '1.5' }, /^--n-substrate$/], // an explicit paper mode has no substrate (without --amplitudes, --n-substrate selects fresnel)
-    [{ amplitudes: 'fresnel', thicknessNm: '-1' }, /^--thickness-nm$/],
-    [{ amplitudes: 'fresnel', nFilm: '1.5-0.1i' }, /^--n-film$/],
-    [{ amplitudes: 'fresnel', waves: '3' }, /^--waves$/],
-    [{ amplitudes: 'fresnel', thetaInDeg: '10', thetaOutDeg: '20' }, /^--theta-out-deg$/],
-    [{ amplitudes: 'fresnel', structure: 'grating' }, /^--amplitudes$/],
+    [{ amplitudes: 'physical', nSubstrate: '0.96-6.69i' }, /^--n-substrate$/],
+    [{ amplitudes: 'physical', nSubstrate: 'glass' }, /^--n-substrate$/],
+    [{ amplitudes: 'physical', nSubstrate: '0' }, /^--n-substrate$/],
+    [{ amplitudes: 'physical', nSubstrate: 'NaN' }, /^--n-substrate$/],
+    [{ amplitudes: 'paper', nSubstrate: '1.5' }, /^--n-substrate$/], // an explicit paper mode has no substrate (without --amplitudes, --n-substrate selects the physical amplitudes)
+    [{ amplitudes: 'physical', thicknessNm: '-1' }, /^--thickness-nm$/],
+    [{ amplitudes: 'physical', nFilm: '1.5-0.1i' }, /^--n-film$/],
+    [{ amplitudes: 'physical', waves: '3' }, /^--waves$/],
+    [{ amplitudes: 'physical', thetaInDeg: '10', thetaOutDeg: '20' }, /^--theta-out-deg$/],
+    [{ amplitudes: 'physical', structure: 'grating' }, /^--amplitudes$/],
     [{ layers: '1.5:100' }, /^--layers$/], // not a multilayer
     [{ structure: 'multilayer' }, /^--layers$/],
     [{ structure: 'multilayer', layers: '1.56:80,' }, /^--layers$/],
@@ -100,12 +100,12 @@ test('bad new options: ParameterError naming the option', () => {
 });
 
 test('the command line: new options parse, errors exit 2 with one line naming the option', () => {
-  const ok = run('--structure', 'multilayer', '--layers', '1.56:80,1.0:120', '--repeat', '10', '--amplitudes', 'fresnel', '--n-substrate', '0.96+6.69i', '--theta-in-deg', '30');
+  const ok = run('--structure', 'multilayer', '--layers', '1.56:80,1.0:120', '--repeat', '10', '--amplitudes', 'physical', '--n-substrate', '0.96+6.69i', '--theta-in-deg', '30');
   assert.equal(ok.code, 0, ok.err);
   const j = JSON.parse(ok.out);
   for (const k of ['wavelength_nm', 'reflectance', 'opd_nm', 'xyz', 'linear_srgb']) assert.ok(k in j, k);
   assert.ok(j.reflectance.every((r: number) => r >= 0 && r <= 1));
-  const bad = run('--amplitudes', 'fresnel', '--n-substrate', '1.5+-2i');
+  const bad = run('--amplitudes', 'physical', '--n-substrate', '1.5+-2i');
   assert.equal(bad.code, 2);
   assert.match(bad.err, /^structural-color: error: --n-substrate: .*0\.96\+6\.69i/);
   assert.doesNotMatch(bad.err, /at .*\.ts:\d+/);
@@ -114,15 +114,15 @@ test('the command line: new options parse, errors exit 2 with one line naming th
   assert.match(badLayers.err, /--layers: .*n:thickness_nm/);
 });
 
-// ---- dispersion: material names in --n-film, --n-substrate, --layers; --n-substrate selects fresnel
+// ---- dispersion: material names in --n-film, --n-substrate, --layers; --n-substrate selects the physical amplitudes
 
-test('--n-substrate without --amplitudes selects fresnel, with one note; the issue example runs', () => {
+test('--n-substrate without --amplitudes selects the physical amplitudes, with one note; the issue example runs', () => {
   const notes: string[] = [];
   const implicit = computeSpectrum({ structure: 'multilayer', illuminant: 'E', layers: '1.56:80,1.0:120', repeat: '10', nSubstrate: '1.56' }, (l) => notes.push(l)) as Record<string, any>;
   assert.equal(notes.length, 1);
-  assert.match(notes[0], /--n-substrate selects --amplitudes fresnel/);
-  assert.equal(implicit.amplitudes, 'fresnel');
-  const explicit = computeSpectrum({ structure: 'multilayer', illuminant: 'E', layers: '1.56:80,1.0:120', repeat: '10', nSubstrate: '1.56', amplitudes: 'fresnel' }, (l) => notes.push(l));
+  assert.match(notes[0], /--n-substrate selects --amplitudes physical/);
+  assert.equal(implicit.amplitudes, 'physical');
+  const explicit = computeSpectrum({ structure: 'multilayer', illuminant: 'E', layers: '1.56:80,1.0:120', repeat: '10', nSubstrate: '1.56', amplitudes: 'physical' }, (l) => notes.push(l));
   assert.deepEqual(implicit, explicit);
   assert.equal(notes.length, 1, 'an explicit --amplitudes prints no note');
   // without --n-substrate the default stays paper, silently
@@ -134,9 +134,9 @@ test('--n-substrate without --amplitudes selects fresnel, with one note; the iss
   // the real command line: exit 0, JSON on stdout, the note on stderr
   const r = run('--structure', 'multilayer', '--layers', '1.56:80,1.0:120', '--repeat', '10', '--n-substrate', '1.56');
   assert.equal(r.code, 0, r.err);
-  assert.equal(JSON.parse(r.out).amplitudes, 'fresnel');
+  assert.equal(JSON.parse(r.out).amplitudes, 'physical');
   assert.equal(r.err.trim().split('\n').length, 1);
-  assert.match(r.err, /^structural-color: note: --n-substrate selects --amplitudes fresnel/);
+  assert.match(r.err, /^structural-color: note: --n-substrate selects --amplitudes physical/);
   // a bad substrate without --amplitudes: the error is the only line (no note)
   const badImplicit = run('--n-substrate', 'glass');
   assert.equal(badImplicit.code, 2);
@@ -144,11 +144,11 @@ test('--n-substrate without --amplitudes selects fresnel, with one note; the iss
   assert.match(badImplicit.err, /^structural-color: error: --n-substrate: unknown material "glass"/);
   const refused = run('--amplitudes', 'paper', '--n-substrate', '1.5');
   assert.equal(refused.code, 2);
-  assert.match(refused.err, /^structural-color: error: --n-substrate: is only used with --amplitudes fresnel/);
+  assert.match(refused.err, /^structural-color: error: --n-substrate: is only used with --amplitudes physical/);
 });
 
 test('material names: a bare aluminium substrate follows Rakić 1998 at 550 nm; JSON reports name and N(550 nm)', () => {
-  const al = computeSpectrum({ ...base, amplitudes: 'fresnel', thicknessNm: '0', nSubstrate: 'aluminium' }) as Record<string, any>;
+  const al = computeSpectrum({ ...base, amplitudes: 'physical', thicknessNm: '0', nSubstrate: 'aluminium' }) as Record<string, any>;
   // Rakić et al. 1998 Lorentz–Drude Al, tabulated by refractiveindex.info at 550.33 nm: 0.96708 + 6.4617i
   // (0.33 nm away from the grid's 550 nm: n, κ move by ≈ 2e-3 and R by ≈ 1e-4 over that step)
   const [n, k] = [0.96708, 6.4617];
@@ -159,7 +159,7 @@ test('material names: a bare aluminium substrate follows Rakić 1998 at 550 nm; 
   // dispersion is used: R is not constant over λ (Al has its interband dip near 800 nm)
   assert.ok(al.reflectance[800 - 360] < al.reflectance[450 - 360] - 0.03, `${al.reflectance[800 - 360]} vs ${al.reflectance[450 - 360]}`);
   // a water film in fresnel mode reports its name; a constant film keeps the number
-  const w = computeSpectrum({ ...base, amplitudes: 'fresnel', nFilm: 'water', thicknessNm: '300' }) as Record<string, any>;
+  const w = computeSpectrum({ ...base, amplitudes: 'physical', nFilm: 'water', thicknessNm: '300' }) as Record<string, any>;
   assert.equal(w.n_film.material, 'water');
   close(w.n_film.at_550nm.re, 1.3339, 2e-3, 'water n(550)');
   // Δ is reported at 550 nm: 2 n(550) d at normal incidence
@@ -173,7 +173,7 @@ test('material names: a bare aluminium substrate follows Rakić 1998 at 550 nm; 
 test('--layers with materials: a TiO2/SiO2 quarter-wave stack at 550 nm, TMM = closed form with the catalogue indices', () => {
   const nH = 2.164358; // tio2: the published row of Sarkar et al. 2019 at 550 nm
   const nL = material('sio2').at(550).re; // sio2 (Malitson 1965) at 550 nm: the identity below holds for any value
-  const f = computeSpectrum({ structure: 'multilayer', illuminant: 'E', amplitudes: 'fresnel', layers: `tio2:${550 / (4 * nH)},sio2:${550 / (4 * nL)}`, repeat: '5', nSubstrate: 'bk7' }) as Record<string, any>;
+  const f = computeSpectrum({ structure: 'multilayer', illuminant: 'E', amplitudes: 'physical', layers: `tio2:${550 / (4 * nH)},sio2:${550 / (4 * nL)}`, repeat: '5', nSubstrate: 'bk7' }) as Record<string, any>;
   assert.equal(f.layers[0].n.material, 'tio2'); assert.equal(f.layers[1].n.material, 'sio2'); assert.equal(f.n_substrate.material, 'bk7');
   const ns = f.n_substrate.at_550nm.re;
   close(f.layers[0].n.at_550nm.re, nH, 1e-12, 'tio2'); close(f.layers[1].n.at_550nm.re, nL, 1e-12, 'sio2');
@@ -184,12 +184,12 @@ test('--layers with materials: a TiO2/SiO2 quarter-wave stack at 550 nm, TMM = c
   close(paper.opd_nm, 2 * (nH * 58.5 + 94.2), 1e-9, 'paper period OPD');
   assert.equal(paper.layers[0].n.material, 'tio2'); assert.equal(paper.layers[1].n, 1);
   // the example commands parse on the real command line
-  const g = run('--structure', 'multilayer', '--layers', 'tio2:58.5,sio2:94.2', '--repeat', '6', '--amplitudes', 'fresnel', '--n-substrate', 'BK7');
+  const g = run('--structure', 'multilayer', '--layers', 'tio2:58.5,sio2:94.2', '--repeat', '6', '--amplitudes', 'physical', '--n-substrate', 'BK7');
   assert.equal(g.code, 0, g.err);
-  const bad = run('--structure', 'multilayer', '--layers', 'unobtainium:50', '--amplitudes', 'fresnel');
+  const bad = run('--structure', 'multilayer', '--layers', 'unobtainium:50', '--amplitudes', 'physical');
   assert.equal(bad.code, 2);
   assert.match(bad.err, /^structural-color: error: --layers \(layer 1 index\): unknown material "unobtainium".*water, soap-film, sio2/);
-  const badSub = run('--amplitudes', 'fresnel', '--n-substrate', 'glass');
+  const badSub = run('--amplitudes', 'physical', '--n-substrate', 'glass');
   assert.equal(badSub.code, 2);
   assert.match(badSub.err, /--n-substrate: unknown material "glass".*aluminium/);
 });

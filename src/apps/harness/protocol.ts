@@ -1,0 +1,70 @@
+/**
+ * What Node (the CLI, the bench, the tests) and the harness page say to each other: the scene
+ * names and what each scene takes, and the request and result types of the page's functions.
+ * Defined once here and imported on both sides; no three.js, so the CLI loads it without a page.
+ */
+import type { AmplitudeModel, ColourMode, LightPath, ShadingMode } from '../../core/index.js';
+
+/** The viewer's scenes, by name. */
+export const SCENE_NAMES = ['soap-bubble', 'star-bubble', 'cd', 'dvd', 'bluray', 'morpho-wing', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium', 'holographic-foil'] as const;
+export type SceneName = (typeof SCENE_NAMES)[number];
+/** Scenes without a thickness (the discs). */
+export const DISC_SCENES: readonly SceneName[] = ['cd', 'dvd', 'bluray'];
+/** Scenes whose thickness comes from a map. */
+export const MAP_SCENES: readonly SceneName[] = ['soap-bubble', 'star-bubble', 'oil-slick', 'anodised-titanium'];
+
+/** Scene parameters as they cross the page boundary (plain JSON; a user map travels as thicknessGrey). */
+export interface SceneParamsJson {
+  thicknessMap?: string;
+  thicknessScale?: number;
+  nFilm?: number;
+  waves?: number;
+  trackPitchNm?: number;
+  pitPitchNm?: number;
+  slitWidthNm?: number;
+  illuminant?: string;
+  shading?: ShadingMode;
+  mode?: ColourMode;
+  strength?: number;
+  envIntensity?: number;
+  shininess?: number;
+  opacity?: number;
+  amplitudes?: AmplitudeModel;
+  lightPath?: LightPath;
+}
+
+/** Grey levels in [0, 1], row 0 = the image's top (as a PNG stores it). */
+export interface GreyImage { width: number; height: number; data: number[]; source: string }
+
+/** What the page's render() takes. */
+export interface RenderRequest {
+  scene: SceneName;
+  width?: number;
+  height?: number;
+  /** Scene parameters (defaults: the scene's own). */
+  params?: SceneParamsJson;
+  /** A user thickness map. */
+  thicknessGrey?: GreyImage;
+  cameraAzimuthDeg?: number;
+  cameraElevationDeg?: number;
+  /** Names of scene objects to hide for this frame (tests: 'backdrop'). */
+  hide?: string[];
+}
+
+/** What the page's render() returns. */
+export interface RenderResult {
+  /** PNG of the frame, base64 (no data: prefix). */
+  pngBase64: string;
+  width: number;
+  height: number;
+  errors: string[];
+}
+
+/** What the page's renderGltf() takes, besides the asset. */
+export interface GltfRenderRequest {
+  width: number;
+  height: number;
+  illuminant?: string;
+  cameraAzimuthDeg?: number;
+  cameraElevationDeg?: number;
+}
