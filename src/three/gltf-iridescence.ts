@@ -1,6 +1,6 @@
 /**
  * glTF assets with KHR_materials_iridescence rendered by StructuralColorMaterial in physical
- * (Fresnel/Airy) mode (issue 4, item 7).
+ * (Fresnel/Airy) mode.
  *
  * Loading goes through three.js's GLTFLoader, which turns the extension into MeshPhysicalMaterial
  * properties (iridescence, iridescenceIOR, iridescenceThicknessMinimum/Maximum,

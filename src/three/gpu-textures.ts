@@ -86,8 +86,8 @@ export function sharedReflectanceData(): TextureData {
 
 const reflectanceByLight = new Map<string, TextureData>();
 /**
- * The paper's reflectance texture R(Δ, m) built under a light spectrum (the 'exact' light path,
- * issue 4 item 4), ~0.4–0.7 s on first use per light, then cached for the page: switching the
+ * The paper's reflectance texture R(Δ, m) built under a light spectrum (the 'exact' light path),
+ * ~0.4–0.7 s on first use per light, then cached for the page: switching the
  * light back is free. 'E' is the shared texture above.
  */
 export function sharedReflectanceFor(illuminant: string): TextureData {

@@ -1,5 +1,5 @@
 /**
- * Physical-amplitude structures (issue 4 item 1) as StructuralColorMaterial data: the same
+ * Physical-amplitude structures as StructuralColorMaterial data: the same
  * generic material, with a reflectance texture whose second axis is cosθi instead of m —
  * R(Δ, cosθi) from the core's exact Airy sum (Fresnel amplitudes at both interfaces, s and p
  * averaged, phase shifts, every multiple reflection, any substrate). The OPD is the paper's own
@@ -120,7 +120,7 @@ function filmMaterial(o: PhysicalFilmOptions, quantity: TextureQuantity): Struct
 }
 
 /**
- * A thin film with physical amplitudes (issue 4 item 1): reflection R(Δ, cosθi) of the film on
+ * A thin film with physical amplitudes: reflection R(Δ, cosθi) of the film on
  * its substrate. Stable signature (the glTF KHR_materials_iridescence loader uses it).
  * Throws ParameterError on a bad option (nFilm < nOutside, thickness out of range, …).
  */
@@ -179,7 +179,7 @@ export function physicalMultilayerTexture(stack: MultilayerStack, illuminant: st
 }
 
 /**
- * A multilayer (Bragg stack, beetle cuticle) with physical amplitudes (issue 4 item 2): the
+ * A multilayer (Bragg stack, beetle cuticle) with physical amplitudes: the
  * transfer-matrix table R(s, cosθi) sampled by the generic material. The micro tables are
  * direction-independent (Δ = scale · (½ + ½) = s): the angle enters through the table's cosθi
  * rows (N·E for the environment, L·H for lights), as for the physical film.

@@ -15,11 +15,11 @@
  * them never recompiles. Defines switch features only: PER_VERTEX_OPD, SPECTRAL_REFERENCE,
  * NUM_COMPONENTS, USE_GLOBAL_MAP, USE_INTENSITY, USE_ENV, UNCLIPPED_OUTPUT, MIRROR_LIGHTS,
  * ISOTROPIC_STRUCTURE (set from the data: no table varies along D·U, e.g. a film),
- * PHYSICAL_AMPLITUDES (the texture's rows are cosθi: physical amplitudes, issue 4 item 1),
- * FILTER_OPD (footprint filtering along Δ, item 5; on by default) and TRANSMISSION_PASS (the
+ * PHYSICAL_AMPLITUDES (the texture's rows are cosθi: physical amplitudes),
+ * FILTER_OPD (footprint filtering along Δ; on by default) and TRANSMISSION_PASS (the
  * 1 − R tint of what is behind a film).
  *
- * Issue 4 additions: the light path (item 4) — 'paper' (texture under E × light RGB) or
+ * The light path — 'paper' (texture under E × light RGB) or
  * 'exact' (a texture built under the light, from `reflectanceSource`, cached per light);
  * the OPD range check — scale × largest (in + out) micro factor × largest global value must fit
  * the reflectance texture's Δmax, else ParameterError at set time (no silent clamp).
@@ -88,7 +88,7 @@ export interface StructuralColorMaterialOptions {
   /** 'paper' (default) or 'exact', see LightPath. */
   lightPath?: LightPath;
   /**
-   * Footprint filtering of the reflectance lookup along Δ (anti-aliasing, issue 4 item 5;
+   * Footprint filtering of the reflectance lookup along Δ (anti-aliasing;
    * default true): the mean of R over the pixel's Δ range from the running-integral texture.
    */
   filterOpd?: boolean;

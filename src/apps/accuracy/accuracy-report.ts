@@ -1,5 +1,5 @@
 /**
- * CPU side of the accuracy report (issue 4, item 6): for a fixed set of films and stacks, the
+ * CPU side of the accuracy report: for a fixed set of films and stacks, the
  * ΔE2000 of
  *  (a) the paper mode's texture lookup against the equal-amplitude spectrum it tabulates
  *      (buildReflectanceTexture vs equalWavesSpectrum: the table's own error);

@@ -62,7 +62,7 @@ function materialJson(n: DispersiveIndex): { material: string; at_550nm: { re: n
   return { material: n.name, at_550nm: complexJson(n.at(DISPERSION_REFERENCE_WAVELENGTH_NM)) };
 }
 
-/** JSON of an index as before for constants (a number when real, else {re, im}), materialJson for a material. */
+/** JSON of an index: for constants (a number when real, else {re, im}), materialJson for a material. */
 function indexJson(n: Complex | DispersiveIndex, realAsNumber: boolean): unknown {
   if (isDispersive(n)) return materialJson(n);
   return realAsNumber && n.im === 0 ? n.re : complexJson(n);

@@ -193,7 +193,7 @@ export interface AliasingResult {
 let thickTexture: TextureData | null = null;
 
 /**
- * Anti-aliasing measurement (issue 4 item 5): each case rendered at size² with and without the
+ * Anti-aliasing measurement: each case rendered at size² with and without the
  * footprint filter and at (4·size)² without it, box-downsampled 4×4 (16 samples per pixel) as
  * the reference; mean ΔE2000 over the pixels the object fully covers. Cases: a thick soap film
  * sphere (the 'rings' thickness map × 4 µm, m = 2; Δ up to ~13 µm: a 20 µm, 8192-texel

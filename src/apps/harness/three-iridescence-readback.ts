@@ -1,5 +1,5 @@
 /**
- * Page side of the three.js iridescence read-back (issue 4, item 6): renders three.js's own
+ * Page side of the three.js iridescence read-back: renders three.js's own
  * MeshPhysicalMaterial iridescence on a flat patch and reads back the Fresnel colour it
  * applies, so the accuracy report measures the shipped shader, not a port of it.
  *

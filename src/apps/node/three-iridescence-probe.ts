@@ -1,5 +1,5 @@
 /**
- * Node side of the three.js iridescence read-back (issue 4, item 6): a ThreeIridescenceProbe
+ * Node side of the three.js iridescence read-back: a ThreeIridescenceProbe
  * (src/core/accuracy.ts) that renders each query with three.js's MeshPhysicalMaterial in headless
  * Chromium (page function renderThreeIridescence, src/render/three-iridescence-readback.ts) and
  * returns the read-back linear sRGB. Queries are rendered in batches: `prefetch` renders a list

@@ -1,5 +1,5 @@
 /**
- * Multilayer, combined and physical-film scenes (issue 4 items 2–3), all on the same generic
+ * Multilayer, combined and physical-film scenes, all on the same generic
  * StructuralColorMaterial: a Morpho wing (chitin/air multilayer × ridge grating, physical:
  * combined.ts's product texture), a holographic foil (a lacquer film × an aluminium grating, the
  * same way), a jewel beetle and a dielectric mirror (multilayers: the

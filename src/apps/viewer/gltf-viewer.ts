@@ -1,5 +1,5 @@
 /**
- * The viewer's glTF entry (issue 4, item 7): a chosen or dropped .glb/.gltf becomes a scene
+ * The viewer's glTF entry: a chosen or dropped .glb/.gltf becomes a scene
  * the viewer shows like its own (StructuralScene), with the asset's iridescent materials
  * replaced by StructuralColorMaterial in physical mode (gltf-iridescence.ts). Lights: one
  * directional light from the camera's upper left and the shared room environment (plain PBR

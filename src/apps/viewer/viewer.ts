@@ -26,7 +26,7 @@ const ui = {
   illuminantKind: 'D65',
   blackbodyK: 6500,
   screenshot: () => screenshot(),
-  /** Split view: left half under D65, right half under F11 (the light-path comparison, issue 4 item 4). */
+  /** Split view: left half under D65, right half under F11 (the light-path comparison). */
   compareLights: false,
 };
 const params: SceneParams = { ...DEFAULT_PARAMS };
@@ -143,7 +143,7 @@ function tick(): void {
 loadScene('soap-bubble');
 tick();
 
-// ---- glTF (issue 4, item 7): 'open .glb' button and drag and drop --------------------------
+// ---- glTF: 'open .glb' button and drag and drop --------------------------
 // A chosen or dropped .glb/.gltf replaces the current scene; its KHR_materials_iridescence
 // materials are drawn by StructuralColorMaterial in physical mode (src/render/gltf-viewer.ts).
 import { installGltfOpener, loadGltfFile } from './gltf-viewer.js';

@@ -1,5 +1,5 @@
 /**
- * Exact light spectra (issue 4, item 4). The paper (§3.2, last paragraph) multiplies the
+ * Exact light spectra. The paper (§3.2, last paragraph) multiplies the
  * reflectance colour by the light's RGB: texel × lightRGB. With the texel computed under the
  * equal-energy light E and white-balanced so that a perfect reflector returns the light's own
  * colour, the paper path is, per linear-sRGB channel c,

@@ -1,5 +1,5 @@
 /**
- * Combined structures (issue 4, item 3), CPU side: a microstructure repeated on a grating —
+ * Combined structures, CPU side: a microstructure repeated on a grating —
  * a Morpho scale (a multilayer on a ridge grating), a film on a grating, a CD's two gratings.
  *
  * A periodic array of identical elements diffracts as element factor × array factor, the

@@ -7,7 +7,7 @@
  * thin-film-airy.ts, multilayer.ts and fresnel-texture.ts read (one array load per wavelength,
  * no model evaluation in a hot loop), plus `at(λ)` for any wavelength in its range of validity.
  * Everywhere the physics accepts an index it accepts `ComplexIndex | DispersiveIndex`; a
- * constant (number or Complex) takes the same code path as before.
+ * constant (number or Complex) takes the constant-index code path.
  *
  * Models (each material's source in MATERIALS below and in src/data/refractive-indices.ts):
  *  - Sellmeier: n² = 1 + Σ B_j λ²/(λ² − C_j) (Born & Wolf, Principles of Optics, §2.3.4);

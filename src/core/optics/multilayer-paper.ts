@@ -1,5 +1,5 @@
 /**
- * The paper's equal-wave model for a multilayer (issue 4 item 2, paper mode): a stack of
+ * The paper's equal-wave model for a multilayer: a stack of
  * `repeat` identical periods reflects like m = repeat equal waves whose successive OPD is one
  * period's round trip, Δ = 2 Σ_k n_k d_k cosθ_k.
  *

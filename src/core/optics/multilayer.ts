@@ -1,5 +1,5 @@
 /**
- * Multilayers and Bragg stacks (issue 4, item 2): a stack of layers, each an index and a
+ * Multilayers and Bragg stacks: a stack of layers, each an index and a
  * thickness, repeated `repeat` times, between a transparent outside medium and a substrate.
  *
  * Physical mode: the transfer-matrix method with Abelès' characteristic matrices (Born & Wolf,

@@ -1,6 +1,5 @@
 /**
- * Exact reflectance of a single film by the whole Airy sum (the physical mode of issue 4, item
- * 1): unequal wave amplitudes from the Fresnel coefficients at both interfaces, their phase
+ * Exact reflectance of a single film by the whole Airy sum: unequal wave amplitudes from the Fresnel coefficients at both interfaces, their phase
  * shifts (the half-wave loss that makes a very thin soap film black), all multiple reflections,
  * s and p, and a substrate of any complex index.
  *

@@ -1,5 +1,5 @@
 /**
- * Texture representation of the physical (Fresnel) mode, issue 4 item 1 and item 2. The
+ * Texture representation of the physical (Fresnel) mode. The
  * renderer stays generic: it samples 2D tables; only what the axes mean changes.
  *
  * Film table R(Δ, cosθi) — `buildFresnelFilmReflectanceTexture`:
