@@ -8,4 +8,4 @@ npm run build --silent
 # Node's test runner over the unit, CLI and browser tests; one file at a time keeps the
 # software-rendered browser tests off each other's cores.
 shopt -s nullglob
-node --import tsx --test --test-concurrency=1 test/*.test.ts test/browser/*.test.ts
+node --import tsx --test --test-concurrency=1 test/*.test.ts test/unit/*.test.ts test/cli/*.test.ts test/browser/*.test.ts

@@ -26,8 +26,10 @@ import { SAMPLE_COUNT, WAVELENGTHS_NM } from '../core/spectral-grid.js';
 import { ParameterError } from '../core/errors.js';
 import { type Complex } from '../core/complex.js';
 import { DISPERSION_REFERENCE_WAVELENGTH_NM, isDispersive, isMaterialName, material, MATERIAL_NAMES, parseIndexOrMaterial, type DispersiveIndex } from '../core/dispersion.js';
-import { airyFilmOpdNm, airyFilmSpectra } from '../core/thin-film-airy.js';
-import { MAX_REPEAT, MAX_LAYERS, LAYER_THICKNESS_MAX_NM, multilayerPeriodOpdNm, multilayerSpectra, type Layer } from '../core/multilayer.js';
+import { airyFilmOpdNm, airyFilmSpectra, type AiryFilm } from '../core/thin-film-airy.js';
+import { checkStack, MAX_REPEAT, MAX_LAYERS, LAYER_THICKNESS_MAX_NM, multilayerPeriodOpdNm, multilayerSpectra, stackAngle, stackGridPathDifferenceNm, type Layer, type MultilayerStack } from '../core/multilayer.js';
+import { checkGridPathDifference, GRID_PATH_DIFFERENCE_MAX_NM } from '../core/grid-convergence.js';
+import { totallyReflectingInterfaces } from '../core/total-internal-reflection.js';
 import { action, parseNumberOption } from './errors.js';
 
 export const STRUCTURES = ['thin-film', 'grating', 'multilayer'] as const;
@@ -147,6 +149,7 @@ export function computeSpectrum(o: SpectrumOptions, note: (line: string) => void
     const tir = thinFilmIsTotallyReflected(Math.sin(thetaIn), nFilm, nOutside) || thinFilmIsTotallyReflected(Math.sin(thetaOut), nFilm, nOutside);
     // Under total internal reflection no wave enters the film: a single wave, R = 1.
     opdNm = tir ? 0 : thinFilmOpd(thickness, thetaIn, thetaOut, nFilm, nOutside);
+    if (opdNm > 0) checkGridPathDifference('--thickness-nm', (waves - 1) * opdNm, (GRID_PATH_DIFFERENCE_MAX_NM * thickness) / ((waves - 1) * opdNm), ' nm', waves > 2 ? `(m − 1) Δ of the ${waves} equal waves` : 'Δ of the film');
     reflectance = equalWavesSpectrum(opdNm, tir ? 1 : waves);
     Object.assign(geometry, { theta_out_deg: thetaOutDeg, thickness_nm: thickness, n_film: film.json, n_outside: nOutside, total_internal_reflection: tir });
   } else {
@@ -196,13 +199,12 @@ function computePhysicalOrMultilayer(structure: (typeof STRUCTURES)[number], amp
     const thickness = checkNumber('--thickness-nm', parseNumberOption('--thickness-nm', o.thicknessNm) ?? 500, { min: 0, max: 100000, unit: 'nm' });
     const nFilm = parseIndexOrMaterial('--n-film', o.nFilm ?? '1.33');
     const film = { nOutside, nFilm, nSubstrate, thicknessNm: thickness };
-    const spectra = airyFilmSpectra(film, cosThetaI);
+    const spectra = withCliName('thicknessNm', '--thickness-nm', () => airyFilmSpectra(film, cosThetaI));
     reflectance = spectra.reflectance;
     // A dispersive film: Δ (and whether it totally reflects) at 550 nm.
     opdNm = airyFilmOpdNm(film, cosThetaI);
-    const nFilmRef = isDispersive(nFilm) ? nFilm.at(DISPERSION_REFERENCE_WAVELENGTH_NM) : nFilm;
-    const tir = nOutside * Math.sin(Math.abs(thetaIn)) >= nFilmRef.re && nFilmRef.im === 0;
-    Object.assign(geometry, { thickness_nm: thickness, n_film: indexJson(nFilm, true), n_outside: nOutside, n_substrate: indexJson(nSubstrate, false), total_internal_reflection: tir });
+    const tirAt = totallyReflectingInterfaces('outside', nOutside, [{ name: 'film', n: at550(nFilm) }, { name: 'substrate', n: at550(nSubstrate) }], Math.sin(Math.abs(thetaIn)));
+    Object.assign(geometry, { thickness_nm: thickness, n_film: indexJson(nFilm, true), n_outside: nOutside, n_substrate: indexJson(nSubstrate, false), total_internal_reflection: tirAt.length > 0, total_internal_reflection_at: tirAt });
     Object.assign(extra, { reflectance_s: Array.from(spectra.reflectanceS), reflectance_p: Array.from(spectra.reflectanceP), transmittance: Array.from(spectra.transmittance) });
   } else {
     rejectOptions(o, ['thicknessNm', 'nFilm', 'pitchNm'], 'is not used with --structure multilayer (give the layers with --layers n:thickness_nm,…)');
@@ -212,12 +214,16 @@ function computePhysicalOrMultilayer(structure: (typeof STRUCTURES)[number], amp
     opdNm = multilayerPeriodOpdNm(stack, cosThetaI);
     if (amplitudes === 'fresnel') {
       rejectOptions(o, ['waves'], 'is not used with --amplitudes fresnel (the transfer-matrix method adds every multiple reflection)');
+      checkStackPathForGrid(stack, cosThetaI);
       const spectra = multilayerSpectra(stack, cosThetaI);
       reflectance = spectra.reflectance;
+      const tirAt = totallyReflectingInterfaces('outside', nOutside, [...layers.map((l, i) => ({ name: `layer ${i + 1}`, n: at550(l.n) })), { name: 'substrate', n: at550(nSubstrate) }], Math.sin(Math.abs(thetaIn)));
+      Object.assign(extra, { total_internal_reflection: tirAt.length > 0, total_internal_reflection_at: tirAt });
       Object.assign(extra, { reflectance_s: Array.from(spectra.reflectanceS), reflectance_p: Array.from(spectra.reflectanceP), transmittance: Array.from(spectra.transmittance) });
     } else {
       if (o.waves === undefined && repeat > MAX_WAVES) throw new ParameterError('--repeat', `in paper mode is the number of equal waves m, so it must be an integer in [1, ${MAX_WAVES}] (or give --waves), got ${repeat}`);
       waves = checkInteger('--waves', parseNumberOption('--waves', o.waves) ?? repeat, 1, MAX_WAVES);
+      if (waves > 1 && Math.abs(opdNm) > 0) checkGridPathDifference('--layers', (waves - 1) * Math.abs(opdNm), GRID_PATH_DIFFERENCE_MAX_NM / ((waves - 1) * Math.abs(opdNm)), ' × the given thicknesses', `(m − 1) Δ of the ${waves} equal waves`);
       reflectance = equalWavesSpectrum(opdNm, waves);
     }
     Object.assign(geometry, {
@@ -240,6 +246,27 @@ function computePhysicalOrMultilayer(structure: (typeof STRUCTURES)[number], amp
     linear_srgb: xyzToLinearSRGB(xyz),
     samples: SAMPLE_COUNT,
   };
+}
+
+/** A constant index, or a material's N at 550 nm (for reports: the TIR flag). */
+function at550(n: Complex | DispersiveIndex | number): Complex {
+  if (typeof n === 'number') return { re: n, im: 0 };
+  return isDispersive(n) ? n.at(DISPERSION_REFERENCE_WAVELENGTH_NM) : n;
+}
+
+/** Runs f, renaming a ParameterError for the API's `parameter` to the CLI option `flag`. */
+function withCliName<T>(parameter: string, flag: string, f: () => T): T {
+  try { return f(); } catch (e) {
+    if (e instanceof ParameterError && e.parameter === parameter) throw new ParameterError(flag, e.message.slice(parameter.length + 2));
+    throw e;
+  }
+}
+
+/** multilayerSpectra's grid limit, reported with the CLI's option names. */
+function checkStackPathForGrid(stack: MultilayerStack, cosThetaI: number): void {
+  const s = checkStack(stack);
+  const D = stackGridPathDifferenceNm(s, stackAngle(s, cosThetaI));
+  checkGridPathDifference(s.repeat > 1 ? '--layers × --repeat' : '--layers', D, GRID_PATH_DIFFERENCE_MAX_NM / D, ' × the given thicknesses', 'D = repeat · Σ 2 Re(n_j cosθ_j) d_j');
 }
 
 export function registerSpectrum(program: Command): void {

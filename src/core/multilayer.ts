@@ -36,7 +36,8 @@ import { nCosTheta } from './fresnel.js';
 import { equalWavesSpectrum, MAX_WAVES } from './interference.js';
 import { SAMPLE_COUNT, WAVELENGTHS_NM } from './spectral-grid.js';
 import { checkIndex } from './thin-film.js';
-import type { FilmAmplitudes, FilmPower } from './thin-film-airy.js';
+import { clampAdmittanceQ, type FilmAmplitudes, type FilmPower } from './thin-film-airy.js';
+import { checkGridPathDifference, GRID_PATH_DIFFERENCE_MAX_NM } from './grid-convergence.js';
 
 export interface Layer {
   /** Index n or n + iκ (κ ≥ 0), or a DispersiveIndex N(λ). */
@@ -271,9 +272,11 @@ function angleAtWavelength(s: CheckedStack, a: StackAngle, lambdaNm: number): St
 function constantStackAngle(s: CheckedStack, cosThetaI: number): StackAngle {
   const sinThetaI = Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI));
   const nSin = s.n0 * sinThetaI;
-  const qs = s.layers.map((l) => nCosTheta(l.n, nSin));
+  // At a critical angle q = 0 and η_p = N²/q diverges: clampAdmittanceQ evaluates the limit
+  // (thin-film-airy.ts; R is analytic in q², so within 1e-8 of it).
+  const qs = s.layers.map((l) => clampAdmittanceQ(nCosTheta(l.n, nSin)));
   const etaP = s.layers.map((l, j) => cdiv(csq(l.n), qs[j]));
-  const qSub = nCosTheta(s.ns, nSin);
+  const qSub = clampAdmittanceQ(nCosTheta(s.ns, nSin));
   // At exactly grazing incidence η₀ₚ = n₀/cosθ₀ is infinite; use a tiny cosθ (R → 1 there anyway).
   const c0 = Math.max(cosThetaI, 1e-12);
   return { cosThetaI, qs, etaP, ds: s.layers.map((l) => l.d), eta0s: s.n0 * cosThetaI, eta0p: s.n0 / c0, qSub, etaSubP: cdiv(csq(s.ns), qSub), lossless: qs.every((q) => q.im === 0) };
@@ -437,14 +440,39 @@ export interface MultilayerSpectra {
 }
 
 /**
+ * The stack's path difference D = repeat · scale · Σ_j 2 max_λ Re(N_j cosθ_j) d_j (nm), the
+ * round trip through the whole stack, checked against GRID_PATH_DIFFERENCE_MAX_NM
+ * (grid-convergence.ts). Refused with a ParameterError naming `thicknessNm` (the layers'
+ * thicknesses × repeat) and the largest accepted total thickness scale.
+ */
+export function stackGridPathDifferenceNm(s: CheckedStack, a: StackAngle, scale = 1): number {
+  let period = 0;
+  for (let j = 0; j < a.qs.length; j++) {
+    let q = a.qs[j].re;
+    if (a.perGridSample) for (const g of a.perGridSample) q = Math.max(q, g.qs[j].re);
+    period += 2 * q * a.ds[j];
+  }
+  return period * scale * s.repeat;
+}
+
+function checkStackGridPath(s: CheckedStack, a: StackAngle, scale: number): void {
+  const D = stackGridPathDifferenceNm(s, a, scale);
+  checkGridPathDifference('thicknessNm', D, (scale * GRID_PATH_DIFFERENCE_MAX_NM) / D, ' × the given layer thicknesses', 'D = repeat · Σ 2 Re(n_j cosθ_j) d_j');
+}
+
+/**
  * Reflectance (unpolarised, s, p) and transmittance spectra of a stack at cosThetaI ∈ [0, 1]
  * by the TMM; `thicknessScale` (> 0, default 1) multiplies every layer thickness. A
- * DispersiveIndex is read at each grid wavelength.
+ * DispersiveIndex is read at each grid wavelength. A stack whose round-trip path difference
+ * repeat · Σ 2 Re(N_j cosθ_j) d_j exceeds GRID_PATH_DIFFERENCE_MAX_NM (100 000 nm) is refused
+ * (ParameterError `thicknessNm`): its fringes alias on the 1 nm grid (grid-convergence.ts).
+ * multilayerPower has no such limit.
  */
 export function multilayerSpectra(stack: MultilayerStack, cosThetaI: number, thicknessScale = 1): MultilayerSpectra {
   const s = checkStack(stack);
   const a = stackAngle(s, checkCos(cosThetaI));
   const scale = checkNumber('thicknessScale', thicknessScale, { min: 0, max: 1e3 });
+  checkStackGridPath(s, a, scale);
   const reflectance = new Float64Array(SAMPLE_COUNT), reflectanceS = new Float64Array(SAMPLE_COUNT);
   const reflectanceP = new Float64Array(SAMPLE_COUNT), transmittance = new Float64Array(SAMPLE_COUNT);
   for (let k = 0; k < SAMPLE_COUNT; k++) {

@@ -20,13 +20,14 @@
  * Units: thickness and wavelength in nm, angles as cosθ in the outside medium (0…1).
  */
 import {
-  cAbs2, cAdd, cConj, cDiv, cExp, cMul, type Complex, toComplex, ONE,
+  cAbs, cAbs2, cAdd, cConj, cCos, cDiv, cExp, cMul, cSin, cSub, type Complex, toComplex, ONE,
 } from './complex.js';
 import {
   checkIndexOrMaterial, DISPERSION_REFERENCE_WAVELENGTH_NM, indexAtGridSample, indexAtReference, isDispersive,
   type DispersiveIndex, type IndexOrMaterial,
 } from './dispersion.js';
 import { checkNumber, ParameterError } from './errors.js';
+import { checkGridPathDifference, GRID_PATH_DIFFERENCE_MAX_NM } from './grid-convergence.js';
 import { interfaceAmplitudes, nCosTheta } from './fresnel.js';
 import { SAMPLE_COUNT, WAVELENGTHS_NM } from './spectral-grid.js';
 import { checkIndex } from './thin-film.js';
@@ -131,10 +132,63 @@ function airyCombine(r12: Complex, t12: Complex, r23: Complex, t23: Complex, e1:
  */
 const GRAZING: FilmAmplitudes = { rs: { re: -1, im: 0 }, rp: { re: 1, im: 0 }, ts: { re: 0, im: 0 }, tp: { re: 0, im: 0 } };
 
+/**
+ * Below this |N_f cosθ_f| (the film within about 1e-8 rad of its critical angle) the Airy
+ * quotient is a difference of nearly equal terms over another (exactly 0/0 at the critical
+ * angle: r₁₂ = −r₂₃ = ±1 and e^{2iβ} = 1), so the film is evaluated by its characteristic
+ * matrix instead, which is the same reflectance in a form without cancellation.
+ */
+const AIRY_MATRIX_BELOW_Q = 1e-4;
+
+/**
+ * Smallest |N cosθ| used as an admittance: at exactly a critical angle q = 0 and η_p = N²/q is
+ * infinite. R is an analytic function of q² (cos δ, sin δ / q and q sin δ are even in q), so
+ * evaluating it at |q| = 1e-9 instead of 0 changes R by O(1e-18 (k d)²) and (through η_sub)
+ * by O(1e-9): the limit at the critical angle to within 1e-8.
+ */
+export const ADMITTANCE_Q_MIN = 1e-9;
+
+/** q, or ADMITTANCE_Q_MIN (real) when |q| is below it. */
+export function clampAdmittanceQ(q: Complex): Complex {
+  return cAbs(q) < ADMITTANCE_Q_MIN ? { re: ADMITTANCE_Q_MIN, im: 0 } : q;
+}
+
+function cSquare(a: Complex): Complex {
+  return { re: a.re * a.re - a.im * a.im, im: 2 * a.re * a.im };
+}
+
+/**
+ * One film by Abelès' characteristic matrix (Born & Wolf §1.6.2; multilayer.ts), for a film at
+ * or near its critical angle: with δ = 2π q_f d / λ and admittances η = q (s), N²/q (p),
+ *   [B, C] = [[cos δ, −i sin δ/η_f], [−i η_f sin δ, cos δ]] [1, η_sub],
+ *   r = (η₀B − C)/(η₀B + C),  t_tangential = 2η₀/(η₀B + C),  t_p = t_tangential cosθ₀/cosθ_sub.
+ * Same sign convention as the Airy sum (fresnel.ts). q_f, q_sub clamped by clampAdmittanceQ.
+ */
+function filmByMatrix(f: CheckedFilm, nSin: number, cosThetaI: number, lambdaNm: number): FilmAmplitudes {
+  const q0 = f.n0.re * cosThetaI;
+  const qf = clampAdmittanceQ(nCosTheta(f.nf, nSin)), qs = clampAdmittanceQ(nCosTheta(f.ns, nSin));
+  const k = (2 * Math.PI * f.d) / lambdaNm;
+  const delta = { re: qf.re * k, im: qf.im * k };
+  const cosD = cCos(delta), sinD = cSin(delta);
+  const minusI = (z: Complex): Complex => ({ re: z.im, im: -z.re });
+  const one = (eta0: number, etaF: Complex, etaS: Complex): { r: Complex; tTangential: Complex } => {
+    const B = cAdd(cosD, cMul(minusI(cDiv(sinD, etaF)), etaS));
+    const C = cAdd(minusI(cMul(etaF, sinD)), cMul(cosD, etaS));
+    const e0B = { re: eta0 * B.re, im: eta0 * B.im };
+    const den = cAdd(e0B, C);
+    return { r: cDiv(cSub(e0B, C), den), tTangential: cDiv({ re: 2 * eta0, im: 0 }, den) };
+  };
+  const s = one(q0, qf, qs);
+  const p = one((f.n0.re * f.n0.re) / q0, cDiv(cSquare(f.nf), qf), cDiv(cSquare(f.ns), qs));
+  const tp = cMul(p.tTangential, cDiv({ re: cosThetaI, im: 0 }, cDiv(qs, f.ns)));
+  return { rs: s.r, rp: p.r, ts: s.tTangential, tp };
+}
+
 /** Unchecked Airy amplitudes; n0 real (Snell invariant n₀ sinθ₀). */
 function airyAmplitudesRaw(f: CheckedFilm, cosThetaI: number, lambdaNm: number): FilmAmplitudes {
   if (cosThetaI === 0) return GRAZING;
   const nSin = f.n0.re * Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI));
+  if (cAbs(nCosTheta(f.nf, nSin)) < AIRY_MATRIX_BELOW_Q) return filmByMatrix(f, nSin, cosThetaI, lambdaNm);
   const i12 = interfaceAmplitudes(f.n0, f.nf, nSin);
   const i23 = interfaceAmplitudes(f.nf, f.ns, nSin);
   const { e1, e2 } = phaseFactors(nCosTheta(f.nf, nSin), f.d, lambdaNm);
@@ -194,11 +248,15 @@ export interface FilmSpectra {
 /**
  * Reflectance (s, p, unpolarised) and transmittance spectra of a film at cosThetaI ∈ [0, 1]
  * on the 360–830 nm grid, by the exact Airy sum. A constant index is the same at every λ; a
- * DispersiveIndex is read at each grid wavelength.
+ * DispersiveIndex is read at each grid wavelength. A film whose path difference
+ * 2 Re(N_f cosθ_f) d exceeds GRID_PATH_DIFFERENCE_MAX_NM (100 000 nm; d ≈ 37.6 µm for a soap
+ * film at normal incidence) is refused (ParameterError `thicknessNm`): its fringes alias on the
+ * 1 nm grid (grid-convergence.ts). airyFilmPower has no such limit.
  */
 export function airyFilmSpectra(film: AiryFilm, cosThetaI: number): FilmSpectra {
   const f = checkFilm(film);
   const c = checkCos(cosThetaI);
+  checkFilmGridPath(f, c);
   const reflectance = new Float64Array(SAMPLE_COUNT), reflectanceS = new Float64Array(SAMPLE_COUNT);
   const reflectanceP = new Float64Array(SAMPLE_COUNT), transmittance = new Float64Array(SAMPLE_COUNT);
   for (let k = 0; k < SAMPLE_COUNT; k++) {
@@ -207,6 +265,18 @@ export function airyFilmSpectra(film: AiryFilm, cosThetaI: number): FilmSpectra 
     reflectance[k] = p.R; reflectanceS[k] = p.Rs; reflectanceP[k] = p.Rp; transmittance[k] = p.T;
   }
   return { reflectance, reflectanceS, reflectanceP, transmittance };
+}
+
+/**
+ * The film's path difference on the grid, D = 2 max_λ Re(N_f cosθ_f) d (nm), checked against
+ * GRID_PATH_DIFFERENCE_MAX_NM (grid-convergence.ts): a thicker film's spectrum is refused with
+ * a ParameterError naming `thicknessNm` and the largest accepted thickness.
+ */
+function checkFilmGridPath(f: CheckedFilm, cosThetaI: number): void {
+  const nSin = f.n0.re * Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI));
+  let q = nCosTheta(f.nf, nSin).re;
+  if (f.nfD) for (let k = 0; k < SAMPLE_COUNT; k++) q = Math.max(q, nCosTheta(indexAtGridSample(f.nfD, k), nSin).re);
+  if (q > 0) checkGridPathDifference('thicknessNm', 2 * q * f.d, GRID_PATH_DIFFERENCE_MAX_NM / (2 * q), ' nm', 'D = 2 Re(n_f cosθ_f) d');
 }
 
 /** Unpolarised reflectance spectrum of a film (airyFilmSpectra(...).reflectance). */
