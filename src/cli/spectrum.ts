@@ -278,7 +278,7 @@ export function registerSpectrum(program: Command): void {
     .option('--n-substrate <n>', `substrate index below the film or stack: real or complex n+κi (e.g. 1.5, 0.96+6.69i; n in (0, 10], κ in [0, 10]) or a material (${MATERIAL_NAMES.join(', ')}; N(λ) per wavelength). Fresnel mode only, and selects it when --amplitudes is not given; default 1, air`)
     .option('--layers <list>', `multilayer period, n:thickness_nm,… from the outside down (e.g. 1.56:80,1.0:120 or tio2:58.5,sio2:94.2; n real, n+κi or a material), 1 … ${MAX_LAYERS} layers, thickness 0 … 1e6 nm`)
     .option('--repeat <N>', `number of periods of --layers, 1 … ${MAX_REPEAT} (default 1; paper mode: m = N waves)`)
-    .option('--thickness-nm <nm>', 'film thickness d, nm, 0 … 100000 (thin film; default 500)')
+    .option('--thickness-nm <nm>', 'film thickness d, nm, 0 … 100000 (thin film; default 500), and at most an optical path difference 2 n d cosθ of 100000 nm (37594 nm for n = 1.33 at 0°), beyond which the 1 nm grid aliases the fringes')
     .option('--n-film <n>', `film refractive index, (0, 10] (default 1.33, soap water), or a material (${MATERIAL_NAMES.join(', ')}); with --amplitudes fresnel also n+κi, κ in [0, 10], and a material's N(λ) per wavelength (paper mode: its n at 550 nm)`)
     .option('--n-outside <n>', 'index of the surrounding medium, (0, 10] (default 1, air)')
     .option('--pitch-nm <nm>', 'grating pitch d, nm, (0, 1e6] (grating; default 1600, a CD track)')
