@@ -51,14 +51,18 @@ test('published complex indices of the metals', () => {
   // Rakić et al. 1998 Lorentz–Drude, as tabulated by refractiveindex.info (n, κ to 5 significant digits)
   const rows: [string, number, number, number][] = [
     ['aluminium', 401.43, 0.45683, 4.7236], ['aluminium', 550.33, 0.96708, 6.4617], ['aluminium', 700.15, 1.6945, 7.9618],
-    ['silver', 555.18, 0.13465, 3.2132], ['silver', 405.35, 0.15377, 1.8860],
-    ['gold', 556.72, 0.47290, 2.4364], ['gold', 807.62, 0.22906, 4.5673],
   ];
   for (const [m, l, n, k] of rows) {
     const v = material(m).at(l);
     close(v.re, n, 1e-4 * Math.max(1, n), `${m} n(${l})`);
     close(v.im, k, 1e-4 * Math.max(1, k), `${m} κ(${l})`);
   }
+  // Johnson & Christy 1972 gold and silver: published rows (Phys. Rev. B 6, 4370, Table I) and midpoints
+  for (const [m, l, n, k] of [['gold', 548.6, 0.43, 2.455], ['gold', 659.5, 0.14, 3.697], ['silver', 548.6, 0.06, 3.586], ['silver', 413.3, 0.05, 2.275]] as const) {
+    assert.deepEqual(material(m).at(l), { re: n, im: k }, `${m} ${l}`);
+  }
+  const auMid = material('gold').at((520.9 + 548.6) / 2);
+  close(auMid.re, (0.62 + 0.43) / 2, 1e-12, 'Au midpoint n'); close(auMid.im, (2.081 + 2.455) / 2, 1e-12, 'Au midpoint κ');
   // Johnson & Christy 1974 titanium: table rows, and linear interpolation between them
   assert.deepEqual(material('titanium').at(549), { re: 2.54, im: 3.43 });
   assert.deepEqual(material('titanium').at(704), { re: 2.86, im: 3.96 });

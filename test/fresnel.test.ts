@@ -99,8 +99,8 @@ test('total internal reflection: |rs| = |rp| = 1, cosθt purely imaginary (evane
   assert.ok(cos.im > 0 && Math.abs(cos.re) < 1e-15);
 });
 
-test('aluminium n = 0.96 + 6.69i: normal reflectance ((n−1)²+κ²)/((n+1)²+κ²) ≈ 0.92; energy enters the metal', () => {
-  const n = 0.96, k = 6.69;
+test('aluminium n = 1.015 + 6.627i: normal reflectance ((n−1)²+κ²)/((n+1)²+κ²) ≈ 0.92; energy enters the metal', () => {
+  const n = 1.015, k = 6.627;
   const published = ((n - 1) ** 2 + k ** 2) / ((n + 1) ** 2 + k ** 2);
   assert.ok(published > 0.91 && published < 0.93, String(published));
   const p = fresnelPower(1, INDEX_550NM.aluminium, 1);

@@ -22,10 +22,10 @@ import { checkNumber, ParameterError } from './errors.js';
 import { LAMBDA_MAX_NM, LAMBDA_MIN_NM, LAMBDA_STEP_NM, SAMPLE_COUNT, WAVELENGTHS_NM } from './spectral-grid.js';
 import { N_MAX } from './thin-film.js';
 import {
-  ALUMINIUM_RAKIC_1998_LD, BK7_SCHOTT, CHITIN_LEERTOUWER_2011, FUSED_SILICA_MALITSON_1965, GOLD_RAKIC_1998_LD,
-  SILVER_RAKIC_1998_LD, TIO2_SARKAR_2019, TITANIUM_JOHNSON_CHRISTY_1974, WATER_DAIMON_2007_20C,
+  ALUMINIUM_RAKIC_1998_LD, BK7_SCHOTT, CHITIN_LEERTOUWER_2011, FUSED_SILICA_MALITSON_1965, TIO2_SARKAR_2019, TITANIUM_JOHNSON_CHRISTY_1974, WATER_DAIMON_2007_20C,
   type CauchyData, type LorentzDrudeData, type NkTable, type SellmeierData,
 } from '../data/refractive-indices.js';
+import { GOLD_JOHNSON_CHRISTY_1972, SILVER_JOHNSON_CHRISTY_1972 } from '../data/noble-metals-johnson-christy-1972.js';
 
 /**
  * Wavelength at which a dispersive index stands in for a single value, nm: the Δ axis of the
@@ -203,8 +203,8 @@ function buildCatalogue(): Record<MaterialName, DispersiveIndex> {
     chitin: dispersiveIndex('chitin', `butterfly-scale chitin, Cauchy n = 1.517 + 8.80·10³ nm²/λ² of H. L. Leertouwer, B. D. Wilts, D. G. Stavenga, Opt. Express 19, 24061 (2011); measured over about ${chitinRange[0]}–${chitinRange[1]} nm, extrapolated to 300–1000 nm (approximation); κ taken as 0 (approximation: pigment-free chitin)`, 300, 1000, (l) => real(cauchyIndex(CHITIN_LEERTOUWER_2011, l))),
     aluminium: ldMaterial('aluminium', 'aluminium, Lorentz–Drude model of A. D. Rakić et al., Appl. Opt. 37, 5271 (1998), Table 1', ALUMINIUM_RAKIC_1998_LD),
     titanium: tableMaterial('titanium', 'titanium at room temperature, P. B. Johnson and R. W. Christy, Phys. Rev. B 9, 5056 (1974), table interpolated linearly in λ (approximation; rows 14–71 nm apart in the visible)', TITANIUM_JOHNSON_CHRISTY_1974),
-    silver: ldMaterial('silver', 'silver, Lorentz–Drude model of A. D. Rakić et al., Appl. Opt. 37, 5271 (1998), Table 1', SILVER_RAKIC_1998_LD),
-    gold: ldMaterial('gold', 'gold, Lorentz–Drude model of A. D. Rakić et al., Appl. Opt. 37, 5271 (1998), Table 1', GOLD_RAKIC_1998_LD),
+    silver: tableMaterial('silver', 'silver at room temperature, P. B. Johnson and R. W. Christy, Phys. Rev. B 6, 4370 (1972), table interpolated linearly in λ (approximation; rows 20–35 nm apart in the visible)', SILVER_JOHNSON_CHRISTY_1972),
+    gold: tableMaterial('gold', 'gold at room temperature, P. B. Johnson and R. W. Christy, Phys. Rev. B 6, 4370 (1972), table interpolated linearly in λ (approximation; rows 20–35 nm apart in the visible)', GOLD_JOHNSON_CHRISTY_1972),
   };
 }
 

@@ -145,7 +145,11 @@ export function brewsterAngleRad(n1: number, n2: number): number {
  * Approximate constant indices at 550 nm, for tests, scenes and CLI defaults. Approximation:
  * real metals and oxides are dispersive; these are single values near the middle of the
  * visible range, not tables (for N(λ) use the catalogue of dispersion.ts, `material(name)`).
- *  - aluminium 0.96 + 6.69i: Rakić, Appl. Opt. 34 (1995) 4755, at 550 nm (≈ 0.958 + 6.69i).
+ *  - aluminium 1.015 + 6.627i: A. D. Rakić, Appl. Opt. 34, 4755 (1995), the table of evaporated
+ *    films (refractiveindex.info main/Al/nk/Rakic.yml), interpolated linearly to 550 nm between
+ *    its rows 0.87340 + 6.2418i at 516.60 nm and 1.0728 + 6.7839i at 563.57 nm. (The
+ *    Lorentz–Drude fit of Rakić et al. 1998, the catalogue's `material('aluminium')`, gives
+ *    0.966 + 6.458i at 550 nm.)
  *  - titanium 2.54 + 3.43i: Johnson & Christy, Phys. Rev. B 9 (1974) 5056, near 550 nm.
  *  - TiO2 2.5 (anatase, thin films ≈ 2.3–2.6), SiO2 1.46, glass 1.5, water 1.33, soap film
  *    1.33, oil 1.5, chitin 1.56 (Morpho scales, Vukusic et al. Proc. R. Soc. B 266 (1999) 1403).
@@ -159,6 +163,6 @@ export const INDEX_550NM = {
   silica: 1.46,
   titania: 2.5,
   chitin: 1.56,
-  aluminium: { re: 0.96, im: 6.69 } as Complex,
+  aluminium: { re: 1.015, im: 6.627 } as Complex,
   titanium: { re: 2.54, im: 3.43 } as Complex,
 } as const;
