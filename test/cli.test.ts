@@ -175,7 +175,7 @@ test('textures: unreadable PNG and unwritable output fail cleanly and write noth
   for (const file of [notPng, join(base, 'missing.png')]) {
     const r = run('textures', '--out', dir, '--thickness-map', file);
     assert.equal(r.code, 2);
-    assert.match(r.err, /--thickness-map: .*(not a readable PNG|cannot read)/);
+    assert.match(r.err, /--thickness-map: .*(signature: not a PNG file|cannot read)/);
     assert.doesNotMatch(r.err, /\n\s+at /);
     assert.equal(existsSync(dir), false, 'nothing written');
   }

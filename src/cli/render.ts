@@ -7,7 +7,7 @@
  */
 import type { Command } from 'commander';
 import { readFileSync, writeFileSync, existsSync, statSync } from 'node:fs';
-import { PNG } from 'pngjs';
+import { readGreyscalePngFile } from '../node/png.js';
 import { checkChoice, checkInteger, checkNumber, ParameterError } from '../core/errors.js';
 import { parseIlluminant } from '../core/illuminants.js';
 import { THICKNESS_MAP_NAMES } from '../core/thickness-maps.js';
@@ -64,14 +64,11 @@ export interface PageRenderRequest {
   cameraElevationDeg?: number;
 }
 
-/** Grey levels in [0, 1] of a PNG (mean of R, G, B of the encoded values; row 0 = top). */
+/** Grey levels in [0, 1] of a PNG (the core reader's rule, core/png-greyscale.ts; row 0 = top). */
 export function readGreyPng(file: string): { width: number; height: number; data: number[]; source: string } {
   if (!existsSync(file)) throw new UsageError(`--thickness-map: no such file ${file} (or use one of ${THICKNESS_MAP_NAMES.join(', ')})`);
-  let png: PNG;
-  try { png = PNG.sync.read(readFileSync(file)); } catch (e) { throw new UsageError(`--thickness-map: ${file} is not a readable PNG (${(e as Error).message})`); }
-  const data = new Array<number>(png.width * png.height);
-  for (let i = 0; i < data.length; i++) data[i] = (png.data[4 * i] + png.data[4 * i + 1] + png.data[4 * i + 2]) / (3 * 255);
-  return { width: png.width, height: png.height, data, source: file };
+  const img = readGreyscalePngFile(file, '--thickness-map');
+  return { width: img.width, height: img.height, data: Array.from(img.grey), source: file };
 }
 
 /** Validates the options and builds the page request (exported for tests). */

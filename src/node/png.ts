@@ -1,36 +1,38 @@
 /**
- * PNG in and out (pngjs). Reading a user's thickness map: 8- or 16-bit greyscale, or colour
- * reduced to its Rec. 709 luma of the stored (encoded) values, alpha ignored; the grey level
- * 0…1 is the normalised thickness directly (no transfer function: a thickness is not a colour).
+ * PNG in and out. Reading a user's greyscale map goes through the one core reader
+ * (core/png-greyscale.ts: 8- or 16-bit grey, RGB(A) and palette reduced to the Rec. 709 luma of
+ * the stored values, alpha ignored, hostile files refused with the file and the field);
+ * writing uses pngjs.
  */
-import { readFileSync } from 'node:fs';
+import { readFileSync, statSync } from 'node:fs';
 import { PNG } from 'pngjs';
+import { ParameterError } from '../core/errors.js';
+import { decodeGreyscalePng, type GreyscaleImage } from '../core/png-greyscale.js';
 import { thicknessMapFromGrey, type ThicknessMapOptions } from '../core/thickness-maps.js';
 import type { TextureData } from '../core/texture-data.js';
 import { UsageError } from '../cli/errors.js';
 
-/** Loads a PNG as a thickness map (TextureData, v = 0 at the bottom row of the image). */
-export function readThicknessMapPng(path: string, parameter = '--thickness-map', options: ThicknessMapOptions = {}): TextureData {
+/** Largest PNG file read, bytes (a 4096² 16-bit RGBA image stored uncompressed is 134 MB). */
+export const PNG_FILE_MAX_BYTES = 256 * 1024 * 1024;
+
+/** Reads and decodes a greyscale PNG file (core/png-greyscale.ts); errors name `parameter` and the file. */
+export function readGreyscalePngFile(path: string, parameter: string): GreyscaleImage {
   let bytes: Buffer;
   try {
+    const size = statSync(path).size;
+    if (size > PNG_FILE_MAX_BYTES) throw new ParameterError(parameter, `${JSON.stringify(path)}: file size: ${size} bytes exceeds ${PNG_FILE_MAX_BYTES}`);
     bytes = readFileSync(path);
   } catch (err) {
+    if (err instanceof ParameterError) throw err;
     throw new UsageError(`${parameter}: cannot read ${JSON.stringify(path)} (${(err as NodeJS.ErrnoException).code ?? 'error'}); give a readable PNG file`);
   }
-  let png: PNG;
-  try {
-    png = PNG.sync.read(bytes, { skipRescale: true });
-  } catch (err) {
-    throw new UsageError(`${parameter}: ${JSON.stringify(path)} is not a readable PNG (${(err as Error).message})`);
-  }
-  const { width, height, data } = png;
-  const max = data instanceof Uint16Array || (png as unknown as { depth: number }).depth === 16 ? 65535 : 255;
-  const grey = new Float64Array(width * height);
-  for (let k = 0; k < width * height; k++) {
-    grey[k] = (0.2126 * data[4 * k] + 0.7152 * data[4 * k + 1] + 0.0722 * data[4 * k + 2]) / max;
-    if (grey[k] > 1) grey[k] = 1; // rounding of the luma weights can exceed 1 by ~1e-16
-  }
-  return thicknessMapFromGrey(width, height, grey, path, { thicknessMaxNm: options.thicknessMaxNm });
+  return decodeGreyscalePng(new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength), path, parameter);
+}
+
+/** Loads a PNG as a thickness map (TextureData, v = 0 at the bottom row of the image). */
+export function readThicknessMapPng(path: string, parameter = '--thickness-map', options: ThicknessMapOptions = {}): TextureData {
+  const img = readGreyscalePngFile(path, parameter);
+  return thicknessMapFromGrey(img.width, img.height, img.grey, path, { thicknessMaxNm: options.thicknessMaxNm });
 }
 
 /** Encodes 8-bit RGBA pixels (row 0 at the top) as PNG bytes. */
