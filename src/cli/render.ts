@@ -8,6 +8,7 @@
 import type { Command } from 'commander';
 import { readFileSync, writeFileSync, existsSync, statSync } from 'node:fs';
 import { readGreyscalePngFile } from '../node/png.js';
+import { checkGltfAsset } from '../node/gltf-check.js';
 import { checkChoice, checkInteger, checkNumber, ParameterError } from '../core/errors.js';
 import { parseIlluminant } from '../core/illuminants.js';
 import { THICKNESS_MAP_NAMES } from '../core/thickness-maps.js';
@@ -132,7 +133,9 @@ export function gltfRenderRequest(o: RenderOptions): { bytes: Buffer; req: PageG
   if (size > GLTF_MAX_BYTES) throw new ParameterError('--gltf', `is ${size} bytes; at most ${GLTF_MAX_BYTES} are accepted`);
   const req: PageGltfRequest = { width, height, ...checkCamera(o) };
   if (o.illuminant !== undefined) req.illuminant = parseIlluminant(o.illuminant, '--illuminant').name;
-  return { bytes: readFileSync(file), req };
+  const bytes = readFileSync(file);
+  checkGltfAsset(new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength), file, '--gltf');
+  return { bytes, req };
 }
 
 /** Page-side parameter names → the CLI's flags, for errors only the page can find (a scene's own limits). */
