@@ -18,6 +18,8 @@ export {
 
 // ── Wavelength grid and light spectra (colour/) ─────────────────────────────────────────────
 export { LAMBDA_MIN_NM, LAMBDA_MAX_NM, LAMBDA_STEP_NM, SAMPLE_COUNT, WAVELENGTHS_NM, sampleSpectrum, type Spectrum } from './colour/spectral-grid.js';
+export { GRID_PATH_DIFFERENCE_MAX_NM, checkGridPathDifference } from './colour/grid-convergence.js';
+export { fineSpectrumToXYZ } from './colour/fine-integral.js';
 export {
   ILLUMINANT_NAMES, BLACKBODY_MIN_K, BLACKBODY_MAX_K, parseIlluminant, blackbodySpectrum, blackbodyRelativeRadiance, illuminantASpectrum,
   type Illuminant,
@@ -59,7 +61,9 @@ export {
   multilayerPeriodOpdNm, multilayerPaperSpectrum, quarterWaveStackPeakReflectance,
   type Layer, type MultilayerStack, type MultilayerSpectra,
 } from './optics/multilayer.js';
+export { multilayerGridPathDifferenceNm } from './optics/multilayer.js';
 export { equalWavePeriod, type EqualWavePeriod } from './optics/multilayer-paper.js';
+export { totallyReflectingInterfaces, type NamedMedium } from './optics/total-internal-reflection.js';
 export {
   combinedStructureSpectrum, buildCombinedTexture,
   type ElementSpec, type CombinedStructure, type CombinedSpectrum, type CombinedTextureOptions,
@@ -77,6 +81,7 @@ export { buildIntensityTexture, type IntensityTextureOptions } from './textures/
 export {
   THICKNESS_MAX_NM, THICKNESS_MAP_NAMES, buildThicknessMap, thicknessMapFromGrey, type ThicknessMapName, type ThicknessMapOptions,
 } from './textures/thickness-maps.js';
+export { decodeGreyscalePng, thicknessMapFromPng, PNG_MAX_SIDE, PNG_MAX_PIXELS, type GreyscaleImage } from './textures/png-greyscale.js';
 export { buildDefaultTextures, buildLiveTextures, type DefaultTextureSet } from './textures/textures.js';
 export { buildReflectanceIntegralTexture, filteredReflectance } from './textures/reflectance-prefilter.js';
 export {

@@ -26,8 +26,10 @@ import { SAMPLE_COUNT, WAVELENGTHS_NM } from '../../core/index.js';
 import { ParameterError } from '../../core/index.js';
 import { type Complex } from '../../core/index.js';
 import { DISPERSION_REFERENCE_WAVELENGTH_NM, isDispersive, isMaterialName, material, MATERIAL_NAMES, parseIndexOrMaterial, type DispersiveIndex } from '../../core/index.js';
-import { airyFilmOpdNm, airyFilmSpectra } from '../../core/index.js';
-import { MAX_REPEAT, MAX_LAYERS, LAYER_THICKNESS_MAX_NM, multilayerPeriodOpdNm, multilayerSpectra, type Layer } from '../../core/index.js';
+import { airyFilmOpdNm, airyFilmSpectra, type AiryFilm } from '../../core/index.js';
+import { checkStack, MAX_REPEAT, MAX_LAYERS, LAYER_THICKNESS_MAX_NM, multilayerPeriodOpdNm, multilayerSpectra, multilayerGridPathDifferenceNm, type Layer, type MultilayerStack } from '../../core/index.js';
+import { checkGridPathDifference, GRID_PATH_DIFFERENCE_MAX_NM } from '../../core/index.js';
+import { totallyReflectingInterfaces } from '../../core/index.js';
 import { action, parseNumberOption } from './errors.js';
 
 export const STRUCTURES = ['thin-film', 'grating', 'multilayer'] as const;
@@ -147,6 +149,7 @@ export function computeSpectrum(o: SpectrumOptions, note: (line: string) => void
     const tir = thinFilmIsTotallyReflected(Math.sin(thetaIn), nFilm, nOutside) || thinFilmIsTotallyReflected(Math.sin(thetaOut), nFilm, nOutside);
     // Under total internal reflection no wave enters the film: a single wave, R = 1.
     opdNm = tir ? 0 : thinFilmOpd(thickness, thetaIn, thetaOut, nFilm, nOutside);
+    if (opdNm > 0) checkGridPathDifference('--thickness-nm', (waves - 1) * opdNm, (GRID_PATH_DIFFERENCE_MAX_NM * thickness) / ((waves - 1) * opdNm), ' nm', waves > 2 ? `(m − 1) Δ of the ${waves} equal waves` : 'Δ of the film');
     reflectance = equalWavesSpectrum(opdNm, tir ? 1 : waves);
     Object.assign(geometry, { theta_out_deg: thetaOutDeg, thickness_nm: thickness, n_film: film.json, n_outside: nOutside, total_internal_reflection: tir });
   } else {
@@ -196,13 +199,12 @@ function computePhysicalOrMultilayer(structure: (typeof STRUCTURES)[number], amp
     const thickness = checkNumber('--thickness-nm', parseNumberOption('--thickness-nm', o.thicknessNm) ?? 500, { min: 0, max: 100000, unit: 'nm' });
     const nFilm = parseIndexOrMaterial('--n-film', o.nFilm ?? '1.33');
     const film = { nOutside, nFilm, nSubstrate, thicknessNm: thickness };
-    const spectra = airyFilmSpectra(film, cosThetaI);
+    const spectra = withCliName('thicknessNm', '--thickness-nm', () => airyFilmSpectra(film, cosThetaI));
     reflectance = spectra.reflectance;
     // A dispersive film: Δ (and whether it totally reflects) at 550 nm.
     opdNm = airyFilmOpdNm(film, cosThetaI);
-    const nFilmRef = isDispersive(nFilm) ? nFilm.at(DISPERSION_REFERENCE_WAVELENGTH_NM) : nFilm;
-    const tir = nOutside * Math.sin(Math.abs(thetaIn)) >= nFilmRef.re && nFilmRef.im === 0;
-    Object.assign(geometry, { thickness_nm: thickness, n_film: indexJson(nFilm, true), n_outside: nOutside, n_substrate: indexJson(nSubstrate, false), total_internal_reflection: tir });
+    const tirAt = totallyReflectingInterfaces('outside', nOutside, [{ name: 'film', n: at550(nFilm) }, { name: 'substrate', n: at550(nSubstrate) }], Math.sin(Math.abs(thetaIn)));
+    Object.assign(geometry, { thickness_nm: thickness, n_film: indexJson(nFilm, true), n_outside: nOutside, n_substrate: indexJson(nSubstrate, false), total_internal_reflection: tirAt.length > 0, total_internal_reflection_at: tirAt });
     Object.assign(extra, { reflectance_s: Array.from(spectra.reflectanceS), reflectance_p: Array.from(spectra.reflectanceP), transmittance: Array.from(spectra.transmittance) });
   } else {
     rejectOptions(o, ['thicknessNm', 'nFilm', 'pitchNm'], 'is not used with --structure multilayer (give the layers with --layers n:thickness_nm,…)');
@@ -212,12 +214,16 @@ function computePhysicalOrMultilayer(structure: (typeof STRUCTURES)[number], amp
     opdNm = multilayerPeriodOpdNm(stack, cosThetaI);
     if (amplitudes === 'physical') {
       rejectOptions(o, ['waves'], 'is not used with --amplitudes physical (the transfer-matrix method adds every multiple reflection)');
+      checkStackPathForGrid(stack, cosThetaI);
       const spectra = multilayerSpectra(stack, cosThetaI);
       reflectance = spectra.reflectance;
+      const tirAt = totallyReflectingInterfaces('outside', nOutside, [...layers.map((l, i) => ({ name: `layer ${i + 1}`, n: at550(l.n) })), { name: 'substrate', n: at550(nSubstrate) }], Math.sin(Math.abs(thetaIn)));
+      Object.assign(extra, { total_internal_reflection: tirAt.length > 0, total_internal_reflection_at: tirAt });
       Object.assign(extra, { reflectance_s: Array.from(spectra.reflectanceS), reflectance_p: Array.from(spectra.reflectanceP), transmittance: Array.from(spectra.transmittance) });
     } else {
       if (o.waves === undefined && repeat > MAX_WAVES) throw new ParameterError('--repeat', `in paper mode is the number of equal waves m, so it must be an integer in [1, ${MAX_WAVES}] (or give --waves), got ${repeat}`);
       waves = checkInteger('--waves', parseNumberOption('--waves', o.waves) ?? repeat, 1, MAX_WAVES);
+      if (waves > 1 && Math.abs(opdNm) > 0) checkGridPathDifference('--layers', (waves - 1) * Math.abs(opdNm), GRID_PATH_DIFFERENCE_MAX_NM / ((waves - 1) * Math.abs(opdNm)), ' × the given thicknesses', `(m − 1) Δ of the ${waves} equal waves`);
       reflectance = equalWavesSpectrum(opdNm, waves);
     }
     Object.assign(geometry, {
@@ -242,6 +248,26 @@ function computePhysicalOrMultilayer(structure: (typeof STRUCTURES)[number], amp
   };
 }
 
+/** A constant index, or a material's N at 550 nm (for reports: the TIR flag). */
+function at550(n: Complex | DispersiveIndex | number): Complex {
+  if (typeof n === 'number') return { re: n, im: 0 };
+  return isDispersive(n) ? n.at(DISPERSION_REFERENCE_WAVELENGTH_NM) : n;
+}
+
+/** Runs f, renaming a ParameterError for the API's `parameter` to the CLI option `flag`. */
+function withCliName<T>(parameter: string, flag: string, f: () => T): T {
+  try { return f(); } catch (e) {
+    if (e instanceof ParameterError && e.parameter === parameter) throw new ParameterError(flag, e.message.slice(parameter.length + 2));
+    throw e;
+  }
+}
+
+/** multilayerSpectra's grid limit, reported with the CLI's option names. */
+function checkStackPathForGrid(stack: MultilayerStack, cosThetaI: number): void {
+  const D = multilayerGridPathDifferenceNm(stack, cosThetaI);
+  checkGridPathDifference((stack.repeat ?? 1) > 1 ? '--layers × --repeat' : '--layers', D, GRID_PATH_DIFFERENCE_MAX_NM / D, ' × the given thicknesses', 'D = repeat · Σ 2 Re(n_j cosθ_j) d_j');
+}
+
 export function registerSpectrum(program: Command): void {
   program
     .command('spectrum')
@@ -251,7 +277,7 @@ export function registerSpectrum(program: Command): void {
     .option('--n-substrate <n>', `substrate index below the film or stack: real or complex n+κi (e.g. 1.5, 0.96+6.69i; n in (0, 10], κ in [0, 10]) or a material (${MATERIAL_NAMES.join(', ')}; N(λ) per wavelength). --amplitudes physical only, and selects it when --amplitudes is not given; default 1, air`)
     .option('--layers <list>', `multilayer period, n:thickness_nm,… from the outside down (e.g. 1.56:80,1.0:120 or tio2:58.5,sio2:94.2; n real, n+κi or a material), 1 … ${MAX_LAYERS} layers, thickness 0 … 1e6 nm`)
     .option('--repeat <N>', `number of periods of --layers, 1 … ${MAX_REPEAT} (default 1; paper mode: m = N waves)`)
-    .option('--thickness-nm <nm>', 'film thickness d, nm, 0 … 100000 (thin film; default 500)')
+    .option('--thickness-nm <nm>', 'film thickness d, nm, 0 … 100000 (thin film; default 500), and at most an optical path difference 2 n d cosθ of 100000 nm (37594 nm for n = 1.33 at 0°), beyond which the 1 nm grid aliases the fringes')
     .option('--n-film <n>', `film refractive index, (0, 10] (default 1.33, soap water), or a material (${MATERIAL_NAMES.join(', ')}); with --amplitudes physical also n+κi, κ in [0, 10], and a material's N(λ) per wavelength (paper mode: its n at 550 nm)`)
     .option('--n-outside <n>', 'index of the surrounding medium, (0, 10] (default 1, air)')
     .option('--pitch-nm <nm>', 'grating pitch d, nm, (0, 1e6] (grating; default 1600, a CD track)')
