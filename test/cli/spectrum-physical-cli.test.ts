@@ -11,7 +11,7 @@ import { spectrumToXYZ } from '../../src/core/colour/colorimetry.js';
 import { material } from '../../src/core/optics/dispersion.js';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
-const RUNNER = "import { Command } from 'commander'; import { registerSpectrum } from '../../src/apps/cli/spectrum.ts'; const p = new Command(); p.name('structural-color'); registerSpectrum(p); await p.parseAsync(JSON.parse(process.env.ARGS), { from: 'user' });";
+const RUNNER = "import { Command } from 'commander'; import { registerSpectrum } from './src/apps/cli/spectrum.ts'; const p = new Command(); p.name('structural-color'); registerSpectrum(p); await p.parseAsync(JSON.parse(process.env.ARGS), { from: 'user' });";
 function run(...args: string[]) {
   const r = spawnSync(process.execPath, ['--import', 'tsx', '--input-type=module', '-e', RUNNER], { cwd: ROOT, encoding: 'utf8', env: { ...process.env, ARGS: JSON.stringify(['spectrum', ...args]) }, maxBuffer: 64 << 20 });
   return { code: r.status, out: r.stdout, err: r.stderr };

@@ -53,7 +53,7 @@ test('three.js hook: its colours are compared with the same exact reference', as
 });
 
 test('`accuracy --json` prints the report; bad --cases exits 2', () => {
-  const runner = "import { Command } from 'commander'; import { registerAccuracy } from '../../src/apps/cli/accuracy.ts'; const p = new Command(); p.name('structural-color'); registerAccuracy(p); await p.parseAsync(JSON.parse(process.env.ARGS), { from: 'user' });";
+  const runner = "import { Command } from 'commander'; import { registerAccuracy } from './src/apps/cli/accuracy.ts'; const p = new Command(); p.name('structural-color'); registerAccuracy(p); await p.parseAsync(JSON.parse(process.env.ARGS), { from: 'user' });";
   const run = (...args: string[]) => spawnSync(process.execPath, ['--import', 'tsx', '--input-type=module', '-e', runner], { cwd: ROOT, encoding: 'utf8', env: { ...process.env, ARGS: JSON.stringify(['accuracy', ...args]) } });
   const r = run('--json', '--cases', 'tio2-on-glass');
   assert.equal(r.status, 0, r.stderr);
