@@ -34,7 +34,7 @@
  * Approximations: bilinear interpolation between texels (its error is measured by
  * `measureFresnelFilmTexture` / `measureMultilayerTexture` in ΔE2000).
  */
-import { linearSRGBToXYZ, spectrumToXYZ, xyzToLinearSRGB, xyzWeights, type Vec3 } from './colorimetry.js';
+import { linearSRGBToXYZ, spectrumToXYZ, XYZ_TO_LINEAR_SRGB, xyzToLinearSRGB, xyzWeights, type Vec3 } from './colorimetry.js';
 import { deltaE2000, xyzToLab } from './colour-difference.js';
 import { formatComplexIndex, type Complex } from './complex.js';
 import {
@@ -45,6 +45,7 @@ import { checkChoice, checkInteger, checkNumber, ParameterError } from './errors
 import { interfaceAmplitudes, nCosTheta } from './fresnel.js';
 import { parseIlluminant, type Illuminant } from './illuminants.js';
 import { checkStack, stackAngle, tmmPowerRaw, tmmReflectanceFast, type MultilayerStack } from './multilayer.js';
+import { tabulateSpectralExponential } from './spectral-fourier.js';
 import { SAMPLE_COUNT, WAVELENGTHS_NM } from './spectral-grid.js';
 import { sampleBilinear, type TextureData } from './texture-data.js';
 import { checkIndex } from './thin-film.js';
@@ -134,7 +135,147 @@ function writeTexel(data: Float32Array, o: number, x: number, y: number, z: numb
 }
 
 /**
+ * Builds the film table R(Δ, cosθi) described in the file comment. Constant indices: through
+ * the Fourier series of the Airy reflectance in the film phase φ = 2πΔ/λ (airyFourierCoefficients),
+ * R = a₀ + 2 Re Σ_{d≥1} a_d e^{idφ}, so each tristimulus value of texel (Δ, cosθi) is
+ * a₀ W + 2 Re Σ_d a_d E(dΔ) with E the spectral exponential sum of spectral-fourier.ts,
+ * tabulated once per light; the series is cut where its tail is below AIRY_SERIES_TAIL (rows
+ * whose |r₁₂ r₂₃| is too close to 1 for AIRY_SERIES_MAX_TERMS terms, near grazing on a metal,
+ * take the exact sum). Dispersive film or substrate: the exact per-wavelength sum of
+ * buildFresnelFilmReflectanceTextureExact. Same table as the exact build within ΔE2000 0.05 at
+ * every texel (test/texture-build-accuracy.test.ts).
+ */
+export function buildFresnelFilmReflectanceTexture(options: FresnelFilmTextureOptions = {}): TextureData {
+  const c = checkFilmTextureOptions(options);
+  if (c.nFilmD || c.nSubstrateD) return buildDispersiveFilmTexture(c);
+  const { wx, wy, wz } = xyzWeights(c.illuminant);
+  let Wx = 0, Wy = 0, Wz = 0;
+  for (let k = 0; k < SAMPLE_COUNT; k++) { Wx += wx[k]; Wy += wy[k]; Wz += wz[k]; }
+  const data = new Float32Array(c.width * c.height * 4);
+  const n0: Complex = { re: c.nOutside, im: 0 }, nf: Complex = { re: c.nFilm, im: 0 };
+  const transmit = c.quantity === 'transmittance';
+  const rows: (AiryFourierSeries | null)[] = [];
+  let maxTerms = 0;
+  for (let j = 0; j < c.height; j++) {
+    if (j === 0) { rows.push(null); continue; }
+    const cosThetaI = j / (c.height - 1);
+    const nSin = c.nOutside * Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI));
+    const i12 = interfaceAmplitudes(n0, nf, nSin), i23 = interfaceAmplitudes(nf, c.nSubstrate, nSin);
+    const series = airyFourierCoefficients(i12.rs, i23.rs, i12.rp, i23.rp);
+    rows.push(series);
+    if (series) maxTerms = Math.max(maxTerms, series.terms);
+  }
+  const stepNm = c.opdMaxNm / (c.width - 1);
+  const E = tabulateSpectralExponential(wx, wy, wz, stepNm, maxTerms * (c.width - 1) + 1);
+  const M = XYZ_TO_LINEAR_SRGB;
+  for (let j = 0; j < c.height; j++) {
+    const series = rows[j];
+    if (j > 0 && !series) { exactFilmRow(c, j, wx, wy, wz, data); continue; }
+    for (let i = 0; i < c.width; i++) {
+      let X: number, Y: number, Z: number;
+      if (!series) { X = Wx; Y = Wy; Z = Wz; } // cosθi = 0: grazing incidence, R = 1 (as in the exact table)
+      else {
+        const { re, im, terms } = series;
+        X = re[0] * Wx; Y = re[0] * Wy; Z = re[0] * Wz;
+        const v = E.values;
+        for (let d = 1; d <= terms; d++) {
+          const n = d * i * 6, ar = 2 * re[d], ai = 2 * im[d];
+          X += ar * v[n] - ai * v[n + 1]; Y += ar * v[n + 2] - ai * v[n + 3]; Z += ar * v[n + 4] - ai * v[n + 5];
+        }
+      }
+      if (transmit) { X = Wx - X; Y = Wy - Y; Z = Wz - Z; }
+      const o = (j * c.width + i) * 4;
+      data[o] = M[0] * X + M[1] * Y + M[2] * Z; data[o + 1] = M[3] * X + M[4] * Y + M[5] * Z; data[o + 2] = M[6] * X + M[7] * Y + M[8] * Z; data[o + 3] = Y;
+    }
+  }
+  return filmTextureData(c, data);
+}
+
+/** Largest number of Fourier terms of a row before it takes the exact sum. */
+export const AIRY_SERIES_MAX_TERMS = 256;
+/** Bound on the dropped tail Σ_{d>D} 2|a_d| of the Airy Fourier series (reflectance units). */
+export const AIRY_SERIES_TAIL = 1e-6;
+
+/** Unpolarised Airy reflectance as a Fourier series in the film phase: a_0 … a_terms (complex). */
+export interface AiryFourierSeries { readonly re: Float64Array; readonly im: Float64Array; readonly terms: number }
+
+/**
+ * Fourier coefficients of the unpolarised Airy reflectance R(φ) = ½ Σ_{s,p} |r(φ)|²,
+ * r = (r₁₂ + r₂₃ z) / (1 + r₁₂ r₂₃ z), z = e^{iφ} (φ real: constant, transparent film):
+ * with g = −r₁₂ r₂₃ and K = r₂₃ (1 − r₁₂²), r = r₁₂ + Σ_{q≥1} K g^{q−1} z^q (|g| < 1), hence
+ *   R = a₀ + 2 Re Σ_{d≥1} a_d z^d,  a₀ = |r₁₂|² + |K|² / (1 − |g|²),
+ *   a_d = K g^{d−1} r̄₁₂ + |K|² g^d / (1 − |g|²)   (geometrically falling as |g|^d),
+ * averaged over s and p. The series is cut at the first D where the bound on the tail,
+ * 2 (|K| |r₁₂| + |K|² |g| / (1 − |g|²)) |g|^D / (1 − |g|), is below AIRY_SERIES_TAIL.
+ * Returns null when a polarisation needs more than AIRY_SERIES_MAX_TERMS terms or |g| ≥ 1.
+ */
+export function airyFourierCoefficients(r12s: Complex, r23s: Complex, r12p: Complex, r23p: Complex): AiryFourierSeries | null {
+  const pols = [[r12s, r23s], [r12p, r23p]] as const;
+  let terms = 0;
+  for (const [r12, r23] of pols) {
+    const gAbs = Math.hypot(r12.re * r23.re - r12.im * r23.im, r12.re * r23.im + r12.im * r23.re);
+    if (!(gAbs < 1)) return null;
+    const kAbs = Math.hypot(r23.re, r23.im) * Math.hypot(1 - (r12.re * r12.re - r12.im * r12.im), -2 * r12.re * r12.im);
+    const scale = (2 * (kAbs * Math.hypot(r12.re, r12.im) + (kAbs * kAbs * gAbs) / (1 - gAbs * gAbs))) / (1 - gAbs);
+    let d = 0, tail = scale;
+    while (tail >= AIRY_SERIES_TAIL && d <= AIRY_SERIES_MAX_TERMS) { d++; tail *= gAbs; }
+    if (d > AIRY_SERIES_MAX_TERMS) return null;
+    terms = Math.max(terms, d);
+  }
+  const re = new Float64Array(terms + 1), im = new Float64Array(terms + 1);
+  for (const [r12, r23] of pols) {
+    const gr = -(r12.re * r23.re - r12.im * r23.im), gi = -(r12.re * r23.im + r12.im * r23.re);
+    const oneMinusR12sqR = 1 - (r12.re * r12.re - r12.im * r12.im), oneMinusR12sqI = -2 * r12.re * r12.im;
+    const kr = r23.re * oneMinusR12sqR - r23.im * oneMinusR12sqI, ki = r23.re * oneMinusR12sqI + r23.im * oneMinusR12sqR;
+    const k2 = kr * kr + ki * ki, g2 = gr * gr + gi * gi;
+    const geo = k2 / (1 - g2);
+    re[0] += 0.5 * (r12.re * r12.re + r12.im * r12.im + geo);
+    // K r̄₁₂ and g^{d−1}, g^d by recurrence.
+    const kcr = kr * r12.re + ki * r12.im, kci = ki * r12.re - kr * r12.im;
+    let pr = 1, pi = 0; // g^{d−1}
+    for (let d = 1; d <= terms; d++) {
+      const qr = pr * gr - pi * gi, qi = pr * gi + pi * gr; // g^d
+      re[d] += 0.5 * (kcr * pr - kci * pi + geo * qr);
+      im[d] += 0.5 * (kcr * pi + kci * pr + geo * qi);
+      pr = qr; pi = qi;
+    }
+  }
+  return { re, im, terms };
+}
+
+/** One row j > 0 of the constant-index film table by the exact Airy sum (rows where the series is too long). */
+function exactFilmRow(c: CheckedFilmTexture, j: number, wx: Float64Array, wy: Float64Array, wz: Float64Array, data: Float32Array): void {
+  const n0: Complex = { re: c.nOutside, im: 0 }, nf: Complex = { re: c.nFilm, im: 0 };
+  const transmit = c.quantity === 'transmittance';
+  const cosThetaI = j / (c.height - 1);
+  const nSin = c.nOutside * Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI));
+  const i12 = interfaceAmplitudes(n0, nf, nSin), i23 = interfaceAmplitudes(nf, c.nSubstrate, nSin);
+  const pols = [[i12.rs, i23.rs], [i12.rp, i23.rp]] as const;
+  for (let i = 0; i < c.width; i++) {
+    const opdNm = (i * c.opdMaxNm) / (c.width - 1);
+    let X = 0, Y = 0, Z = 0;
+    for (let k = 0; k < SAMPLE_COUNT; k++) {
+      const phi = (opdNm * 2 * Math.PI) / WAVELENGTHS_NM[k];
+      const er = Math.cos(phi), ei = Math.sin(phi);
+      let R = 0;
+      for (let p = 0; p < 2; p++) {
+        const r12 = pols[p][0], r23 = pols[p][1];
+        const ar = r23.re * er - r23.im * ei, ai = r23.re * ei + r23.im * er;
+        const numR = r12.re + ar, numI = r12.im + ai;
+        const denR = 1 + r12.re * ar - r12.im * ai, denI = r12.re * ai + r12.im * ar;
+        R += (numR * numR + numI * numI) / (denR * denR + denI * denI);
+      }
+      R *= 0.5;
+      if (transmit) R = 1 - R;
+      X += R * wx[k]; Y += R * wy[k]; Z += R * wz[k];
+    }
+    writeTexel(data, (j * c.width + i) * 4, X, Y, Z);
+  }
+}
+
+/**
  * Builds the film table R(Δ, cosθi) described in the file comment, by the exact Airy sum
+ * (the reference of buildFresnelFilmReflectanceTexture)
  * (both polarisations, all multiple reflections, phase shifts) on the 1 nm grid. The Fresnel
  * coefficients of each row are computed once (constant indices; a dispersive film or substrate
  * takes the dispersive loop, with the coefficients of each row and wavelength computed once);
@@ -142,7 +283,7 @@ function writeTexel(data: Float32Array, o: number, x: number, y: number, z: numb
  * (dispersive film: φ = 2πΔ q_f(λ) / (q_f,ref λ), q_f = N_f cosθ_f, complex where the film
  * absorbs), inlined in real arithmetic.
  */
-export function buildFresnelFilmReflectanceTexture(options: FresnelFilmTextureOptions = {}): TextureData {
+export function buildFresnelFilmReflectanceTextureExact(options: FresnelFilmTextureOptions = {}): TextureData {
   const c = checkFilmTextureOptions(options);
   if (c.nFilmD || c.nSubstrateD) return buildDispersiveFilmTexture(c);
   const { wx, wy, wz } = xyzWeights(c.illuminant);

@@ -62,7 +62,7 @@ export function buildReflectanceTexture(options: ReflectanceTextureOptions = {})
   for (let k = 0; k < SAMPLE_COUNT; k++) { Wx += wx[k]; Wy += wy[k]; Wz += wz[k]; }
   const stepNm = opdMaxNm / (width - 1);
   const table = tabulateSpectralExponential(wx, wy, wz, stepNm, Math.max(1, (maxWaves - 1) * (width - 1) + 1), true);
-  const cx = table.xRe, cy = table.yRe, cz = table.zRe;
+  const v = table.values;
   const data = new Float32Array(width * maxWaves * 4);
   const M = XYZ_TO_LINEAR_SRGB;
   for (let i = 0; i < width; i++) {
@@ -70,8 +70,8 @@ export function buildReflectanceTexture(options: ReflectanceTextureOptions = {})
     let s0x = 0, s0y = 0, s0z = 0, s1x = 0, s1y = 0, s1z = 0;
     for (let m = 1; m <= maxWaves; m++) {
       if (m > 1) {
-        const p = m - 1, n = p * i;
-        const x = cx[n], y = cy[n], z = cz[n];
+        const p = m - 1, n = p * i * 3;
+        const x = v[n], y = v[n + 1], z = v[n + 2];
         s0x += x; s0y += y; s0z += z; s1x += p * x; s1y += p * y; s1z += p * z;
       }
       const inv = 1 / (m * m);

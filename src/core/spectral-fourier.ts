@@ -52,19 +52,21 @@ const LAGRANGE_TO_MONOMIAL: readonly (readonly number[])[] = (() => {
 
 const LAGRANGE_TO_MONOMIAL_FLAT = Float64Array.from(LAGRANGE_TO_MONOMIAL.flat());
 
-/** E_x, E_y, E_z at s_n = n · stepNm, n = 0 … count − 1 (real and imaginary parts). */
+/**
+ * E_x, E_y, E_z at s_n = n · stepNm, n = 0 … count − 1, interleaved: values[n·6 …] =
+ * Re E_x, Im E_x, Re E_y, Im E_y, Re E_z, Im E_z; realOnly: values[n·3 …] = Re E_x, Re E_y, Re E_z.
+ */
 export interface SpectralExponentialTable {
   readonly stepNm: number;
   readonly count: number;
-  readonly xRe: Float64Array; readonly xIm: Float64Array;
-  readonly yRe: Float64Array; readonly yIm: Float64Array;
-  readonly zRe: Float64Array; readonly zIm: Float64Array;
+  readonly stride: 3 | 6;
+  readonly values: Float64Array;
 }
 
 /**
  * Tabulates E_c(n · stepNm) for n = 0 … count − 1 (file comment). wx, wy, wz: weights on the
- * 1 nm grid (SAMPLE_COUNT each); stepNm > 0 in nm; count ≥ 1; realOnly: leave the imaginary
- * parts empty (length 0). Unchecked (internal).
+ * 1 nm grid (SAMPLE_COUNT each); stepNm > 0 in nm; count ≥ 1; realOnly: store the real
+ * parts only. Unchecked (internal).
  */
 export function tabulateSpectralExponential(wx: ArrayLike<number>, wy: ArrayLike<number>, wz: ArrayLike<number>, stepNm: number, count: number, realOnly = false): SpectralExponentialTable {
   const omegaMin = (2 * Math.PI) / WAVELENGTHS_NM[SAMPLE_COUNT - 1], omegaMax = (2 * Math.PI) / WAVELENGTHS_NM[0];
@@ -122,9 +124,8 @@ export function tabulateSpectralExponential(wx: ArrayLike<number>, wy: ArrayLike
   }
   // Degree-5 Lagrange interpolant through nodes c − 2 … c + 3 of each coarse cell c, as
   // polynomial coefficients in t ∈ [0, 1) (Horner at every fine point of the cell).
-  const xRe = new Float64Array(count), yRe = new Float64Array(count), zRe = new Float64Array(count);
-  const imCount = realOnly ? 0 : count;
-  const xIm = new Float64Array(imCount), yIm = new Float64Array(imCount), zIm = new Float64Array(imCount);
+  const stride = realOnly ? 3 : 6;
+  const values = new Float64Array(count * stride);
   const coef = new Float64Array(36);
   const cr = Math.cos(omegaC * stepNm), ci = Math.sin(omegaC * stepNm);
   const perCell = H / stepNm, tStep = stepNm / H;
@@ -158,10 +159,17 @@ export function tabulateSpectralExponential(wx: ArrayLike<number>, wy: ArrayLike
       const qi = d0 + t * (d1 + t * (d2 + t * (d3 + t * (d4 + t * d5))));
       const sr = e0 + t * (e1 + t * (e2 + t * (e3 + t * (e4 + t * e5))));
       const si = g0 + t * (g1 + t * (g2 + t * (g3 + t * (g4 + t * g5))));
-      xRe[n] = er * pr - ei * pi; yRe[n] = er * qr - ei * qi; zRe[n] = er * sr - ei * si;
-      if (!realOnly) { xIm[n] = er * pi + ei * pr; yIm[n] = er * qi + ei * qr; zIm[n] = er * si + ei * sr; }
+      if (realOnly) {
+        const o = n * 3;
+        values[o] = er * pr - ei * pi; values[o + 1] = er * qr - ei * qi; values[o + 2] = er * sr - ei * si;
+      } else {
+        const o = n * 6;
+        values[o] = er * pr - ei * pi; values[o + 1] = er * pi + ei * pr;
+        values[o + 2] = er * qr - ei * qi; values[o + 3] = er * qi + ei * qr;
+        values[o + 4] = er * sr - ei * si; values[o + 5] = er * si + ei * sr;
+      }
       const t4 = er * cr - ei * ci; ei = er * ci + ei * cr; er = t4;
     }
   }
-  return { stepNm, count, xRe, xIm, yRe, yIm, zRe, zIm };
+  return { stepNm, count, stride, values };
 }
