@@ -38,7 +38,7 @@ test('film texels are the colours of the exact Airy spectra at the texel coordin
 test('soap film table: black at Δ = 0 (any angle but grazing), white at grazing', () => {
   const tex = buildFresnelFilmReflectanceTexture({ nFilm: 1.33, opdSamples: 16, cosSamples: 5 });
   // Y = 0 up to the dropped tail of the Airy Fourier series (AIRY_SERIES_TAIL, 1e-6 of R).
-  for (let j = 1; j < 5; j++) assert.ok(Math.abs(tex.data[j * 16 * 4 + 3]) < 3e-7, `row ${j}: Y = ${tex.data[j * 16 * 4 + 3]}`);
+  for (let j = 1; j < 5; j++) assert.ok(Math.abs(tex.data[j * 16 * 4 + 3]) < 1e-6, `row ${j}: Y = ${tex.data[j * 16 * 4 + 3]}`);
   for (let i = 0; i < 16; i++) assert.ok(Math.abs(tex.data[i * 4 + 3] - 1) < 1e-6, 'grazing row: R = 1');
 });
 
