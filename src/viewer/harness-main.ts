@@ -4,8 +4,9 @@
  */
 import * as harness from '../render/harness.js';
 import { runAliasing, runBench, runStructureBench } from '../render/bench.js';
+import { runClientBench } from '../render/client-bench.js';
 import * as pageExtras from '../render/three-iridescence-readback.js';
 import * as gltfPage from '../render/gltf-harness.js';
 
-const api = { ...harness, ...pageExtras, ...gltfPage, runBench, runStructureBench, runAliasing, ready: true };
+const api = { ...harness, ...pageExtras, ...gltfPage, runBench, runStructureBench, runAliasing, runClientBench, ready: true };
 (window as unknown as { structuralColor: typeof api }).structuralColor = api;

@@ -1,0 +1,60 @@
+/**
+ * The texture-build section of `bench` (Node, one core): median wall-clock time of each table
+ * the renderer builds when a light, a film index, a substrate or a layer changes, and of the
+ * exact 1 nm reference builds it replaced. Figures depend on the machine and its load.
+ */
+import { material } from '../core/dispersion.js';
+import { buildFresnelFilmReflectanceTexture, buildFresnelFilmReflectanceTextureExact, buildMultilayerReflectanceTexture } from '../core/fresnel-texture.js';
+import { buildReflectanceTexture, buildReflectanceTextureExact } from '../core/reflectance-texture.js';
+import type { TextureData } from '../core/texture-data.js';
+import type { MultilayerStack } from '../core/multilayer.js';
+
+export interface TextureBuildRow {
+  /** Which table and case. */
+  texture: string;
+  /** Texels, width × height. */
+  size: string;
+  /** Median build time, ms. */
+  median_ms: number;
+  /** Builds timed. */
+  runs: number;
+  /** The frame budget it is held to, ms (null: a reference build). */
+  target_ms: number | null;
+}
+
+function medianOf(fn: () => TextureData, runs: number): { ms: number; tex: TextureData } {
+  const t: number[] = [];
+  let tex = fn(); // one untimed build: JIT warm-up
+  for (let i = 0; i < runs; i++) { const t0 = performance.now(); tex = fn(); t.push(performance.now() - t0); }
+  t.sort((a, b) => a - b);
+  const n = t.length;
+  return { ms: n % 2 ? t[(n - 1) / 2] : (t[n / 2 - 1] + t[n / 2]) / 2, tex };
+}
+
+// The scenes' stacks (src/render/scenes/structure-scenes.ts), restated here so the Node bench does not load the renderer.
+const JEWEL_BEETLE_STACK: MultilayerStack = { nOutside: 1, layers: [{ n: 1.55, thicknessNm: 90 }, { n: 1.68, thicknessNm: 78 }], repeat: 12, nSubstrate: 1.55 };
+const MORPHO_STACK: MultilayerStack = { nOutside: 1, layers: [{ n: 1.28, thicknessNm: 80 }, { n: 1, thicknessNm: 120 }], repeat: 10, nSubstrate: 1.28 };
+
+/** Times the builds; `runs` per case (odd is best), reference builds `referenceRuns` times. */
+export function benchTextureBuilds(runs = 9, referenceRuns = 1): TextureBuildRow[] {
+  const rows: TextureBuildRow[] = [];
+  const add = (texture: string, fn: () => TextureData, target: number | null, n = runs) => {
+    const { ms, tex } = medianOf(fn, n);
+    rows.push({ texture, size: `${tex.width}×${tex.height}`, median_ms: Math.round(ms * 100) / 100, runs: n, target_ms: target });
+  };
+  for (const illuminant of ['E', 'D65', 'F11', 'blackbody:1850', 'blackbody:6500']) add(`R(Δ, m) ${illuminant}`, () => buildReflectanceTexture({ illuminant }), 10);
+  add('R(Δ, m) D65, exact 1 nm reference', () => buildReflectanceTextureExact({ illuminant: 'D65' }), null, referenceRuns);
+  const films = [
+    { label: 'soap film n 1.33 in air', o: { nFilm: 1.33 } },
+    { label: 'film 1.33 on glass 1.5', o: { nFilm: 1.33, nSubstrate: 1.5 } },
+    { label: 'oil 1.5 on water 1.33', o: { nFilm: 1.5, nSubstrate: 1.33 } },
+    { label: 'TiO2-like 2.4 on Ti-like 2.2+3i', o: { nFilm: 2.4, nSubstrate: { re: 2.2, im: 3 } } },
+  ];
+  for (const f of films) add(`Fresnel film ${f.label}, D65`, () => buildFresnelFilmReflectanceTexture({ ...f.o, illuminant: 'D65' }), 20);
+  add('Fresnel film soap, D65, exact reference', () => buildFresnelFilmReflectanceTextureExact({ nFilm: 1.33, illuminant: 'D65' }), null, referenceRuns);
+  add('Fresnel film dispersive TiO2 on titanium (exact path)', () => buildFresnelFilmReflectanceTexture({ nFilm: material('tio2'), nSubstrate: material('titanium'), illuminant: 'D65' }), 20, referenceRuns);
+  // the renderer's multilayer table size (physical-structures.ts: 129 × 128)
+  add('multilayer jewel beetle, 129×128 (renderer)', () => buildMultilayerReflectanceTexture({ stack: JEWEL_BEETLE_STACK, scaleMax: 2, scaleSamples: 129, cosSamples: 128, illuminant: 'D65' }), 50, referenceRuns);
+  add('multilayer Morpho, 129×128', () => buildMultilayerReflectanceTexture({ stack: MORPHO_STACK, scaleMax: 2, scaleSamples: 129, cosSamples: 128, illuminant: 'D65' }), 50, referenceRuns);
+  return rows;
+}
