@@ -1,14 +1,17 @@
 // The fast texture builds (cosine series of m waves, Fourier series of the Airy sum, both on the
-// tabulated spectral exponential sum) against the exact 1 nm integrals, at every texel, in
-// ΔE2000 relative to the light's white. The brief allows 0.05; the measured maximum over these
-// cases is ≈ 0.004, so the assertion is 0.01. Timings are in `bench` (not asserted here).
+// tabulated spectral exponential sum; multilayer phase functions) against the exact 1 nm sums,
+// at every texel, in
+// ΔE2000 relative to the light’s white. The brief allows 0.05; the measured maximum over the
+// film and R(Δ, m) cases is ≈ 0.004 (assertion 0.01), multilayers up to 0.010 (Morpho; 0.03).
+// Timings are in `bench` (not asserted here).
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { spectrumToXYZ, type Vec3 } from '../src/core/colorimetry.js';
 import { deltaE2000 } from '../src/core/colour-difference.js';
 import { material } from '../src/core/dispersion.js';
 import {
-  airyFourierCoefficients, buildFresnelFilmReflectanceTexture, buildFresnelFilmReflectanceTextureExact, texelToLab, type FresnelFilmTextureOptions,
+  airyFourierCoefficients, buildFresnelFilmReflectanceTexture, buildFresnelFilmReflectanceTextureExact, buildMultilayerReflectanceTexture,
+  buildMultilayerReflectanceTextureExact, texelToLab, type FresnelFilmTextureOptions, type MultilayerTextureOptions,
 } from '../src/core/fresnel-texture.js';
 import { interfaceAmplitudes } from '../src/core/fresnel.js';
 import { parseIlluminant } from '../src/core/illuminants.js';
@@ -61,6 +64,27 @@ test('Fresnel film R(Δ, cosθi): the Airy Fourier-series build matches the exac
     const { max, at } = maxTexelDeltaE(fast, exact, o.illuminant);
     assert.ok(max <= LIMIT, `${JSON.stringify(o)}: ΔE2000 ${max} at texel (${at % exact.width}, ${Math.floor(at / exact.width)})`);
     assert.deepEqual(fast.meta, exact.meta);
+  }
+});
+
+test('multilayer R(s, cosθi): the phase-function build matches the TMM at every texel and wavelength', () => {
+  // The scenes' stacks at the renderer's table size (physical-structures.ts), a lossy one, 1 − R.
+  const beetle = { nOutside: 1, layers: [{ n: 1.55, thicknessNm: 90 }, { n: 1.68, thicknessNm: 78 }], repeat: 12, nSubstrate: 1.55 };
+  const morpho = { nOutside: 1, layers: [{ n: 1.28, thicknessNm: 80 }, { n: 1, thicknessNm: 120 }], repeat: 10, nSubstrate: 1.28 };
+  const bragg = { nOutside: 1, layers: [{ n: 2.35, thicknessNm: 550 / (4 * 2.35) }, { n: 1.46, thicknessNm: 550 / (4 * 1.46) }], repeat: 8, nSubstrate: 1.52 };
+  const lossy = { nOutside: 1, layers: [{ n: { re: 2.0, im: 0.05 }, thicknessNm: 120 }, { n: 1.4, thicknessNm: 90 }], repeat: 5, nSubstrate: { re: 0.5, im: 3 } };
+  const size = { scaleMax: 2, scaleSamples: 129, cosSamples: 128 };
+  const cases: (MultilayerTextureOptions & { illuminant: string; limit: number })[] = [
+    { stack: beetle, ...size, illuminant: 'D65', limit: 0.005 },
+    { stack: morpho, ...size, illuminant: 'D65', limit: 0.03 }, // measured 0.010
+    { stack: bragg, ...size, illuminant: 'F11', limit: 0.005 },
+    { stack: lossy, scaleSamples: 64, cosSamples: 16, illuminant: 'A', limit: 0.005 },
+    { stack: beetle, scaleSamples: 64, cosSamples: 16, illuminant: 'E', quantity: 'transmittance', limit: 0.005 },
+  ];
+  for (const o of cases) {
+    const fast = buildMultilayerReflectanceTexture(o), exact = buildMultilayerReflectanceTextureExact(o);
+    const { max, at } = maxTexelDeltaE(fast, exact, o.illuminant);
+    assert.ok(max <= o.limit, `${JSON.stringify(o.stack)} ${o.quantity ?? ''}: ΔE2000 ${max} at texel (${at % exact.width}, ${Math.floor(at / exact.width)})`);
   }
 });
 

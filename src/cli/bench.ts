@@ -9,8 +9,15 @@ import type { Command } from 'commander';
 import { checkInteger } from '../core/errors.js';
 import { openHarnessForCli } from './render.js';
 import { action, parseNumberOption } from './errors.js';
+import { benchTextureBuilds, type TextureBuildRow } from './bench-textures.js';
+import { ParameterError } from '../core/errors.js';
 
-interface BenchOptions { json?: boolean; frames?: string; sizes?: string }
+/** Sections of `bench`, in the order they run (--only picks some). */
+export const BENCH_SECTIONS = ['textures', 'client', 'bubble', 'structures', 'aliasing'] as const;
+type BenchSection = (typeof BENCH_SECTIONS)[number];
+interface ClientRow { row: string; family: string; size: number; median_ms: number; ratio_to_three_physical: number; frames: number }
+
+interface BenchOptions { json?: boolean; frames?: string; sizes?: string; only?: string }
 interface Row { mode: string; size: number; median_ms: number; ratio_to_three_physical: number; frames: number }
 interface AliasingRow { case: string; size: number; mean_de_unfiltered: number; mean_de_filtered: number; pixels: number }
 interface StructureRow { scene: string; amplitudes: string; size: number; median_ms: number; three_physical_ms: number; ratio_to_three_physical: number; frames: number }
@@ -22,33 +29,51 @@ export function registerBench(program: Command): void {
     .option('--json', 'print {"results":[{mode,size,median_ms,ratio_to_three_physical}],"structures":[{scene,amplitudes,size,median_ms,three_physical_ms,ratio_to_three_physical}],"aliasing":[{case,size,mean_de_unfiltered,mean_de_filtered,pixels}]}')
     .option('--frames <n>', 'timed frames per mode and size, 3 … 1000 (default 15)')
     .option('--sizes <list>', 'comma-separated square sizes in px (default 512,1024)')
+    .option('--only <sections>', `comma-separated sections to run, of ${BENCH_SECTIONS.join(', ')} (default all)`)
     .action(action(async (opts: BenchOptions) => {
       const frames = checkInteger('--frames', parseNumberOption('--frames', opts.frames) ?? 15, 3, 1000);
       const sizes = (opts.sizes ?? '512,1024').split(',').map((t) => checkInteger('--sizes', parseNumberOption('--sizes', t), 16, 4096));
-      const session = await openHarnessForCli();
-      let rows: Row[];
-      let aliasing: AliasingRow[];
-      let structures: StructureRow[];
+      const only = (opts.only ?? BENCH_SECTIONS.join(',')).split(',').map((t) => t.trim());
+      for (const t of only) if (!(BENCH_SECTIONS as readonly string[]).includes(t)) throw new ParameterError('--only', `must be a comma-separated list of ${BENCH_SECTIONS.join(', ')}, got ${JSON.stringify(t)}`);
+      const want = (x: BenchSection) => only.includes(x);
+      const textures: TextureBuildRow[] = want('textures') ? benchTextureBuilds(9, 1) : [];
+      let rows: Row[] = [];
+      let aliasing: AliasingRow[] = [];
+      let structures: StructureRow[] = [];
+      let client: ClientRow[] = [];
+      const browser = only.some((x) => x !== 'textures');
+      const session = browser ? await openHarnessForCli() : null;
       try {
-        rows = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runBench(o: unknown): Promise<Row[]> } }).structuralColor.runBench(o), { sizes, frames });
-        structures = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runStructureBench(o: unknown): Promise<StructureRow[]> } }).structuralColor.runStructureBench(o), { sizes, frames });
+        if (session && want('client')) client = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runClientBench(o: unknown): Promise<ClientRow[]> } }).structuralColor.runClientBench(o), { sizes, frames });
+        if (session && want('bubble')) rows = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runBench(o: unknown): Promise<Row[]> } }).structuralColor.runBench(o), { sizes, frames });
+        if (session && want('structures')) structures = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runStructureBench(o: unknown): Promise<StructureRow[]> } }).structuralColor.runStructureBench(o), { sizes, frames });
         // anti-aliasing error against a 16-spp (4×4 supersampled) reference, 96² (see src/render/bench.ts runAliasing)
-        aliasing = await session.page.evaluate(() => (window as unknown as { structuralColor: { runAliasing(o: unknown): AliasingRow[] } }).structuralColor.runAliasing({ size: 96 }));
-        if (session.pageErrors.length) throw new Error(session.pageErrors.join('; '));
+        if (session && want('aliasing')) aliasing = await session.page.evaluate(() => (window as unknown as { structuralColor: { runAliasing(o: unknown): AliasingRow[] } }).structuralColor.runAliasing({ size: 96 }));
+        if (session?.pageErrors.length) throw new Error(session.pageErrors.join('; '));
       } finally {
-        await session.close();
+        await session?.close();
       }
       if (opts.json) {
-        process.stdout.write(`${JSON.stringify({ results: rows.map(({ mode, size, median_ms, ratio_to_three_physical }) => ({ mode, size, median_ms, ratio_to_three_physical })), structures: structures.map(({ frames: _f, ...r }) => r), aliasing })}\n`);
+        process.stdout.write(`${JSON.stringify({ textures, client: client.map(({ frames: _f, ...r }) => r), results: rows.map(({ mode, size, median_ms, ratio_to_three_physical }) => ({ mode, size, median_ms, ratio_to_three_physical })), structures: structures.map(({ frames: _f, ...r }) => r), aliasing })}\n`);
         return;
       }
-      process.stdout.write('soap bubble: mode                   size   median ms   × three-physical\n');
+      if (textures.length) {
+        process.stdout.write('texture builds (Node, one core): texture                          texels      median ms   target ms\n');
+        for (const t of textures) process.stdout.write(`${t.texture.padEnd(64)} ${t.size.padStart(9)} ${t.median_ms.toFixed(2).padStart(12)} ${(t.target_ms === null ? 'reference' : String(t.target_ms)).padStart(11)}\n`);
+        process.stdout.write('(medians of 9 builds after one untimed; reference builds once)\n\n');
+      }
+      if (client.length) {
+        process.stdout.write('client scene (opaque torus knot, 1 directional + 2 point lights, RoomEnvironment, ACES): row   size   median ms   × three-physical\n');
+        for (const r of client) process.stdout.write(`${r.row.padEnd(40)} ${String(r.size).padStart(5)} ${r.median_ms.toFixed(2).padStart(11)} ${r.ratio_to_three_physical.toFixed(2).padStart(18)}\n`);
+        process.stdout.write(`(${frames} frames per row and size, interleaved; ratio to plain MeshPhysicalMaterial in the same rounds)\n\n`);
+      }
+      if (rows.length) process.stdout.write('soap bubble: mode                   size   median ms   × three-physical\n');
       for (const r of rows) process.stdout.write(`${r.mode.padEnd(36)} ${String(r.size).padStart(5)} ${r.median_ms.toFixed(2).padStart(11)} ${r.ratio_to_three_physical.toFixed(2).padStart(18)}\n`);
-      process.stdout.write(`(${frames} frames per mode and size, interleaved; SwiftShader software WebGL2)\n`);
-      process.stdout.write('\nstructure scenes: scene (amplitudes)    size   median ms   three-physical ms   × three-physical\n');
+      if (rows.length) process.stdout.write(`(${frames} frames per mode and size, interleaved; SwiftShader software WebGL2)\n`);
+      if (structures.length) process.stdout.write('\nstructure scenes: scene (amplitudes)    size   median ms   three-physical ms   × three-physical\n');
       for (const r of structures) process.stdout.write(`${`${r.scene} (${r.amplitudes})`.padEnd(36)} ${String(r.size).padStart(5)} ${r.median_ms.toFixed(2).padStart(11)} ${r.three_physical_ms.toFixed(2).padStart(19)} ${r.ratio_to_three_physical.toFixed(2).padStart(18)}\n`);
-      process.stdout.write('(each scene\'s structural material vs a plain MeshPhysicalMaterial on the same mesh, interleaved)\n');
-      process.stdout.write('\nanti-aliasing: mean ΔE2000 vs 16-spp reference (4×4 supersampled, box-downsampled)\ncase                 size   unfiltered   filtered   pixels\n');
+      if (structures.length) process.stdout.write('(each scene\'s structural material vs a plain MeshPhysicalMaterial on the same mesh, interleaved)\n');
+      if (aliasing.length) process.stdout.write('\nanti-aliasing: mean ΔE2000 vs 16-spp reference (4×4 supersampled, box-downsampled)\ncase                 size   unfiltered   filtered   pixels\n');
       for (const a of aliasing) process.stdout.write(`${a.case.padEnd(20)} ${String(a.size).padStart(5)} ${a.mean_de_unfiltered.toFixed(3).padStart(12)} ${a.mean_de_filtered.toFixed(3).padStart(10)} ${String(a.pixels).padStart(8)}\n`);
     }));
 }

@@ -427,9 +427,21 @@ export interface MultilayerTextureOptions {
 /**
  * Builds the multilayer table R(s, cosθi): u = thickness scale factor s ∈ [0, scaleMax] (every
  * layer's thickness × s; s = 1 is the stack as given), v = cosθi ∈ [0, 1], by the TMM.
- * Colour as in the film table. Cost grows with layers × log₂(repeat) per texel and λ.
+ * Colour as in the film table. Constant indices: through the phase function of each row
+ * (multilayerRowsByPhase: TMM at MULTILAYER_PHASE_SAMPLES points per row, interpolated); a
+ * dispersive stack: the TMM at every texel and wavelength, whose cost grows with
+ * layers × log₂(repeat).
  */
 export function buildMultilayerReflectanceTexture(options: MultilayerTextureOptions): TextureData {
+  return buildMultilayer(options, false);
+}
+
+/** buildMultilayerReflectanceTexture by the TMM at every texel and wavelength: its reference. */
+export function buildMultilayerReflectanceTextureExact(options: MultilayerTextureOptions): TextureData {
+  return buildMultilayer(options, true);
+}
+
+function buildMultilayer(options: MultilayerTextureOptions, exact: boolean): TextureData {
   if (!options || typeof options !== 'object') throw new ParameterError('options', 'must be an object with a stack');
   const stack = checkStack(options.stack, 'stack.');
   const scaleMax = checkNumber('scaleMax', options.scaleMax ?? DEFAULT_MULTILAYER_SCALE_MAX, { min: 0, max: 100, minExclusive: true });
@@ -440,7 +452,8 @@ export function buildMultilayerReflectanceTexture(options: MultilayerTextureOpti
   const transmit = quantity === 'transmittance';
   const { wx, wy, wz } = xyzWeights(illuminant);
   const data = new Float32Array(width * height * 4);
-  for (let j = 0; j < height; j++) {
+  if (!stack.dispersive && !exact) multilayerRowsByPhase(stack, scaleMax, width, height, transmit, wx, wy, wz, data);
+  else for (let j = 0; j < height; j++) {
     const a = stackAngle(stack, j / (height - 1));
     for (let i = 0; i < width; i++) {
       const scale = (i * scaleMax) / (width - 1);
@@ -470,6 +483,65 @@ export function buildMultilayerReflectanceTexture(options: MultilayerTextureOpti
       colourSpace: 'linear sRGB (paper matrix), unclipped; Y of a perfect reflector = 1',
     },
   };
+}
+
+/** Samples of the phase function F(x) per row in multilayerRowsByPhase. */
+export const MULTILAYER_PHASE_SAMPLES = 1536;
+
+/**
+ * The multilayer table of a non-dispersive stack through its phase function: with constant
+ * indices every layer's phase 2π N_j d_j s cosθ_j / λ depends on s and λ only through x = s/λ,
+ * so row j is R(s, λ) = F_j(s/λ), with F_j tabulated by the TMM at MULTILAYER_PHASE_SAMPLES
+ * points of x ∈ [0, scaleMax / λmin] and interpolated by 6-point Lagrange (quintic) interpolation
+ * (an approximation: ΔE2000 ≤ 0.03 against the exact table at every texel for the scenes'
+ * stacks, test/texture-build-accuracy.test.ts). The tristimulus sums are then linear in F:
+ * X(s_i) = Σ_n W_x[i][n] F_j[n], with the weights W (light × interpolation, the same for every
+ * row) built once, so a row costs the TMM at the samples plus one short dot product per texel.
+ */
+const LAGRANGE6 = new Float64Array(6);
+function multilayerRowsByPhase(stack: ReturnType<typeof checkStack>, scaleMax: number, width: number, height: number, transmit: boolean, wx: Float64Array, wy: Float64Array, wz: Float64Array, data: Float32Array): void {
+  const N = MULTILAYER_PHASE_SAMPLES;
+  const dx = scaleMax / WAVELENGTHS_NM[0] / (N - 1);
+  // F[n + 2] = F(n dx) for n = −2 … N + 2 (two nodes of margin each side for the 6-point stencil).
+  const F = new Float64Array(N + 5);
+  // Weights: for texel i, the nodes lo[i] … lo[i] + len[i] − 1 (indices into F), from off[i].
+  const lo = new Int32Array(width), len = new Int32Array(width), off = new Int32Array(width + 1);
+  const uOf = (scale: number, k: number) => (scale / WAVELENGTHS_NM[k]) / dx;
+  for (let i = 0; i < width; i++) {
+    const scale = (i * scaleMax) / (width - 1);
+    const nLo = Math.min(Math.floor(uOf(scale, SAMPLE_COUNT - 1)), N - 2), nHi = Math.min(Math.floor(uOf(scale, 0)), N - 2);
+    lo[i] = nLo; len[i] = nHi - nLo + 6; off[i + 1] = off[i] + len[i];
+  }
+  const Wx = new Float64Array(off[width]), Wy = new Float64Array(off[width]), Wz = new Float64Array(off[width]);
+  let Wsx = 0, Wsy = 0, Wsz = 0;
+  for (let k = 0; k < SAMPLE_COUNT; k++) { Wsx += wx[k]; Wsy += wy[k]; Wsz += wz[k]; }
+  for (let i = 0; i < width; i++) {
+    const scale = (i * scaleMax) / (width - 1);
+    for (let k = 0; k < SAMPLE_COUNT; k++) {
+      const u = uOf(scale, k);
+      const n0 = Math.min(Math.floor(u), N - 2), t = u - n0;
+      // 6-point Lagrange weights at nodes n0 − 2 … n0 + 3 (F indices n0 … n0 + 5)
+      const tm2 = t + 2, tm1 = t + 1, t1 = t - 1, t2 = t - 2, t3 = t - 3;
+      const l = LAGRANGE6;
+      l[0] = (tm1 * t * t1 * t2 * t3) / -120; l[1] = (tm2 * t * t1 * t2 * t3) / 24; l[2] = (tm2 * tm1 * t1 * t2 * t3) / -12;
+      l[3] = (tm2 * tm1 * t * t2 * t3) / 12; l[4] = (tm2 * tm1 * t * t1 * t3) / -24; l[5] = (tm2 * tm1 * t * t1 * t2) / 120;
+      const o = off[i] + (n0 - lo[i]);
+      const a = wx[k], b = wy[k], c = wz[k];
+      for (let q = 0; q < 6; q++) { Wx[o + q] += a * l[q]; Wy[o + q] += b * l[q]; Wz[o + q] += c * l[q]; }
+    }
+  }
+  for (let j = 0; j < height; j++) {
+    const a = stackAngle(stack, j / (height - 1));
+    for (let n = 0; n <= N + 2; n++) F[n + 2] = tmmReflectanceFast(stack, a, 1, n * dx);
+    F[1] = F[3]; F[0] = F[4]; // R is even in x (a negative phase conjugates r)
+    for (let i = 0; i < width; i++) {
+      let X = 0, Y = 0, Z = 0;
+      const o = off[i], f = lo[i], m = len[i];
+      for (let q = 0; q < m; q++) { const r = F[f + q]; X += Wx[o + q] * r; Y += Wy[o + q] * r; Z += Wz[o + q] * r; }
+      if (transmit) { X = Wsx - X; Y = Wsy - Y; Z = Wsz - Z; }
+      writeTexel(data, (j * width + i) * 4, X, Y, Z);
+    }
+  }
 }
 
 /** Result of a lookup-vs-direct measurement. */
