@@ -10,11 +10,13 @@ import { checkInteger } from '../core/errors.js';
 import { openHarnessForCli } from './render.js';
 import { action, parseNumberOption } from './errors.js';
 import { benchTextureBuilds, type TextureBuildRow } from './bench-textures.js';
+import { benchStartup, type StartupRow } from './bench-startup.js';
 import { ParameterError } from '../core/errors.js';
 
 /** Sections of `bench`, in the order they run (--only picks some). */
-export const BENCH_SECTIONS = ['textures', 'client', 'bubble', 'structures', 'aliasing'] as const;
+export const BENCH_SECTIONS = ['textures', 'startup', 'client', 'sliders', 'bubble', 'structures', 'aliasing'] as const;
 type BenchSection = (typeof BENCH_SECTIONS)[number];
+interface SliderRow { case: string; size: number; steps: number; median_ms: number; max_ms: number; max_ratio_to_previous: number; change_median_ms: number; change_max_ms: number; still_median_ms: number }
 interface ClientRow { row: string; family: string; size: number; median_ms: number; ratio_to_three_physical: number; frames: number }
 
 interface BenchOptions { json?: boolean; frames?: string; sizes?: string; only?: string }
@@ -41,10 +43,14 @@ export function registerBench(program: Command): void {
       let aliasing: AliasingRow[] = [];
       let structures: StructureRow[] = [];
       let client: ClientRow[] = [];
-      const browser = only.some((x) => x !== 'textures');
+      let sliders: SliderRow[] = [];
+      // start-up needs fresh pages of its own: before the shared session
+      const startup: StartupRow[] = want('startup') ? await benchStartup('soap-bubble', 512) : [];
+      const browser = only.some((x) => x !== 'textures' && x !== 'startup');
       const session = browser ? await openHarnessForCli() : null;
       try {
         if (session && want('client')) client = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runClientBench(o: unknown): Promise<ClientRow[]> } }).structuralColor.runClientBench(o), { sizes, frames });
+        if (session && want('sliders')) sliders = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runSliderBench(o: unknown): Promise<SliderRow[]> } }).structuralColor.runSliderBench(o), { size: 512, steps: 12 });
         if (session && want('bubble')) rows = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runBench(o: unknown): Promise<Row[]> } }).structuralColor.runBench(o), { sizes, frames });
         if (session && want('structures')) structures = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runStructureBench(o: unknown): Promise<StructureRow[]> } }).structuralColor.runStructureBench(o), { sizes, frames });
         // anti-aliasing error against a 16-spp (4×4 supersampled) reference, 96² (see src/render/bench.ts runAliasing)
@@ -54,7 +60,7 @@ export function registerBench(program: Command): void {
         await session?.close();
       }
       if (opts.json) {
-        process.stdout.write(`${JSON.stringify({ textures, client: client.map(({ frames: _f, ...r }) => r), results: rows.map(({ mode, size, median_ms, ratio_to_three_physical }) => ({ mode, size, median_ms, ratio_to_three_physical })), structures: structures.map(({ frames: _f, ...r }) => r), aliasing })}\n`);
+        process.stdout.write(`${JSON.stringify({ textures, startup, sliders, client: client.map(({ frames: _f, ...r }) => r), results: rows.map(({ mode, size, median_ms, ratio_to_three_physical }) => ({ mode, size, median_ms, ratio_to_three_physical })), structures: structures.map(({ frames: _f, ...r }) => r), aliasing })}\n`);
         return;
       }
       if (textures.length) {
@@ -62,10 +68,20 @@ export function registerBench(program: Command): void {
         for (const t of textures) process.stdout.write(`${t.texture.padEnd(64)} ${t.size.padStart(9)} ${t.median_ms.toFixed(2).padStart(12)} ${(t.target_ms === null ? 'reference' : String(t.target_ms)).padStart(11)}\n`);
         process.stdout.write('(medians of 9 builds after one untimed; reference builds once)\n\n');
       }
+      if (startup.length) {
+        process.stdout.write('start-up (soap bubble, 512²; each in a fresh page)                        ms\n');
+        for (const t of startup) process.stdout.write(`${t.what.padEnd(64)} ${t.ms.toFixed(1).padStart(9)}\n`);
+        process.stdout.write('\n');
+      }
       if (client.length) {
         process.stdout.write('client scene (opaque torus knot, 1 directional + 2 point lights, RoomEnvironment, ACES): row   size   median ms   × three-physical\n');
         for (const r of client) process.stdout.write(`${r.row.padEnd(40)} ${String(r.size).padStart(5)} ${r.median_ms.toFixed(2).padStart(11)} ${r.ratio_to_three_physical.toFixed(2).padStart(18)}\n`);
         process.stdout.write(`(${frames} frames per row and size, interleaved; ratio to plain MeshPhysicalMaterial in the same rounds)\n\n`);
+      }
+      if (sliders.length) {
+        process.stdout.write('live sliders (client scene 512², one step per frame): case   steps   frame median ms   max ms   max × previous   change median / max ms   still frame ms\n');
+        for (const r of sliders) process.stdout.write(`${r.case.padEnd(42)} ${String(r.steps).padStart(5)} ${r.median_ms.toFixed(1).padStart(10)} ${r.max_ms.toFixed(1).padStart(9)} ${r.max_ratio_to_previous.toFixed(2).padStart(9)} ${`${r.change_median_ms.toFixed(1)} / ${r.change_max_ms.toFixed(1)}`.padStart(16)} ${r.still_median_ms.toFixed(1).padStart(10)}\n`);
+        process.stdout.write('(a frame = the change (texture rebuild, upload, new material) + the draw)\n\n');
       }
       if (rows.length) process.stdout.write('soap bubble: mode                   size   median ms   × three-physical\n');
       for (const r of rows) process.stdout.write(`${r.mode.padEnd(36)} ${String(r.size).padStart(5)} ${r.median_ms.toFixed(2).padStart(11)} ${r.ratio_to_three_physical.toFixed(2).padStart(18)}\n`);

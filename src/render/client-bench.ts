@@ -91,16 +91,6 @@ export const CLIENT_BENCH_ROWS: ClientBenchRow[] = [
  * same interleaved rounds: e.g. structural colour through MeshPhysicalMaterial.
  */
 export const CLIENT_BENCH_EXTRA_ROWS: ClientBenchRow[] = [];
-const unf = (row: string) => (i: ClientBenchInputs) => { const r = CLIENT_BENCH_ROWS.find((x) => x.name === row)!.create(i); (r.material as any).filterOpd = false; return r; };
-const noEnv = (row: string) => (i: ClientBenchInputs) => { const r = CLIENT_BENCH_ROWS.find((x) => x.name === row)!.create(i); (r.material as any).envMap = null; return r; };
-CLIENT_BENCH_EXTRA_ROWS.push(
-  { name: 'X film paper per-light unfiltered', family: 'x', create: unf('film paper, per-light OPD') },
-  { name: 'X film physical per-light unfiltered', family: 'x', create: unf('film physical, per-light OPD') },
-  { name: 'X film physical mirror unfiltered', family: 'x', create: unf('film physical, mirrorLights') },
-  { name: 'X cd unfiltered', family: 'x', create: unf('cd') },
-  { name: 'X morpho unfiltered', family: 'x', create: unf('morpho-wing') },
-  { name: 'X film paper per-light no env', family: 'x', create: noEnv('film paper, per-light OPD') },
-);
 
 let knot: { scene: THREE.Scene; camera: THREE.PerspectiveCamera; mesh: THREE.Mesh } | null = null;
 

@@ -84,17 +84,24 @@ export function sharedReflectanceData(): TextureData {
   return reflectanceCache;
 }
 
+/** Lights whose R(Δ, m) stays cached (oldest dropped first). */
+const REFLECTANCE_LIGHT_CACHE = 8;
 const reflectanceByLight = new Map<string, TextureData>();
 /**
  * The paper's reflectance texture R(Δ, m) built under a light spectrum (the 'exact' light path,
- * issue 4 item 4), ~0.4–0.7 s on first use per light, then cached for the page: switching the
- * light back is free. 'E' is the shared texture above.
+ * issue 4 item 4), ~10 ms on first use per light, then cached for the last REFLECTANCE_LIGHT_CACHE
+ * lights: switching back among them is free. 'E' is the shared texture above.
  */
 export function sharedReflectanceFor(illuminant: string): TextureData {
   const name = parseIlluminant(illuminant, 'illuminant').name;
   if (name === 'E') return sharedReflectanceData();
   let t = reflectanceByLight.get(name);
-  if (!t) { t = buildReflectanceTexture({ illuminant: name }); reflectanceByLight.set(name, t); }
+  if (!t) {
+    t = buildReflectanceTexture({ illuminant: name });
+    // a bounded cache: a dragged temperature slider makes a new light per step (3 MB each)
+    if (reflectanceByLight.size >= REFLECTANCE_LIGHT_CACHE) reflectanceByLight.delete(reflectanceByLight.keys().next().value as string);
+    reflectanceByLight.set(name, t);
+  }
   return t;
 }
 

@@ -48,7 +48,7 @@ export interface PhysicalFilmOptions extends PhysicalFilmMaterialOptions {
 
 const filmTextures = new Map<string, TextureData>();
 /**
- * A cached Fresnel film texture (~0.5 s to build, once per film, light and quantity per page):
+ * A cached Fresnel film texture (~2–20 ms to build, once per film, light and quantity per page):
  * the light-path switch and repeated materials never rebuild it.
  */
 export function physicalFilmTexture(o: { nFilm: number | DispersiveIndex; nOutside: number; nSubstrate: IndexOrMaterial; opdMaxNm: number; illuminant: string; quantity: TextureQuantity }): TextureData {
@@ -165,7 +165,7 @@ const MULTILAYER_SCALE_SAMPLES = 129;
 const MULTILAYER_COS_SAMPLES = 128;
 
 const multilayerTextures = new Map<string, TextureData>();
-/** The stack's R(s, cosθi) by the transfer-matrix method, cached per stack and light (~0.5 s to build). */
+/** The stack's R(s, cosθi) by the transfer-matrix method, cached per stack and light (~30 ms to build, a dispersive stack ~0.5 s). */
 export function physicalMultilayerTexture(stack: MultilayerStack, illuminant: string): TextureData {
   const ill = parseIlluminant(illuminant, 'illuminant').name;
   // a dispersive index is keyed by its (catalogue) name

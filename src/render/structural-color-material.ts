@@ -147,6 +147,9 @@ export function maxMicroFactor(t: TextureData): number {
   return f;
 }
 const mapMaxCache = new WeakMap<TextureData, number>();
+/** GPU copies of reflectance textures a material keeps (light and table switches are free within it). */
+const REFLECTANCE_GPU_CACHE = 4;
+
 /** Largest value of a global map's R channel (the factor it can multiply a scale by). */
 function mapMax(t: TextureData): number {
   let m = mapMaxCache.get(t);
@@ -324,10 +327,25 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   private bindReflectance(): void {
     const t = this._reflectance, u = this.uniforms;
     let g = this._reflectanceGpu.get(t);
+    const hasIntegral = t.uAxis.quantity === 'opd_nm' && t.uAxis.min === 0;
+    if (!g && this._reflectanceGpu.size >= REFLECTANCE_GPU_CACHE) {
+      // A slider drag (light, film, substrate): re-upload the oldest copy of the same size in
+      // place (same GPU texture, new texels) instead of allocating one more.
+      for (const [old, copy] of this._reflectanceGpu) {
+        const oldHasIntegral = copy.i !== copy.r;
+        if (old.width !== t.width || old.height !== t.height || oldHasIntegral !== hasIntegral) continue;
+        this._reflectanceGpu.delete(old);
+        copy.r.image.data = t.data; copy.r.needsUpdate = true;
+        if (hasIntegral) { copy.i.image.data = integralOf(t).data; copy.i.needsUpdate = true; }
+        g = copy;
+        this._reflectanceGpu.set(t, g);
+        break;
+      }
+    }
     if (!g) {
       const r = toDataTexture(t);
       // the integral only exists for an OPD axis from 0 (every reflectance texture the renderer builds)
-      const i = t.uAxis.quantity === 'opd_nm' && t.uAxis.min === 0 ? toDataTexture(integralOf(t)) : r;
+      const i = hasIntegral ? toDataTexture(integralOf(t)) : r;
       g = { r, i };
       this._reflectanceGpu.set(t, g);
     }

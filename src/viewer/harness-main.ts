@@ -5,8 +5,10 @@
 import * as harness from '../render/harness.js';
 import { runAliasing, runBench, runStructureBench } from '../render/bench.js';
 import { runClientBench } from '../render/client-bench.js';
+import { profileFilmChange, profileLightChange, runSliderBench } from '../render/slider-bench.js';
+import { startupProfile } from '../render/startup-bench.js';
 import * as pageExtras from '../render/three-iridescence-readback.js';
 import * as gltfPage from '../render/gltf-harness.js';
 
-const api = { ...harness, ...pageExtras, ...gltfPage, runBench, runStructureBench, runAliasing, runClientBench, ready: true };
+const api = { ...harness, ...pageExtras, ...gltfPage, runBench, runStructureBench, runAliasing, runClientBench, runSliderBench, profileLightChange, profileFilmChange, startupProfile, ready: true };
 (window as unknown as { structuralColor: typeof api }).structuralColor = api;

@@ -15,7 +15,11 @@ const fpsEl = document.getElementById('fps')!;
 const statusEl = document.getElementById('status')!;
 const status = (text: string, error = false) => { statusEl.textContent = text; statusEl.className = error ? 'error' : ''; };
 
+/** Start-up times (ms since navigation start, performance.now), read by `bench`. */
+const startup: Record<string, number> = { scriptStart: performance.now() };
+(window as unknown as { structuralColorStartup: Record<string, number> }).structuralColorStartup = startup;
 const ctx = createRenderContext(canvas, { antialias: true, preserveDrawingBuffer: false });
+startup.contextReady = performance.now(); // renderer + RoomEnvironment PMREM
 const renderer = ctx.renderer;
 renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
 
@@ -44,7 +48,9 @@ function applyParams(p: Partial<SceneParams>): void {
 function loadScene(name: SceneName): void {
   if (current) current.dispose();
   controls?.dispose();
+  const t0 = performance.now();
   current = SCENES[name](ctx);
+  if (startup.sceneBuildMs === undefined) startup.sceneBuildMs = performance.now() - t0; // textures and materials of the first scene
   Object.assign(params, current.defaults);
   placeCamera(current.camera, current.target, current.distance, current.defaultAzimuthDeg, current.defaultElevationDeg);
   controls = new OrbitControls(current.camera, canvas);
@@ -132,9 +138,18 @@ let frames = 0, last = performance.now();
 function tick(): void {
   requestAnimationFrame(tick);
   if (!current) return;
+  if (startup.firstFrame !== undefined && startup.secondFrameMs === undefined) startup.secondFrameStart = performance.now();
   controls?.update();
   if (ui.compareLights) renderSplit(current);
   else renderer.render(current.scene, current.camera);
+  if (startup.firstFrame === undefined) {
+    // wait for the frame (a 1-pixel read) so the figure includes the GPU work and shader compilation
+    renderer.getContext().readPixels(0, 0, 1, 1, renderer.getContext().RGBA, renderer.getContext().UNSIGNED_BYTE, new Uint8Array(4));
+    startup.firstFrame = performance.now();
+  } else if (startup.secondFrameMs === undefined) {
+    renderer.getContext().readPixels(0, 0, 1, 1, renderer.getContext().RGBA, renderer.getContext().UNSIGNED_BYTE, new Uint8Array(4));
+    startup.secondFrameMs = performance.now() - startup.secondFrameStart;
+  }
   frames++;
   const now = performance.now();
   if (now - last > 500) { fpsEl.textContent = `${((frames * 1000) / (now - last)).toFixed(1)} fps`; frames = 0; last = now; }

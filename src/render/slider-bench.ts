@@ -1,0 +1,181 @@
+/**
+ * Live-slider benchmark: a scripted drag of one parameter, one step per frame, on the client
+ * bench's torus knot (client-bench.ts). Each frame's time includes the change (texture rebuild,
+ * upload, new material) and the draw; the figure of merit is the largest ratio of a frame to
+ * the frame before it (the first step is compared with an unchanged frame); the change's own
+ * time (before the draw) is reported too, as it does not depend on the rasteriser's load.
+ * Cases: the blackbody temperature on the exact light path (R(Δ, m) rebuilt per step), the
+ * film index and the substrate index of a physical film (R(Δ, cosθi) rebuilt, new material),
+ * one layer's thickness of a physical multilayer (R(s, cosθi) rebuilt, new material).
+ */
+import * as THREE from 'three';
+import { checkInteger, type MultilayerStack } from '../core/index.js';
+import { clientBenchScene } from './client-bench.js';
+import { renderContext } from './harness.js';
+import { createPhysicalFilmMaterial, createPhysicalMultilayerMaterial } from './physical-structures.js';
+import { thicknessMapData } from './scenes/index.js';
+import type { StructuralColorMaterial } from './structural-color-material.js';
+import { createThinFilmMaterial } from './structures.js';
+import { sharedReflectanceFor } from './gpu-textures.js';
+
+export interface SliderBenchResult {
+  case: string;
+  size: number;
+  steps: number;
+  /** Median frame time while dragging, ms. */
+  median_ms: number;
+  max_ms: number;
+  /** Largest frame time / previous frame time over the drag. */
+  max_ratio_to_previous: number;
+  /** Median and largest time of the change itself (rebuild, upload, new material), before the draw, ms. */
+  change_median_ms: number;
+  change_max_ms: number;
+  /** Median frame without a change (same material, before the drag), ms. */
+  still_median_ms: number;
+}
+
+interface SliderCase {
+  name: string;
+  /** The material before the drag. */
+  start(): THREE.Material;
+  /** Applies step i (0 … steps − 1); returns the material to draw (the same or a new one). */
+  step(m: THREE.Material, i: number): THREE.Material;
+}
+
+function median(a: number[]): number {
+  const s = [...a].sort((x, y) => x - y);
+  const n = s.length;
+  return n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2;
+}
+
+const BEETLE: MultilayerStack = { nOutside: 1, layers: [{ n: 1.55, thicknessNm: 90 }, { n: 1.68, thicknessNm: 78 }], repeat: 12, nSubstrate: 1.55 };
+
+export async function runSliderBench(options: { size?: number; steps?: number } = {}): Promise<SliderBenchResult[]> {
+  const size = checkInteger('size', options.size ?? 512, 16, 4096);
+  const steps = checkInteger('steps', options.steps ?? 12, 2, 1000);
+  const ctx = renderContext();
+  const r = ctx.renderer;
+  const gl = r.getContext();
+  const px = new Uint8Array(4);
+  const sync = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  const { scene, camera, mesh } = clientBenchScene(ctx);
+  const map = thicknessMapData('drainage');
+  const physical = (nFilm: number, nSubstrate: number) => createPhysicalFilmMaterial({ nFilm, nSubstrate, thicknessMap: map, thicknessMaxNm: 1400, opdMaxNm: 5000, illuminant: 'D65', envMap: ctx.envMap });
+  const swap = (m: THREE.Material, next: THREE.Material) => { if (next !== m) m.dispose(); return next; };
+  const cases: SliderCase[] = [
+    {
+      name: 'blackbody temperature, film exact light',
+      start: () => { const m = createThinFilmMaterial({ thicknessMap: map, envMap: ctx.envMap, illuminant: 'blackbody:2000' }); m.lightPath = 'exact'; return m; },
+      step: (m, i) => { (m as StructuralColorMaterial).illuminant = `blackbody:${2000 + 137 * (i + 1)}`; return m; },
+    },
+    { name: 'n_film, physical film on 1.5', start: () => physical(1.33, 1.5), step: (m, i) => swap(m, physical(1.33 + 0.013 * (i + 1), 1.5)) },
+    { name: 'n_substrate, physical film 1.33', start: () => physical(1.33, 1.5), step: (m, i) => swap(m, physical(1.33, 1.5 + 0.07 * (i + 1))) },
+    {
+      name: 'layer thickness, physical multilayer',
+      start: () => createPhysicalMultilayerMaterial({ stack: BEETLE, envMap: ctx.envMap, illuminant: 'D65' }),
+      step: (m, i) => swap(m, createPhysicalMultilayerMaterial({ stack: { ...BEETLE, layers: [{ n: 1.55, thicknessNm: 90 + 1.5 * (i + 1) }, BEETLE.layers[1]] }, envMap: ctx.envMap, illuminant: 'D65' })),
+    },
+  ];
+  const keep = mesh.material;
+  const results: SliderBenchResult[] = [];
+  r.setSize(size, size, false);
+  try {
+    for (const c of cases) {
+      let m = c.start();
+      mesh.material = m;
+      r.compile(scene, camera);
+      for (let i = 0; i < 2; i++) { r.render(scene, camera); sync(); }
+      const still: number[] = [];
+      let t0 = 0;
+      for (let i = 0; i < 3; i++) { t0 = performance.now(); r.render(scene, camera); sync(); still.push(performance.now() - t0); }
+      let prev = still[still.length - 1];
+      const times: number[] = [], changes: number[] = [];
+      let maxRatio = 0;
+      for (let i = 0; i < steps; i++) {
+        t0 = performance.now();
+        m = c.step(m, i);
+        changes.push(performance.now() - t0);
+        mesh.material = m;
+        r.render(scene, camera); sync();
+        const t = performance.now() - t0;
+        maxRatio = Math.max(maxRatio, t / prev);
+        times.push(t); prev = t;
+        await new Promise((res) => setTimeout(res, 0));
+      }
+      m.dispose();
+      results.push({ case: c.name, size, steps, median_ms: Math.round(median(times) * 10) / 10, max_ms: Math.round(Math.max(...times) * 10) / 10, max_ratio_to_previous: Math.round(maxRatio * 1000) / 1000,
+        change_median_ms: Math.round(median(changes) * 10) / 10, change_max_ms: Math.round(Math.max(...changes) * 10) / 10, still_median_ms: Math.round(median(still) * 10) / 10 });
+    }
+  } finally {
+    mesh.material = keep;
+  }
+  return results;
+}
+
+/** Splits one light change on the exact path into its parts (ms): texture build, material update, first draw, next draw. */
+export function profileLightChange(options: { size?: number; temperatureK?: number } = {}): Record<string, number> {
+  const size = checkInteger('size', options.size ?? 256, 16, 4096);
+  const ctx = renderContext();
+  const r = ctx.renderer;
+  const gl = r.getContext();
+  const px = new Uint8Array(4);
+  const sync = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  const { scene, camera, mesh } = clientBenchScene(ctx);
+  r.setSize(size, size, false);
+  const m = createThinFilmMaterial({ thicknessMap: thicknessMapData('drainage'), envMap: ctx.envMap, illuminant: 'D65' });
+  m.lightPath = 'exact';
+  const keep = mesh.material;
+  mesh.material = m;
+  r.render(scene, camera); sync();
+  r.render(scene, camera); sync();
+  const light = `blackbody:${options.temperatureK ?? 3210}`;
+  let t = performance.now();
+  sharedReflectanceFor(light);
+  const build = performance.now() - t;
+  t = performance.now();
+  m.illuminant = light;
+  const update = performance.now() - t;
+  t = performance.now();
+  r.render(scene, camera); sync();
+  const first = performance.now() - t;
+  t = performance.now();
+  r.render(scene, camera); sync();
+  const next = performance.now() - t;
+  mesh.material = keep;
+  m.dispose();
+  return { build_ms: build, material_update_ms: update, first_draw_ms: first, next_draw_ms: next };
+}
+
+/** Splits one n_film change of a physical film (a new material) into its parts (ms). */
+export function profileFilmChange(options: { size?: number; nFilm?: number } = {}): Record<string, number> {
+  const size = checkInteger('size', options.size ?? 256, 16, 4096);
+  const ctx = renderContext();
+  const r = ctx.renderer;
+  const gl = r.getContext();
+  const px = new Uint8Array(4);
+  const sync = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  const { scene, camera, mesh } = clientBenchScene(ctx);
+  r.setSize(size, size, false);
+  const map = thicknessMapData('drainage');
+  const make = (nFilm: number) => createPhysicalFilmMaterial({ nFilm, nSubstrate: 1.5, thicknessMap: map, thicknessMaxNm: 1400, opdMaxNm: 5000, illuminant: 'D65', envMap: ctx.envMap });
+  const a = make(1.33);
+  const keep = mesh.material;
+  mesh.material = a;
+  r.render(scene, camera); sync();
+  r.render(scene, camera); sync();
+  const programs = r.info.programs?.length ?? 0;
+  let t = performance.now();
+  const b = make(options.nFilm ?? 1.377);
+  const create = performance.now() - t;
+  mesh.material = b;
+  t = performance.now();
+  r.render(scene, camera); sync();
+  const first = performance.now() - t;
+  t = performance.now();
+  r.render(scene, camera); sync();
+  const next = performance.now() - t;
+  const newPrograms = (r.info.programs?.length ?? 0) - programs;
+  mesh.material = keep;
+  a.dispose(); b.dispose();
+  return { create_ms: create, first_draw_ms: first, next_draw_ms: next, new_programs: newPrograms };
+}
