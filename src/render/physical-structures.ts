@@ -12,7 +12,7 @@
  */
 import {
   buildConstantOpdTables, buildMultilayerReflectanceTexture, type MultilayerStack,
-  buildFresnelFilmReflectanceTexture, buildThinFilmOpdTables, checkIndexOrMaterial, checkNumber, indexAtReference, indexLabel, isDispersive, parseIlluminant,
+  buildFresnelFilmReflectanceTexture, buildThinFilmOpdTables, checkIndexOrMaterial, checkStack, checkNumber, indexAtReference, indexLabel, isDispersive, parseIlluminant,
   DEFAULT_FRESNEL_OPD_MAX_NM, DISPERSION_REFERENCE_WAVELENGTH_NM, ParameterError, type DispersiveIndex, type IndexOrMaterial, type TextureData, type TextureQuantity,
 } from '../core/index.js';
 import { maxMicroFactor, StructuralColorMaterial, type LightPath, type StructuralColorMaterialOptions } from './structural-color-material.js';
@@ -188,7 +188,7 @@ export function physicalMultilayerTexture(stack: MultilayerStack, illuminant: st
 export function createPhysicalMultilayerMaterial(o: PhysicalMultilayerOptions): StructuralColorMaterial {
   if (!o || !o.stack || !Array.isArray(o.stack.layers)) throw new ParameterError('stack', 'must be a multilayer stack {layers: [{n, thicknessNm}, …], repeat, nSubstrate, nOutside}');
   const s = checkNumber('thicknessScale', o.thicknessScale ?? 1, { min: 0, max: MULTILAYER_SCALE_MAX, minExclusive: true });
-  physicalMultilayerTexture(o.stack, 'E'); // validates the stack before a material exists
+  checkStack(o.stack, 'stack.'); // validates the stack before a material exists (its table is built for the chosen light only)
   return new StructuralColorMaterial({
     components: [{ tables: buildConstantOpdTables(0.5, 0.5), scaleNm: s, axis: 'tangent', waves: 1, useGlobalMap: false }],
     reflectanceSource: (illuminant) => physicalMultilayerTexture(o.stack, illuminant),

@@ -61,7 +61,10 @@ export async function runSliderBench(options: { size?: number; steps?: number } 
   const { scene, camera, mesh } = clientBenchScene(ctx);
   const map = thicknessMapData('drainage');
   const physical = (nFilm: number, nSubstrate: number) => createPhysicalFilmMaterial({ nFilm, nSubstrate, thicknessMap: map, thicknessMaxNm: 1400, opdMaxNm: 5000, illuminant: 'D65', envMap: ctx.envMap });
-  const swap = (m: THREE.Material, next: THREE.Material) => { if (next !== m) m.dispose(); return next; };
+  // the replaced material is disposed after the new one's first draw: disposing it first would
+  // release the shared shader program, and the new material would compile it again
+  let retired: THREE.Material | null = null;
+  const swap = (m: THREE.Material, next: THREE.Material) => { if (next !== m) retired = m; return next; };
   const cases: SliderCase[] = [
     {
       name: 'blackbody temperature, film exact light',
@@ -98,6 +101,7 @@ export async function runSliderBench(options: { size?: number; steps?: number } 
         mesh.material = m;
         r.render(scene, camera); sync();
         const t = performance.now() - t0;
+        if (retired) { (retired as THREE.Material).dispose(); retired = null; }
         maxRatio = Math.max(maxRatio, t / prev);
         times.push(t); prev = t;
         await new Promise((res) => setTimeout(res, 0));
