@@ -72,7 +72,7 @@ export {
 // ── The paper's textures (textures/) ────────────────────────────────────────────────────────
 export { axisValue, sampleBilinear, type TextureAxis, type TextureData } from './textures/texture-data.js';
 export {
-  DEFAULT_OPD_MAX_NM, DEFAULT_MAX_WAVES, DEFAULT_OPD_SAMPLES, buildReflectanceTexture, type ReflectanceTextureOptions,
+  DEFAULT_OPD_MAX_NM, DEFAULT_MAX_WAVES, DEFAULT_OPD_SAMPLES, buildReflectanceTexture, buildReflectanceTextureExact, type ReflectanceTextureOptions,
 } from './textures/reflectance-texture.js';
 export {
   buildThinFilmOpdTables, buildGratingOpdTables, buildConstantOpdTables, microOpdPerNm, type MicroOpdTables, type MicroTableSize,
@@ -88,5 +88,6 @@ export {
   TEXTURE_QUANTITIES, FRESNEL_FILM_REFERENCE_WAVELENGTH_NM, DEFAULT_FRESNEL_OPD_MAX_NM, DEFAULT_FRESNEL_OPD_SAMPLES, DEFAULT_FRESNEL_COS_SAMPLES,
   DEFAULT_MULTILAYER_SCALE_MAX, DEFAULT_MULTILAYER_SCALE_SAMPLES, DEFAULT_MULTILAYER_COS_SAMPLES,
   buildFresnelFilmReflectanceTexture, buildMultilayerReflectanceTexture, fresnelFilmThicknessNm,
+  buildFresnelFilmReflectanceTextureExact, buildMultilayerReflectanceTextureExact,
   type TextureQuantity, type FresnelFilmTextureOptions, type MultilayerTextureOptions,
 } from './textures/fresnel-texture.js';

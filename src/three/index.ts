@@ -36,7 +36,7 @@ export {
 
 // ── Textures: THREE.Texture in, DataTexture out ─────────────────────────────────────────────
 export { globalMapFromTexture, microOpdTableFromTexture, type MicroOpdTablesInput } from './texture-input.js';
-export { toDataTexture } from './gpu-textures.js';
+export { toDataTexture, sharedReflectanceFor } from './gpu-textures.js';
 
 // ── glTF (KHR_materials_iridescence) ────────────────────────────────────────────────────────
 export {

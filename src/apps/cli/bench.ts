@@ -9,8 +9,17 @@ import type { Command } from 'commander';
 import { checkInteger } from '../../core/index.js';
 import { openHarnessForCli } from './render.js';
 import { action, parseNumberOption } from './errors.js';
+import { benchTextureBuilds, type TextureBuildRow } from './bench-textures.js';
+import { benchStartup, type StartupRow } from './bench-startup.js';
+import { ParameterError } from '../../core/index.js';
 
-interface BenchOptions { json?: boolean; frames?: string; sizes?: string }
+/** Sections of `bench`, in the order they run (--only picks some). */
+export const BENCH_SECTIONS = ['textures', 'startup', 'client', 'sliders', 'bubble', 'structures', 'aliasing'] as const;
+type BenchSection = (typeof BENCH_SECTIONS)[number];
+interface SliderRow { case: string; size: number; steps: number; median_ms: number; max_ms: number; max_ratio_to_previous: number; change_median_ms: number; change_max_ms: number; still_median_ms: number }
+interface ClientRow { row: string; family: string; size: number; median_ms: number; ratio_to_three_physical: number; frames: number }
+
+interface BenchOptions { json?: boolean; frames?: string; sizes?: string; only?: string }
 interface Row { mode: string; size: number; median_ms: number; ratio_to_three_physical: number; frames: number }
 interface AliasingRow { case: string; size: number; mean_de_unfiltered: number; mean_de_filtered: number; pixels: number }
 interface StructureRow { scene: string; amplitudes: string; size: number; median_ms: number; three_physical_ms: number; ratio_to_three_physical: number; frames: number }
@@ -22,33 +31,65 @@ export function registerBench(program: Command): void {
     .option('--json', 'print {"results":[{mode,size,median_ms,ratio_to_three_physical}],"structures":[{scene,amplitudes,size,median_ms,three_physical_ms,ratio_to_three_physical}],"aliasing":[{case,size,mean_de_unfiltered,mean_de_filtered,pixels}]}')
     .option('--frames <n>', 'timed frames per mode and size, 3 … 1000 (default 15)')
     .option('--sizes <list>', 'comma-separated square sizes in px (default 512,1024)')
+    .option('--only <sections>', `comma-separated sections to run, of ${BENCH_SECTIONS.join(', ')} (default all)`)
     .action(action(async (opts: BenchOptions) => {
       const frames = checkInteger('--frames', parseNumberOption('--frames', opts.frames) ?? 15, 3, 1000);
       const sizes = (opts.sizes ?? '512,1024').split(',').map((t) => checkInteger('--sizes', parseNumberOption('--sizes', t), 16, 4096));
-      const session = await openHarnessForCli();
-      let rows: Row[];
-      let aliasing: AliasingRow[];
-      let structures: StructureRow[];
+      const only = (opts.only ?? BENCH_SECTIONS.join(',')).split(',').map((t) => t.trim());
+      for (const t of only) if (!(BENCH_SECTIONS as readonly string[]).includes(t)) throw new ParameterError('--only', `must be a comma-separated list of ${BENCH_SECTIONS.join(', ')}, got ${JSON.stringify(t)}`);
+      const want = (x: BenchSection) => only.includes(x);
+      const textures: TextureBuildRow[] = want('textures') ? benchTextureBuilds(9, 1) : [];
+      let rows: Row[] = [];
+      let aliasing: AliasingRow[] = [];
+      let structures: StructureRow[] = [];
+      let client: ClientRow[] = [];
+      let sliders: SliderRow[] = [];
+      // start-up needs fresh pages of its own: before the shared session
+      const startup: StartupRow[] = want('startup') ? await benchStartup('soap-bubble', 512) : [];
+      const browser = only.some((x) => x !== 'textures' && x !== 'startup');
+      const session = browser ? await openHarnessForCli() : null;
       try {
-        rows = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runBench(o: unknown): Promise<Row[]> } }).structuralColor.runBench(o), { sizes, frames });
-        structures = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runStructureBench(o: unknown): Promise<StructureRow[]> } }).structuralColor.runStructureBench(o), { sizes, frames });
+        if (session && want('client')) client = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runClientBench(o: unknown): Promise<ClientRow[]> } }).structuralColor.runClientBench(o), { sizes, frames });
+        if (session && want('sliders')) sliders = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runSliderBench(o: unknown): Promise<SliderRow[]> } }).structuralColor.runSliderBench(o), { size: 512, steps: 12 });
+        if (session && want('bubble')) rows = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runBench(o: unknown): Promise<Row[]> } }).structuralColor.runBench(o), { sizes, frames });
+        if (session && want('structures')) structures = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runStructureBench(o: unknown): Promise<StructureRow[]> } }).structuralColor.runStructureBench(o), { sizes, frames });
         // anti-aliasing error against a 16-spp (4×4 supersampled) reference, 96² (see src/render/bench.ts runAliasing)
-        aliasing = await session.page.evaluate(() => (window as unknown as { structuralColor: { runAliasing(o: unknown): AliasingRow[] } }).structuralColor.runAliasing({ size: 96 }));
-        if (session.pageErrors.length) throw new Error(session.pageErrors.join('; '));
+        if (session && want('aliasing')) aliasing = await session.page.evaluate(() => (window as unknown as { structuralColor: { runAliasing(o: unknown): AliasingRow[] } }).structuralColor.runAliasing({ size: 96 }));
+        if (session?.pageErrors.length) throw new Error(session.pageErrors.join('; '));
       } finally {
-        await session.close();
+        await session?.close();
       }
       if (opts.json) {
-        process.stdout.write(`${JSON.stringify({ results: rows.map(({ mode, size, median_ms, ratio_to_three_physical }) => ({ mode, size, median_ms, ratio_to_three_physical })), structures: structures.map(({ frames: _f, ...r }) => r), aliasing })}\n`);
+        process.stdout.write(`${JSON.stringify({ textures, startup, sliders, client: client.map(({ frames: _f, ...r }) => r), results: rows.map(({ mode, size, median_ms, ratio_to_three_physical }) => ({ mode, size, median_ms, ratio_to_three_physical })), structures: structures.map(({ frames: _f, ...r }) => r), aliasing })}\n`);
         return;
       }
-      process.stdout.write('soap bubble: mode                   size   median ms   × three-physical\n');
+      if (textures.length) {
+        process.stdout.write('texture builds (Node, one core): texture                          texels      median ms   target ms\n');
+        for (const t of textures) process.stdout.write(`${t.texture.padEnd(64)} ${t.size.padStart(9)} ${t.median_ms.toFixed(2).padStart(12)} ${(t.target_ms === null ? 'reference' : String(t.target_ms)).padStart(11)}\n`);
+        process.stdout.write('(medians of 9 builds after one untimed; reference builds once)\n\n');
+      }
+      if (startup.length) {
+        process.stdout.write('start-up (soap bubble, 512²; each in a fresh page)                        ms\n');
+        for (const t of startup) process.stdout.write(`${t.what.padEnd(64)} ${t.ms.toFixed(1).padStart(9)}\n`);
+        process.stdout.write('\n');
+      }
+      if (client.length) {
+        process.stdout.write('client scene (opaque torus knot, 1 directional + 2 point lights, RoomEnvironment, ACES): row   size   median ms   × three-physical\n');
+        for (const r of client) process.stdout.write(`${r.row.padEnd(40)} ${String(r.size).padStart(5)} ${r.median_ms.toFixed(2).padStart(11)} ${r.ratio_to_three_physical.toFixed(2).padStart(18)}\n`);
+        process.stdout.write(`(${frames} frames per row and size, interleaved; ratio to plain MeshPhysicalMaterial in the same rounds)\n\n`);
+      }
+      if (sliders.length) {
+        process.stdout.write('live sliders (client scene 512², one step per frame): case   steps   frame median ms   max ms   max × previous   change median / max ms   still frame ms\n');
+        for (const r of sliders) process.stdout.write(`${r.case.padEnd(42)} ${String(r.steps).padStart(5)} ${r.median_ms.toFixed(1).padStart(10)} ${r.max_ms.toFixed(1).padStart(9)} ${r.max_ratio_to_previous.toFixed(2).padStart(9)} ${`${r.change_median_ms.toFixed(1)} / ${r.change_max_ms.toFixed(1)}`.padStart(16)} ${r.still_median_ms.toFixed(1).padStart(10)}\n`);
+        process.stdout.write('(a frame = the change (texture rebuild, upload, new material) + the draw)\n\n');
+      }
+      if (rows.length) process.stdout.write('soap bubble: mode                   size   median ms   × three-physical\n');
       for (const r of rows) process.stdout.write(`${r.mode.padEnd(36)} ${String(r.size).padStart(5)} ${r.median_ms.toFixed(2).padStart(11)} ${r.ratio_to_three_physical.toFixed(2).padStart(18)}\n`);
-      process.stdout.write(`(${frames} frames per mode and size, interleaved; SwiftShader software WebGL2)\n`);
-      process.stdout.write('\nstructure scenes: scene (amplitudes)    size   median ms   three-physical ms   × three-physical\n');
+      if (rows.length) process.stdout.write(`(${frames} frames per mode and size, interleaved; SwiftShader software WebGL2)\n`);
+      if (structures.length) process.stdout.write('\nstructure scenes: scene (amplitudes)    size   median ms   three-physical ms   × three-physical\n');
       for (const r of structures) process.stdout.write(`${`${r.scene} (${r.amplitudes})`.padEnd(36)} ${String(r.size).padStart(5)} ${r.median_ms.toFixed(2).padStart(11)} ${r.three_physical_ms.toFixed(2).padStart(19)} ${r.ratio_to_three_physical.toFixed(2).padStart(18)}\n`);
-      process.stdout.write('(each scene\'s structural material vs a plain MeshPhysicalMaterial on the same mesh, interleaved)\n');
-      process.stdout.write('\nanti-aliasing: mean ΔE2000 vs 16-spp reference (4×4 supersampled, box-downsampled)\ncase                 size   unfiltered   filtered   pixels\n');
+      if (structures.length) process.stdout.write('(each scene\'s structural material vs a plain MeshPhysicalMaterial on the same mesh, interleaved)\n');
+      if (aliasing.length) process.stdout.write('\nanti-aliasing: mean ΔE2000 vs 16-spp reference (4×4 supersampled, box-downsampled)\ncase                 size   unfiltered   filtered   pixels\n');
       for (const a of aliasing) process.stdout.write(`${a.case.padEnd(20)} ${String(a.size).padStart(5)} ${a.mean_de_unfiltered.toFixed(3).padStart(12)} ${a.mean_de_filtered.toFixed(3).padStart(10)} ${String(a.pixels).padStart(8)}\n`);
     }));
 }

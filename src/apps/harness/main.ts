@@ -4,8 +4,11 @@
  */
 import * as harness from './harness.js';
 import { runAliasing, runBench, runStructureBench } from './bench.js';
+import { runClientBench } from './client-bench.js';
+import { profileFilmChange, profileLightChange, runSliderBench } from './slider-bench.js';
+import { startupProfile } from './startup-bench.js';
 import * as pageExtras from './three-iridescence-readback.js';
 import * as gltfPage from './gltf-harness.js';
 
-const api = { ...harness, ...pageExtras, ...gltfPage, runBench, runStructureBench, runAliasing, ready: true };
+const api = { ...harness, ...pageExtras, ...gltfPage, runBench, runStructureBench, runAliasing, runClientBench, runSliderBench, profileLightChange, profileFilmChange, startupProfile, ready: true };
 (window as unknown as { structuralColor: typeof api }).structuralColor = api;

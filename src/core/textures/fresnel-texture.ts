@@ -34,7 +34,7 @@
  * Approximations: bilinear interpolation between texels (its error is measured by
  * `measureFresnelFilmTexture` / `measureMultilayerTexture` in ΔE2000).
  */
-import { linearSRGBToXYZ, spectrumToXYZ, xyzToLinearSRGB, xyzWeights, type Vec3 } from '../colour/colorimetry.js';
+import { linearSRGBToXYZ, spectrumToXYZ, XYZ_TO_LINEAR_SRGB, xyzToLinearSRGB, xyzWeights, type Vec3 } from '../colour/colorimetry.js';
 import { deltaE2000, xyzToLab } from '../colour/colour-difference.js';
 import { formatComplexIndex, type Complex } from '../optics/complex.js';
 import {
@@ -45,6 +45,7 @@ import { checkChoice, checkInteger, checkNumber, ParameterError } from '../error
 import { interfaceAmplitudes, nCosTheta } from '../optics/fresnel.js';
 import { parseIlluminant, type Illuminant } from '../colour/illuminants.js';
 import { checkStack, stackAngle, tmmPowerRaw, tmmReflectanceFast, type MultilayerStack } from '../optics/multilayer.js';
+import { tabulateSpectralExponential } from '../colour/spectral-fourier.js';
 import { SAMPLE_COUNT, WAVELENGTHS_NM } from '../colour/spectral-grid.js';
 import { sampleBilinear, type TextureData } from './texture-data.js';
 import { checkIndex } from '../optics/thin-film.js';
@@ -134,7 +135,147 @@ function writeTexel(data: Float32Array, o: number, x: number, y: number, z: numb
 }
 
 /**
+ * Builds the film table R(Δ, cosθi) described in the file comment. Constant indices: through
+ * the Fourier series of the Airy reflectance in the film phase φ = 2πΔ/λ (airyFourierCoefficients),
+ * R = a₀ + 2 Re Σ_{d≥1} a_d e^{idφ}, so each tristimulus value of texel (Δ, cosθi) is
+ * a₀ W + 2 Re Σ_d a_d E(dΔ) with E the spectral exponential sum of spectral-fourier.ts,
+ * tabulated once per light; the series is cut where its tail is below AIRY_SERIES_TAIL (rows
+ * whose |r₁₂ r₂₃| is too close to 1 for AIRY_SERIES_MAX_TERMS terms, near grazing on a metal,
+ * take the exact sum). Dispersive film or substrate: the exact per-wavelength sum of
+ * buildFresnelFilmReflectanceTextureExact. Same table as the exact build within ΔE2000 0.05 at
+ * every texel (test/texture-build-accuracy.test.ts).
+ */
+export function buildFresnelFilmReflectanceTexture(options: FresnelFilmTextureOptions = {}): TextureData {
+  const c = checkFilmTextureOptions(options);
+  if (c.nFilmD || c.nSubstrateD) return buildDispersiveFilmTexture(c);
+  const { wx, wy, wz } = xyzWeights(c.illuminant);
+  let Wx = 0, Wy = 0, Wz = 0;
+  for (let k = 0; k < SAMPLE_COUNT; k++) { Wx += wx[k]; Wy += wy[k]; Wz += wz[k]; }
+  const data = new Float32Array(c.width * c.height * 4);
+  const n0: Complex = { re: c.nOutside, im: 0 }, nf: Complex = { re: c.nFilm, im: 0 };
+  const transmit = c.quantity === 'transmittance';
+  const rows: (AiryFourierSeries | null)[] = [];
+  let maxTerms = 0;
+  for (let j = 0; j < c.height; j++) {
+    if (j === 0) { rows.push(null); continue; }
+    const cosThetaI = j / (c.height - 1);
+    const nSin = c.nOutside * Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI));
+    const i12 = interfaceAmplitudes(n0, nf, nSin), i23 = interfaceAmplitudes(nf, c.nSubstrate, nSin);
+    const series = airyFourierCoefficients(i12.rs, i23.rs, i12.rp, i23.rp);
+    rows.push(series);
+    if (series) maxTerms = Math.max(maxTerms, series.terms);
+  }
+  const stepNm = c.opdMaxNm / (c.width - 1);
+  const E = tabulateSpectralExponential(wx, wy, wz, stepNm, maxTerms * (c.width - 1) + 1);
+  const M = XYZ_TO_LINEAR_SRGB;
+  for (let j = 0; j < c.height; j++) {
+    const series = rows[j];
+    if (j > 0 && !series) { exactFilmRow(c, j, wx, wy, wz, data); continue; }
+    for (let i = 0; i < c.width; i++) {
+      let X: number, Y: number, Z: number;
+      if (!series) { X = Wx; Y = Wy; Z = Wz; } // cosθi = 0: grazing incidence, R = 1 (as in the exact table)
+      else {
+        const { re, im, terms } = series;
+        X = re[0] * Wx; Y = re[0] * Wy; Z = re[0] * Wz;
+        const v = E.values;
+        for (let d = 1; d <= terms; d++) {
+          const n = d * i * 6, ar = 2 * re[d], ai = 2 * im[d];
+          X += ar * v[n] - ai * v[n + 1]; Y += ar * v[n + 2] - ai * v[n + 3]; Z += ar * v[n + 4] - ai * v[n + 5];
+        }
+      }
+      if (transmit) { X = Wx - X; Y = Wy - Y; Z = Wz - Z; }
+      const o = (j * c.width + i) * 4;
+      data[o] = M[0] * X + M[1] * Y + M[2] * Z; data[o + 1] = M[3] * X + M[4] * Y + M[5] * Z; data[o + 2] = M[6] * X + M[7] * Y + M[8] * Z; data[o + 3] = Y;
+    }
+  }
+  return filmTextureData(c, data);
+}
+
+/** Largest number of Fourier terms of a row before it takes the exact sum. */
+export const AIRY_SERIES_MAX_TERMS = 256;
+/** Bound on the dropped tail Σ_{d>D} 2|a_d| of the Airy Fourier series (reflectance units). */
+export const AIRY_SERIES_TAIL = 1e-6;
+
+/** Unpolarised Airy reflectance as a Fourier series in the film phase: a_0 … a_terms (complex). */
+export interface AiryFourierSeries { readonly re: Float64Array; readonly im: Float64Array; readonly terms: number }
+
+/**
+ * Fourier coefficients of the unpolarised Airy reflectance R(φ) = ½ Σ_{s,p} |r(φ)|²,
+ * r = (r₁₂ + r₂₃ z) / (1 + r₁₂ r₂₃ z), z = e^{iφ} (φ real: constant, transparent film):
+ * with g = −r₁₂ r₂₃ and K = r₂₃ (1 − r₁₂²), r = r₁₂ + Σ_{q≥1} K g^{q−1} z^q (|g| < 1), hence
+ *   R = a₀ + 2 Re Σ_{d≥1} a_d z^d,  a₀ = |r₁₂|² + |K|² / (1 − |g|²),
+ *   a_d = K g^{d−1} r̄₁₂ + |K|² g^d / (1 − |g|²)   (geometrically falling as |g|^d),
+ * averaged over s and p. The series is cut at the first D where the bound on the tail,
+ * 2 (|K| |r₁₂| + |K|² |g| / (1 − |g|²)) |g|^D / (1 − |g|), is below AIRY_SERIES_TAIL.
+ * Returns null when a polarisation needs more than AIRY_SERIES_MAX_TERMS terms or |g| ≥ 1.
+ */
+export function airyFourierCoefficients(r12s: Complex, r23s: Complex, r12p: Complex, r23p: Complex): AiryFourierSeries | null {
+  const pols = [[r12s, r23s], [r12p, r23p]] as const;
+  let terms = 0;
+  for (const [r12, r23] of pols) {
+    const gAbs = Math.hypot(r12.re * r23.re - r12.im * r23.im, r12.re * r23.im + r12.im * r23.re);
+    if (!(gAbs < 1)) return null;
+    const kAbs = Math.hypot(r23.re, r23.im) * Math.hypot(1 - (r12.re * r12.re - r12.im * r12.im), -2 * r12.re * r12.im);
+    const scale = (2 * (kAbs * Math.hypot(r12.re, r12.im) + (kAbs * kAbs * gAbs) / (1 - gAbs * gAbs))) / (1 - gAbs);
+    let d = 0, tail = scale;
+    while (tail >= AIRY_SERIES_TAIL && d <= AIRY_SERIES_MAX_TERMS) { d++; tail *= gAbs; }
+    if (d > AIRY_SERIES_MAX_TERMS) return null;
+    terms = Math.max(terms, d);
+  }
+  const re = new Float64Array(terms + 1), im = new Float64Array(terms + 1);
+  for (const [r12, r23] of pols) {
+    const gr = -(r12.re * r23.re - r12.im * r23.im), gi = -(r12.re * r23.im + r12.im * r23.re);
+    const oneMinusR12sqR = 1 - (r12.re * r12.re - r12.im * r12.im), oneMinusR12sqI = -2 * r12.re * r12.im;
+    const kr = r23.re * oneMinusR12sqR - r23.im * oneMinusR12sqI, ki = r23.re * oneMinusR12sqI + r23.im * oneMinusR12sqR;
+    const k2 = kr * kr + ki * ki, g2 = gr * gr + gi * gi;
+    const geo = k2 / (1 - g2);
+    re[0] += 0.5 * (r12.re * r12.re + r12.im * r12.im + geo);
+    // K r̄₁₂ and g^{d−1}, g^d by recurrence.
+    const kcr = kr * r12.re + ki * r12.im, kci = ki * r12.re - kr * r12.im;
+    let pr = 1, pi = 0; // g^{d−1}
+    for (let d = 1; d <= terms; d++) {
+      const qr = pr * gr - pi * gi, qi = pr * gi + pi * gr; // g^d
+      re[d] += 0.5 * (kcr * pr - kci * pi + geo * qr);
+      im[d] += 0.5 * (kcr * pi + kci * pr + geo * qi);
+      pr = qr; pi = qi;
+    }
+  }
+  return { re, im, terms };
+}
+
+/** One row j > 0 of the constant-index film table by the exact Airy sum (rows where the series is too long). */
+function exactFilmRow(c: CheckedFilmTexture, j: number, wx: Float64Array, wy: Float64Array, wz: Float64Array, data: Float32Array): void {
+  const n0: Complex = { re: c.nOutside, im: 0 }, nf: Complex = { re: c.nFilm, im: 0 };
+  const transmit = c.quantity === 'transmittance';
+  const cosThetaI = j / (c.height - 1);
+  const nSin = c.nOutside * Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI));
+  const i12 = interfaceAmplitudes(n0, nf, nSin), i23 = interfaceAmplitudes(nf, c.nSubstrate, nSin);
+  const pols = [[i12.rs, i23.rs], [i12.rp, i23.rp]] as const;
+  for (let i = 0; i < c.width; i++) {
+    const opdNm = (i * c.opdMaxNm) / (c.width - 1);
+    let X = 0, Y = 0, Z = 0;
+    for (let k = 0; k < SAMPLE_COUNT; k++) {
+      const phi = (opdNm * 2 * Math.PI) / WAVELENGTHS_NM[k];
+      const er = Math.cos(phi), ei = Math.sin(phi);
+      let R = 0;
+      for (let p = 0; p < 2; p++) {
+        const r12 = pols[p][0], r23 = pols[p][1];
+        const ar = r23.re * er - r23.im * ei, ai = r23.re * ei + r23.im * er;
+        const numR = r12.re + ar, numI = r12.im + ai;
+        const denR = 1 + r12.re * ar - r12.im * ai, denI = r12.re * ai + r12.im * ar;
+        R += (numR * numR + numI * numI) / (denR * denR + denI * denI);
+      }
+      R *= 0.5;
+      if (transmit) R = 1 - R;
+      X += R * wx[k]; Y += R * wy[k]; Z += R * wz[k];
+    }
+    writeTexel(data, (j * c.width + i) * 4, X, Y, Z);
+  }
+}
+
+/**
  * Builds the film table R(Δ, cosθi) described in the file comment, by the exact Airy sum
+ * (the reference of buildFresnelFilmReflectanceTexture)
  * (both polarisations, all multiple reflections, phase shifts) on the 1 nm grid. The Fresnel
  * coefficients of each row are computed once (constant indices; a dispersive film or substrate
  * takes the dispersive loop, with the coefficients of each row and wavelength computed once);
@@ -142,7 +283,7 @@ function writeTexel(data: Float32Array, o: number, x: number, y: number, z: numb
  * (dispersive film: φ = 2πΔ q_f(λ) / (q_f,ref λ), q_f = N_f cosθ_f, complex where the film
  * absorbs), inlined in real arithmetic.
  */
-export function buildFresnelFilmReflectanceTexture(options: FresnelFilmTextureOptions = {}): TextureData {
+export function buildFresnelFilmReflectanceTextureExact(options: FresnelFilmTextureOptions = {}): TextureData {
   const c = checkFilmTextureOptions(options);
   if (c.nFilmD || c.nSubstrateD) return buildDispersiveFilmTexture(c);
   const { wx, wy, wz } = xyzWeights(c.illuminant);
@@ -286,9 +427,21 @@ export interface MultilayerTextureOptions {
 /**
  * Builds the multilayer table R(s, cosθi): u = thickness scale factor s ∈ [0, scaleMax] (every
  * layer's thickness × s; s = 1 is the stack as given), v = cosθi ∈ [0, 1], by the TMM.
- * Colour as in the film table. Cost grows with layers × log₂(repeat) per texel and λ.
+ * Colour as in the film table. Constant indices: through the phase function of each row
+ * (multilayerRowsByPhase: TMM at MULTILAYER_PHASE_SAMPLES points per row, interpolated); a
+ * dispersive stack: the TMM at every texel and wavelength, whose cost grows with
+ * layers × log₂(repeat).
  */
 export function buildMultilayerReflectanceTexture(options: MultilayerTextureOptions): TextureData {
+  return buildMultilayer(options, false);
+}
+
+/** buildMultilayerReflectanceTexture by the TMM at every texel and wavelength: its reference. */
+export function buildMultilayerReflectanceTextureExact(options: MultilayerTextureOptions): TextureData {
+  return buildMultilayer(options, true);
+}
+
+function buildMultilayer(options: MultilayerTextureOptions, exact: boolean): TextureData {
   if (!options || typeof options !== 'object') throw new ParameterError('options', 'must be an object with a stack');
   const stack = checkStack(options.stack, 'stack.');
   const scaleMax = checkNumber('scaleMax', options.scaleMax ?? DEFAULT_MULTILAYER_SCALE_MAX, { min: 0, max: 100, minExclusive: true });
@@ -299,7 +452,8 @@ export function buildMultilayerReflectanceTexture(options: MultilayerTextureOpti
   const transmit = quantity === 'transmittance';
   const { wx, wy, wz } = xyzWeights(illuminant);
   const data = new Float32Array(width * height * 4);
-  for (let j = 0; j < height; j++) {
+  if (!stack.dispersive && !exact) multilayerRowsByPhase(stack, scaleMax, width, height, transmit, wx, wy, wz, data);
+  else for (let j = 0; j < height; j++) {
     const a = stackAngle(stack, j / (height - 1));
     for (let i = 0; i < width; i++) {
       const scale = (i * scaleMax) / (width - 1);
@@ -329,6 +483,65 @@ export function buildMultilayerReflectanceTexture(options: MultilayerTextureOpti
       colourSpace: 'linear sRGB (paper matrix), unclipped; Y of a perfect reflector = 1',
     },
   };
+}
+
+/** Samples of the phase function F(x) per row in multilayerRowsByPhase. */
+export const MULTILAYER_PHASE_SAMPLES = 1536;
+
+/**
+ * The multilayer table of a non-dispersive stack through its phase function: with constant
+ * indices every layer's phase 2π N_j d_j s cosθ_j / λ depends on s and λ only through x = s/λ,
+ * so row j is R(s, λ) = F_j(s/λ), with F_j tabulated by the TMM at MULTILAYER_PHASE_SAMPLES
+ * points of x ∈ [0, scaleMax / λmin] and interpolated by 6-point Lagrange (quintic) interpolation
+ * (an approximation: ΔE2000 ≤ 0.03 against the exact table at every texel for the scenes'
+ * stacks, test/texture-build-accuracy.test.ts). The tristimulus sums are then linear in F:
+ * X(s_i) = Σ_n W_x[i][n] F_j[n], with the weights W (light × interpolation, the same for every
+ * row) built once, so a row costs the TMM at the samples plus one short dot product per texel.
+ */
+const LAGRANGE6 = new Float64Array(6);
+function multilayerRowsByPhase(stack: ReturnType<typeof checkStack>, scaleMax: number, width: number, height: number, transmit: boolean, wx: Float64Array, wy: Float64Array, wz: Float64Array, data: Float32Array): void {
+  const N = MULTILAYER_PHASE_SAMPLES;
+  const dx = scaleMax / WAVELENGTHS_NM[0] / (N - 1);
+  // F[n + 2] = F(n dx) for n = −2 … N + 2 (two nodes of margin each side for the 6-point stencil).
+  const F = new Float64Array(N + 5);
+  // Weights: for texel i, the nodes lo[i] … lo[i] + len[i] − 1 (indices into F), from off[i].
+  const lo = new Int32Array(width), len = new Int32Array(width), off = new Int32Array(width + 1);
+  const uOf = (scale: number, k: number) => (scale / WAVELENGTHS_NM[k]) / dx;
+  for (let i = 0; i < width; i++) {
+    const scale = (i * scaleMax) / (width - 1);
+    const nLo = Math.min(Math.floor(uOf(scale, SAMPLE_COUNT - 1)), N - 2), nHi = Math.min(Math.floor(uOf(scale, 0)), N - 2);
+    lo[i] = nLo; len[i] = nHi - nLo + 6; off[i + 1] = off[i] + len[i];
+  }
+  const Wx = new Float64Array(off[width]), Wy = new Float64Array(off[width]), Wz = new Float64Array(off[width]);
+  let Wsx = 0, Wsy = 0, Wsz = 0;
+  for (let k = 0; k < SAMPLE_COUNT; k++) { Wsx += wx[k]; Wsy += wy[k]; Wsz += wz[k]; }
+  for (let i = 0; i < width; i++) {
+    const scale = (i * scaleMax) / (width - 1);
+    for (let k = 0; k < SAMPLE_COUNT; k++) {
+      const u = uOf(scale, k);
+      const n0 = Math.min(Math.floor(u), N - 2), t = u - n0;
+      // 6-point Lagrange weights at nodes n0 − 2 … n0 + 3 (F indices n0 … n0 + 5)
+      const tm2 = t + 2, tm1 = t + 1, t1 = t - 1, t2 = t - 2, t3 = t - 3;
+      const l = LAGRANGE6;
+      l[0] = (tm1 * t * t1 * t2 * t3) / -120; l[1] = (tm2 * t * t1 * t2 * t3) / 24; l[2] = (tm2 * tm1 * t1 * t2 * t3) / -12;
+      l[3] = (tm2 * tm1 * t * t2 * t3) / 12; l[4] = (tm2 * tm1 * t * t1 * t3) / -24; l[5] = (tm2 * tm1 * t * t1 * t2) / 120;
+      const o = off[i] + (n0 - lo[i]);
+      const a = wx[k], b = wy[k], c = wz[k];
+      for (let q = 0; q < 6; q++) { Wx[o + q] += a * l[q]; Wy[o + q] += b * l[q]; Wz[o + q] += c * l[q]; }
+    }
+  }
+  for (let j = 0; j < height; j++) {
+    const a = stackAngle(stack, j / (height - 1));
+    for (let n = 0; n <= N + 2; n++) F[n + 2] = tmmReflectanceFast(stack, a, 1, n * dx);
+    F[1] = F[3]; F[0] = F[4]; // R is even in x (a negative phase conjugates r)
+    for (let i = 0; i < width; i++) {
+      let X = 0, Y = 0, Z = 0;
+      const o = off[i], f = lo[i], m = len[i];
+      for (let q = 0; q < m; q++) { const r = F[f + q]; X += Wx[o + q] * r; Y += Wy[o + q] * r; Z += Wz[o + q] * r; }
+      if (transmit) { X = Wsx - X; Y = Wsy - Y; Z = Wsz - Z; }
+      writeTexel(data, (j * width + i) * 4, X, Y, Z);
+    }
+  }
 }
 
 /** Result of a lookup-vs-direct measurement. */
