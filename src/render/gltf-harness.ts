@@ -12,6 +12,7 @@ import { checkGlError } from './environment.js';
 import { renderContext } from './harness.js';
 import { loadIridescentGltf, type GltfIridescenceOptions } from './gltf-iridescence.js';
 import { gltfScene } from './gltf-viewer.js';
+import { loadStructuralGltf } from './gltf-structural-plugin.js';
 import { placeCamera } from './scenes/index.js';
 import { checkInteger } from '../core/index.js';
 import { StructuralColorMaterial } from './structural-color-material.js';
@@ -147,14 +148,14 @@ export async function renderGltfMeshPatch(b64: string, meshName: string, thetaDe
 }
 
 /**
- * Renders an asset as the viewer shows it (gltf-viewer.ts: room environment, one directional
- * light, camera fitted to the bounds) to a PNG, base64 — the page side of a future
- * `render --gltf FILE.glb`.
+ * Renders an asset as the viewer shows it (gltf-viewer.ts: loaded with the structural-colour
+ * GLTFLoader plugin, room environment, one directional light, camera fitted to the bounds) to a
+ * PNG, base64: the page side of `render --gltf FILE.glb`.
  */
 export async function renderGltf(b64: string, o: { width?: number; height?: number; illuminant?: string; cameraAzimuthDeg?: number; cameraElevationDeg?: number } = {}): Promise<{ pngBase64: string; width: number; height: number; notes: string[]; errors: string[] }> {
   const w = checkInteger('width', o.width ?? 512, 16, 4096), h = checkInteger('height', o.height ?? 512, 16, 4096);
   const c = renderContext();
-  const r = await loadIridescentGltf(fromB64(b64), { envMap: c.envMap, illuminant: o.illuminant });
+  const r = await loadStructuralGltf(fromB64(b64), { illuminant: o.illuminant });
   const v = gltfScene(c, r, 'asset');
   try {
     c.renderer.setSize(w, h, false);

@@ -1,18 +1,19 @@
 /**
  * The viewer's glTF entry (issue 4, item 7): a chosen or dropped .glb/.gltf becomes a scene
- * the viewer shows like its own (StructuralScene), with the asset's iridescent materials
- * replaced by StructuralColorMaterial in physical mode (gltf-iridescence.ts). Lights: one
+ * the viewer shows like its own (StructuralScene), loaded through GLTFLoader with the
+ * structural-colour plugin (gltf-structural-plugin.ts): iridescent materials keep three.js's
+ * physical shading and every glTF property, with our thin film as their specular reflectance. Lights: one
  * directional light from the camera's upper left and the shared room environment (plain PBR
  * materials see it as scene.environment; the film materials get it as envMap).
  */
 import * as THREE from 'three';
 import type { RenderContext } from './environment.js';
-import { loadIridescentGltf, type GltfIridescenceResult } from './gltf-iridescence.js';
+import { loadStructuralGltf, structuresUnder } from './gltf-structural-plugin.js';
 import { DEFAULT_PARAMS, type SceneName, type SceneParams, type StructuralScene } from './scenes/index.js';
 import type { StructuralColorMaterial } from './structural-color-material.js';
 
 /** Wraps a loaded asset as a StructuralScene; only the light spectrum of the scene parameters applies to it. */
-export function gltfScene(ctx: RenderContext, r: GltfIridescenceResult, fileName: string): StructuralScene & { notes: string[] } {
+export function gltfScene(ctx: RenderContext, r: { scene: THREE.Object3D; notes: string[] }, fileName: string): StructuralScene & { notes: string[] } {
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(0x202020);
   scene.environment = ctx.envMap;
@@ -29,6 +30,8 @@ export function gltfScene(ctx: RenderContext, r: GltfIridescenceResult, fileName
     const m = (o as THREE.Mesh).material;
     for (const x of Array.isArray(m) ? m : m ? [m] : []) if ((x as StructuralColorMaterial).isShaderMaterial && !materials.includes(x as StructuralColorMaterial) && 'globalMap' in x) materials.push(x as StructuralColorMaterial);
   });
+  // the films of StructuralPhysicalMaterials (the glTF plugin's): their structure materials take the light spectrum
+  for (const s of structuresUnder(r.scene)) if (!materials.includes(s)) materials.push(s);
   const params: SceneParams = { ...DEFAULT_PARAMS };
   return {
     name: `gltf:${fileName}` as SceneName, scene, camera, target, distance: radius * 2.8, defaultAzimuthDeg: 30, defaultElevationDeg: 20,
@@ -41,6 +44,7 @@ export function gltfScene(ctx: RenderContext, r: GltfIridescenceResult, fileName
     },
     setMaterialOverride() { /* the benchmark does not run on assets */ },
     dispose() {
+      for (const s of structuresUnder(r.scene)) s.dispose();
       r.scene.traverse((o) => { const m = o as THREE.Mesh; if (m.isMesh) { m.geometry.dispose(); for (const x of Array.isArray(m.material) ? m.material : [m.material]) x.dispose(); } });
     },
   };
@@ -49,7 +53,7 @@ export function gltfScene(ctx: RenderContext, r: GltfIridescenceResult, fileName
 /** Reads a File and loads it (errors: GltfIridescenceError / ParameterError naming the problem). */
 export async function loadGltfFile(ctx: RenderContext, file: File, illuminant?: string): Promise<StructuralScene & { notes: string[] }> {
   const bytes = await file.arrayBuffer();
-  const r = await loadIridescentGltf(bytes, { envMap: ctx.envMap, illuminant });
+  const r = await loadStructuralGltf(bytes, { illuminant });
   return gltfScene(ctx, r, file.name);
 }
 

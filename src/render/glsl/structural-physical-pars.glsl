@@ -1,0 +1,26 @@
+// structural-physical-pars.glsl — what StructuralPhysicalMaterial inserts into three.js's
+// physical fragment shader before lights_physical_pars_fragment: the structure's uniforms and
+// GLSL (the same chunks StructuralColorMaterial uses) and the per-pixel state and functions
+// the patched three.js chunks call (structuralSetup, structuralLightReflectance, structuralEnvF0).
+#include "uniforms.glsl"
+#include "structural-pbr-uniforms.glsl"
+#include "surface-frame.glsl"
+#include "uv-tangent-frame.glsl"
+#include "structure-direction.glsl"
+#include "global-value.glsl"
+#include "component-texels.glsl"
+#include "micro-opd-decode.glsl"
+#include "structure-opd-from-texels.glsl"
+#include "light-opd.glsl"
+#include "opd-footprint.glsl"
+#include "reflectance-lookup.glsl"
+#include "spectral-reflectance.glsl"
+#include "intensity-lookup.glsl"
+#include "structure-colour.glsl"
+#include "light-colour.glsl"
+#include "fresnel-to-f0.glsl"
+#include "structural-tint.glsl"
+#include "structural-pbr-state.glsl"
+#include "structural-setup.glsl"
+#include "structural-light-reflectance.glsl"
+#include "structural-env-f0.glsl"

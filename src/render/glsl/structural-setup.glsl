@@ -1,0 +1,31 @@
+// structuralSetup — once per pixel, before three.js's lights: the frame (N = three.js's shading
+// normal, normal maps included; V = the view direction; p = the view-space position), the eye's
+// texels, and the structure's reflectance F in the mirror direction reflect(−V, N) relative to a
+// white reflector (× uWhiteInv: Δ = 0 of a one-wave structure is F = 1), the F0 the environment
+// BRDF takes (fresnelToF0 at N·V), the blend weight and the direct tint (structuralTint of
+// three.js's blended specular colour). Derivatives (footprint, uv frame): uniform control flow.
+void structuralSetup( vec3 N, vec3 V, vec3 p, vec3 specularBlended ) {
+	scN = N;
+#ifdef ISOTROPIC_STRUCTURE
+	scT = vec3( 0.0 );
+	scB = vec3( 0.0 );
+#else
+	scT = structureDirection( N, p, scB );
+#endif
+	scG = globalValue( vScUv );
+	componentTexels( V, N, scT, scB, scE0, scE1 );
+#ifdef ISOTROPIC_STRUCTURE
+	vec4 mirrorOpd = structureOpdFromTexels( scE0, scE1, scE0, scE1, scG );
+#else
+	vec4 mirrorOpd = lightOpd( reflect( - V, N ), N, scT, scB, scE0, scE1, scG );
+#endif
+	scFootprint = opdFootprint( mirrorOpd );
+	float cosV = clamp( dot( N, V ), 0.0, 1.0 );
+	scMirrorF = max( structureColour( mirrorOpd, cosV, scFootprint ), 0.0 ) * uWhiteInv;
+	scMirrorF0 = fresnelToF0( scMirrorF, cosV );
+	scStrength = clamp( uStructureStrength, 0.0, 1.0 );
+#ifdef USE_STRUCTURE_STRENGTH_MAP
+	scStrength *= texture( uStructureStrengthMap, vScUv ).r;
+#endif
+	scTintDirect = structuralTint( specularBlended );
+}

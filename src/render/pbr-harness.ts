@@ -1,0 +1,252 @@
+/**
+ * Page functions of the physical-shading tests (window.structuralColor): assets built in the
+ * page with three.js's GLTFExporter (normal-mapped rough dielectric, normal-mapped metal,
+ * skinned mesh posed by a bone, morph target at weight 1, InstancedMesh of 50 bubbles, a
+ * shadow-casting object over a plane), loaded back twice — by a plain GLTFLoader (three.js's
+ * MeshPhysicalMaterial) and through StructuralColorGLTFPlugin — and rendered alike into a float
+ * target (linear sRGB, alpha = coverage); and a compact disc on a RingGeometry with the
+ * circular direction. Images cross the page boundary as plain number arrays (≤ 256²).
+ */
+import * as THREE from 'three';
+import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
+import { GLTFLoader, type GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { checkInteger } from '../core/index.js';
+import { checkGlError } from './environment.js';
+import { renderContext } from './harness.js';
+import { StructuralColorGLTFPlugin, structuresUnder } from './gltf-structural-plugin.js';
+import { StructuralPhysicalMaterial, type StructureDirection } from './structural-physical-material.js';
+import { createCompactDiscMaterial } from './structures.js';
+
+export const PBR_ASSETS = ['rough-dielectric', 'metal', 'skinned', 'morph', 'instanced', 'shadow'] as const;
+export type PbrAsset = (typeof PBR_ASSETS)[number];
+
+/** A tangent-space normal map of sinusoidal bumps (n × n texels, `waves` periods each way), on a canvas. */
+function bumpNormalMap(n = 64, waves = 6, amp = 0.6): THREE.Texture {
+  const canvas = document.createElement('canvas');
+  canvas.width = canvas.height = n;
+  const g2 = canvas.getContext('2d')!;
+  const img = g2.createImageData(n, n);
+  const px = img.data;
+  for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
+    const a = (2 * Math.PI * waves * i) / n, b = (2 * Math.PI * waves * j) / n;
+    const dx = -amp * Math.cos(a) * Math.sin(b), dy = -amp * Math.sin(a) * Math.cos(b);
+    const l = Math.hypot(dx, dy, 1);
+    const o = 4 * (j * n + i);
+    px[o] = Math.round((dx / l * 0.5 + 0.5) * 255); px[o + 1] = Math.round((dy / l * 0.5 + 0.5) * 255); px[o + 2] = Math.round((1 / l * 0.5 + 0.5) * 255); px[o + 3] = 255;
+  }
+  g2.putImageData(img, 0, 0);
+  // a canvas texture: GLTFExporter draws normal maps through a 2D canvas
+  const t = new THREE.CanvasTexture(canvas);
+  t.wrapS = t.wrapT = THREE.RepeatWrapping;
+  t.colorSpace = THREE.NoColorSpace;
+  return t;
+}
+
+/** A uniform thickness texture (G = g/255; R, B decoys). */
+function thicknessTexture(g: number): THREE.DataTexture {
+  const px = new Uint8Array(4 * 4 * 4);
+  for (let i = 0; i < 16; i++) { px[4 * i] = 0; px[4 * i + 1] = g; px[4 * i + 2] = 255; px[4 * i + 3] = 255; }
+  const t = new THREE.DataTexture(px, 4, 4, THREE.RGBAFormat);
+  t.needsUpdate = true;
+  return t;
+}
+
+function filmMaterial(o: { color: number; metalness: number; roughness: number; thicknessG: number; normalMap?: boolean }): THREE.MeshPhysicalMaterial {
+  return new THREE.MeshPhysicalMaterial({
+    color: o.color, metalness: o.metalness, roughness: o.roughness, ior: 1.5,
+    normalMap: o.normalMap ? bumpNormalMap() : null,
+    iridescence: 1, iridescenceIOR: 1.4, iridescenceThicknessRange: [0, 500], iridescenceThicknessMap: thicknessTexture(o.thicknessG),
+  });
+}
+
+/** The test asset's scene (before export). thicknessG: the film's thickness texture value (0: no film thickness). */
+function assetScene(kind: PbrAsset, thicknessG: number): THREE.Scene {
+  const scene = new THREE.Scene();
+  if (kind === 'rough-dielectric' || kind === 'metal') {
+    const metal = kind === 'metal';
+    const m = new THREE.Mesh(new THREE.TorusGeometry(0.7, 0.3, 32, 64), filmMaterial({ color: metal ? 0xffc860 : 0x202020, metalness: metal ? 1 : 0, roughness: metal ? 0.3 : 0.45, thicknessG, normalMap: true }));
+    m.rotation.x = -0.5;
+    scene.add(m);
+  } else if (kind === 'skinned') {
+    const geo = new THREE.CylinderGeometry(0.25, 0.25, 2, 24, 16);
+    const pos = geo.attributes.position;
+    const idx: number[] = [], wts: number[] = [];
+    for (let i = 0; i < pos.count; i++) { const w = Math.min(1, Math.max(0, (pos.getY(i) + 0.2) / 0.6)); idx.push(0, 1, 0, 0); wts.push(1 - w, w, 0, 0); }
+    geo.setAttribute('skinIndex', new THREE.Uint16BufferAttribute(idx, 4));
+    geo.setAttribute('skinWeight', new THREE.Float32BufferAttribute(wts, 4));
+    const root = new THREE.Bone(); root.position.y = -1;
+    const tip = new THREE.Bone(); tip.position.y = 1.1;
+    root.add(tip);
+    const mesh = new THREE.SkinnedMesh(geo, filmMaterial({ color: 0x303030, metalness: 0, roughness: 0.3, thicknessG }));
+    mesh.add(root);
+    mesh.bind(new THREE.Skeleton([root, tip]));
+    tip.rotation.z = 1.0; // the pose: the upper half bent by the tip bone
+    scene.add(mesh);
+  } else if (kind === 'morph') {
+    const geo = new THREE.SphereGeometry(0.8, 48, 24);
+    const p = geo.attributes.position;
+    const target = new Float32Array(p.count * 3);
+    for (let i = 0; i < p.count; i++) { const x = p.getX(i), y = p.getY(i), z = p.getZ(i); target[3 * i] = x * 0.6; target[3 * i + 1] = y * 0.5; target[3 * i + 2] = z * 0.6; }
+    geo.morphAttributes.position = [new THREE.Float32BufferAttribute(target, 3)];
+    const mesh = new THREE.Mesh(geo, filmMaterial({ color: 0x303030, metalness: 0, roughness: 0.25, thicknessG }));
+    mesh.updateMorphTargets();
+    mesh.morphTargetInfluences![0] = 1; // a stretched sphere (×1.6 in x and z, ×1.5 in y)
+    scene.add(mesh);
+  } else if (kind === 'instanced') {
+    const mesh = new THREE.InstancedMesh(new THREE.SphereGeometry(0.18, 24, 12), filmMaterial({ color: 0x000000, metalness: 0, roughness: 0.05, thicknessG }), 50);
+    const m = new THREE.Matrix4();
+    for (let i = 0; i < 50; i++) {
+      const a = i * 2.399963, r = 0.2 * Math.sqrt(i);
+      m.makeScale(0.6 + 0.4 * ((i * 7) % 5) / 4, 0.6 + 0.4 * ((i * 7) % 5) / 4, 0.6 + 0.4 * ((i * 7) % 5) / 4).setPosition(r * Math.cos(a), r * Math.sin(a), 0.3 * Math.sin(i));
+      mesh.setMatrixAt(i, m);
+    }
+    scene.add(mesh);
+  } else {
+    const box = new THREE.Mesh(new THREE.BoxGeometry(0.8, 0.8, 0.8), filmMaterial({ color: 0x406080, metalness: 0, roughness: 0.4, thicknessG }));
+    box.name = 'caster'; box.position.y = 0.6;
+    const plane = new THREE.Mesh(new THREE.PlaneGeometry(4, 4), filmMaterial({ color: 0xc0c0c0, metalness: 0, roughness: 0.8, thicknessG }));
+    plane.name = 'ground'; plane.rotation.x = -Math.PI / 2;
+    scene.add(box, plane);
+  }
+  return scene;
+}
+
+async function exportAsset(kind: PbrAsset, thicknessG: number): Promise<ArrayBuffer> {
+  const out = await new GLTFExporter().parseAsync(assetScene(kind, thicknessG), { binary: true });
+  return out as ArrayBuffer;
+}
+
+async function load(bytes: ArrayBuffer, ours: boolean): Promise<GLTF> {
+  const loader = new GLTFLoader();
+  if (ours) loader.register((p) => new StructuralColorGLTFPlugin(p, { illuminant: 'D65' }));
+  return loader.parseAsync(bytes.slice(0), '');
+}
+
+export interface PbrRender { width: number; height: number; rgba: number[]; materialTypes: string[]; errors: string[] }
+
+/** Renders a loaded asset into a float target: room environment, one directional light, camera fitted to the bounds. */
+function renderLoaded(root: THREE.Object3D, size: number, o: { shadows: boolean; camera?: 'front' | 'above' }): { rgba: number[]; errors: string[] } {
+  const c = renderContext();
+  const r = c.renderer;
+  const scene = new THREE.Scene();
+  scene.environment = c.envMap;
+  scene.add(root);
+  const light = new THREE.DirectionalLight(0xffffff, 2.5);
+  light.position.set(-1.5, 3, 2);
+  scene.add(light, light.target);
+  const box = new THREE.Box3().setFromObject(root, true);
+  const centre = box.getCenter(new THREE.Vector3());
+  const radius = box.getSize(new THREE.Vector3()).length() / 2;
+  if (o.shadows) {
+    light.castShadow = true;
+    light.shadow.mapSize.set(512, 512);
+    const sc = light.shadow.camera;
+    sc.left = sc.bottom = -radius; sc.right = sc.top = radius; sc.near = 0.1; sc.far = 20;
+    light.target.position.copy(centre);
+    light.position.copy(centre).add(new THREE.Vector3(-1.5, 3, 2));
+    root.traverse((x) => { x.castShadow = true; x.receiveShadow = true; });
+  }
+  const cam = new THREE.PerspectiveCamera(35, 1, radius / 50, radius * 50);
+  const dir = o.camera === 'above' ? new THREE.Vector3(0.3, 1.2, 1).normalize() : new THREE.Vector3(0.2, 0.25, 1).normalize();
+  cam.position.copy(centre).addScaledVector(dir, radius / Math.sin((17.5 * Math.PI) / 180) * 1.05);
+  cam.lookAt(centre);
+  cam.updateMatrixWorld();
+  const rt = new THREE.WebGLRenderTarget(size, size, { type: THREE.FloatType, format: THREE.RGBAFormat });
+  const px = new Float32Array(size * size * 4);
+  const shadowWas = r.shadowMap.enabled;
+  const clear = r.getClearColor(new THREE.Color()), clearAlpha = r.getClearAlpha();
+  r.shadowMap.enabled = o.shadows;
+  r.setClearColor(0x000000, 0);
+  try {
+    r.setRenderTarget(rt);
+    r.clear();
+    r.render(scene, cam);
+    r.readRenderTargetPixels(rt, 0, 0, size, size, px);
+  } finally {
+    r.setRenderTarget(null);
+    r.shadowMap.enabled = shadowWas;
+    r.setClearColor(clear, clearAlpha);
+    rt.dispose();
+  }
+  checkGlError(c);
+  scene.remove(root);
+  return { rgba: Array.from(px), errors: [...c.errors] };
+}
+
+function disposeAll(root: THREE.Object3D): void {
+  for (const s of structuresUnder(root)) s.dispose();
+  root.traverse((x) => { const m = x as THREE.Mesh; if (m.isMesh) { m.geometry.dispose(); for (const y of Array.isArray(m.material) ? m.material : [m.material]) y.dispose(); } });
+}
+
+/**
+ * One asset (thickness texture value thicknessG/255 of a 0–500 nm range), exported by
+ * GLTFExporter, loaded by three.js alone and through our plugin, both rendered alike at size².
+ * shadows: light casts, every mesh casts and receives.
+ */
+export async function pbrCompare(kind: PbrAsset, o: { thicknessG?: number; size?: number; shadows?: boolean } = {}): Promise<{ three: PbrRender; ours: PbrRender }> {
+  const size = checkInteger('size', o.size ?? 128, 16, 256);
+  const bytes = await exportAsset(kind, o.thicknessG ?? 128);
+  const out: Record<string, PbrRender> = {};
+  for (const ours of [false, true]) {
+    const gltf = await load(bytes, ours);
+    const types: string[] = [];
+    gltf.scene.traverse((x) => { const m = (x as THREE.Mesh).material; if (m) for (const y of Array.isArray(m) ? m : [m]) types.push(`${(x as THREE.Mesh).type}:${y.type}${(y as StructuralPhysicalMaterial).structure ? '+structure' : ''}`); });
+    const r = renderLoaded(gltf.scene, size, { shadows: o.shadows ?? kind === 'shadow', camera: kind === 'shadow' ? 'above' : 'front' });
+    out[ours ? 'ours' : 'three'] = { width: size, height: size, rgba: r.rgba, materialTypes: types, errors: r.errors };
+    disposeAll(gltf.scene);
+  }
+  return { three: out.three, ours: out.ours };
+}
+
+/**
+ * A compact disc (createCompactDiscMaterial's two gratings and sinc² highlight) as the structure
+ * of a StructuralPhysicalMaterial (aluminium-like: white, metalness 1, roughness 0.2) on a plain
+ * RingGeometry (no tangents), direction as given; a point light and the camera above the disc at
+ * opposite sides; no environment. Linear float read-back.
+ */
+export function pbrDiscRing(o: { direction?: StructureDirection; size?: number } = {}): PbrRender {
+  const size = checkInteger('size', o.size ?? 128, 16, 256);
+  const c = renderContext();
+  const r = c.renderer;
+  const structure = createCompactDiscMaterial();
+  const mat = new StructuralPhysicalMaterial({ structure, color: 0xffffff, metalness: 1, roughness: 0.2, structureDirection: o.direction ?? 'circular', side: THREE.DoubleSide });
+  const geo = new THREE.RingGeometry(0.25, 1, 96, 4);
+  const mesh = new THREE.Mesh(geo, mat);
+  mesh.rotation.x = -Math.PI / 2;
+  const scene = new THREE.Scene();
+  scene.add(mesh);
+  const light = new THREE.PointLight(0xffffff, 12, 0, 2);
+  light.position.set(0, 1.2, -1.2);
+  scene.add(light);
+  const cam = new THREE.PerspectiveCamera(50, 1, 0.1, 20);
+  cam.position.set(0, 1.6, 1.6);
+  cam.lookAt(0, 0, 0);
+  cam.updateMatrixWorld();
+  const rt = new THREE.WebGLRenderTarget(size, size, { type: THREE.FloatType, format: THREE.RGBAFormat });
+  const px = new Float32Array(size * size * 4);
+  const clear = r.getClearColor(new THREE.Color()), clearAlpha = r.getClearAlpha();
+  r.setClearColor(0x000000, 0);
+  try {
+    r.setRenderTarget(rt);
+    r.clear();
+    r.render(scene, cam);
+    r.readRenderTargetPixels(rt, 0, 0, size, size, px);
+  } finally {
+    r.setRenderTarget(null);
+    r.setClearColor(clear, clearAlpha);
+    rt.dispose();
+  }
+  checkGlError(c);
+  mat.dispose(); structure.dispose(); geo.dispose();
+  return { width: size, height: size, rgba: Array.from(px), materialTypes: [mat.type], errors: [...c.errors] };
+}
+
+/** clone() and copy(): the clone is a StructuralPhysicalMaterial with the same structure, strength and direction. */
+export function pbrCloneCheck(): { isStructural: boolean; type: string; sameStructure: boolean; strength: number; direction: string; centre: number[]; defines: string[] } {
+  const structure = createCompactDiscMaterial();
+  const m = new StructuralPhysicalMaterial({ structure, structureStrength: 0.7, structureDirection: 'circular', structureCentre: new THREE.Vector3(1, 2, 3), roughness: 0.3 });
+  const k = m.clone() as StructuralPhysicalMaterial;
+  const out = { isStructural: k instanceof StructuralPhysicalMaterial, type: k.type, sameStructure: k.structure === structure, strength: k.structureStrength, direction: k.structureDirection, centre: k.structureCentre.toArray(), defines: Object.keys(k.defines ?? {}).sort() };
+  m.dispose(); k.dispose(); structure.dispose();
+  return out;
+}
