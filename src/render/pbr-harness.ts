@@ -102,9 +102,9 @@ function assetScene(kind: PbrAsset, thicknessG: number): THREE.Scene {
     }
     scene.add(mesh);
   } else {
-    const box = new THREE.Mesh(new THREE.BoxGeometry(0.8, 0.8, 0.8), filmMaterial({ color: 0x406080, metalness: 0, roughness: 0.4, thicknessG }));
+    const box = new THREE.Mesh(new THREE.BoxGeometry(0.9, 0.9, 0.9), filmMaterial({ color: 0x406080, metalness: 0, roughness: 0.4, thicknessG }));
     box.name = 'caster'; box.position.y = 0.6;
-    const plane = new THREE.Mesh(new THREE.PlaneGeometry(4, 4), filmMaterial({ color: 0xc0c0c0, metalness: 0, roughness: 0.8, thicknessG }));
+    const plane = new THREE.Mesh(new THREE.PlaneGeometry(3, 3), filmMaterial({ color: 0xc0c0c0, metalness: 0, roughness: 0.8, thicknessG }));
     plane.name = 'ground'; plane.rotation.x = -Math.PI / 2;
     scene.add(box, plane);
   }
@@ -143,7 +143,8 @@ function renderLoaded(root: THREE.Object3D, size: number, o: { shadows: boolean;
     const sc = light.shadow.camera;
     sc.left = sc.bottom = -radius; sc.right = sc.top = radius; sc.near = 0.1; sc.far = 20;
     light.target.position.copy(centre);
-    light.position.copy(centre).add(new THREE.Vector3(-1.5, 3, 2));
+    light.position.copy(centre).add(new THREE.Vector3(-3, 3, 0.5)); // from the side: the shadow falls beside the box, in view
+    scene.environmentIntensity = 0.25; // the room would fill the shadow in
     root.traverse((x) => { x.castShadow = true; x.receiveShadow = true; });
   }
   const cam = new THREE.PerspectiveCamera(35, 1, radius / 50, radius * 50);

@@ -2,16 +2,16 @@
  * StructuralPhysicalMaterial: structural colour as the specular reflectance of three.js's own
  * physical shading. A subclass of MeshPhysicalMaterial whose shader is three.js's, with the
  * structure's reflectance entering where three.js's iridescence enters:
- *  - per light, the F of BRDF_GGX (lights_physical_pars_fragment) becomes
- *    mix(F_Schlick, R_structure(L, V), strength); for a structure that depends on the light's
+ *  - per light, the F of BRDF_GGX (lights_physical_pars_fragment) becomes, with physical
+ *    amplitudes, F_Schlick + strength · (R_structure − R_bare base) (zero thickness: three.js's
+ *    own F), with the paper's equal waves mix(F_Schlick, R_structure, strength); for a structure that depends on the light's
  *    direction across the surface (a grating, STRUCTURE_OWN_LOBE) the specular BRDF itself
  *    becomes mix(F·D·V, R_structure(L, V), strength): a grating's colour lies in its diffraction
  *    orders, which the microfacet lobe around the mirror direction would hide (R × light ×
  *    N·L, the paper's shading, as StructuralColorMaterial with shininess 0);
- *  - for the environment, the F0 of three.js's split-sum environment BRDF becomes the F0 whose
- *    Schlick curve passes through R_structure of the mirror direction at N·V (as three.js turns its
- *    iridescence Fresnel into an F0), so a rough structure blurs the environment through the
- *    PMREM like any rough surface.
+ *  - for the environment, the F0 of three.js's split-sum environment BRDF takes the same change
+ *    (or, equal waves, becomes R_structure) in the mirror direction (structuralEnvF0), so a
+ *    rough structure blurs the environment through the PMREM like any rough surface.
  * Everything else is three.js's: map, normalMap (the structure sees the perturbed normal),
  * roughness, metalness (a metal base: the structure's reflectance tinted by the base colour's
  * hue), clearcoat, transmission, alpha/ao/emissive maps, envMapIntensity, shadows, fog,
@@ -101,12 +101,12 @@ function patched(name: 'lights_physical_pars_fragment' | 'lights_fragment_begin'
   if (name === 'lights_physical_pars_fragment') {
     s = insertAfter(s, 'vec3 F = F_Schlick( f0, f90, dotVH );', `
 	#if defined( STRUCTURAL_COLOR ) && ! defined( STRUCTURE_OWN_LOBE )
-		F = mix( F, structuralLightReflectance( lightDir, viewDir ), scStrength );
+		F = structuralLightFresnel( lightDir, viewDir, F );
 	#endif
 `, 'vec3 BRDF_GGX(');
     s = insertAfter(s, 'vec3 specularBRDF = BRDF_GGX( directLight.direction, geometryViewDir, geometryNormal, material );', `
 	#if defined( STRUCTURAL_COLOR ) && defined( STRUCTURE_OWN_LOBE )
-		specularBRDF = mix( specularBRDF, structuralLightReflectance( directLight.direction, geometryViewDir ), scStrength );
+		specularBRDF = mix( specularBRDF, structuralLightBrdf( directLight.direction, geometryViewDir ), scStrength );
 	#endif
 `);
     const n = s.split('computeMultiscattering( material.dfg, material.specularColor,').length - 1;

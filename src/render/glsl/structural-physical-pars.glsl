@@ -1,7 +1,7 @@
 // structural-physical-pars.glsl — what StructuralPhysicalMaterial inserts into three.js's
 // physical fragment shader before lights_physical_pars_fragment: the structure's uniforms and
 // GLSL (the same chunks StructuralColorMaterial uses) and the per-pixel state and functions
-// the patched three.js chunks call (structuralSetup, structuralLightReflectance, structuralEnvF0).
+// the patched three.js chunks call (structuralSetup, structuralLightFresnel, structuralLightBrdf, structuralEnvF0).
 #include "uniforms.glsl"
 #include "structural-pbr-uniforms.glsl"
 #include "surface-frame.glsl"
@@ -18,9 +18,9 @@
 #include "intensity-lookup.glsl"
 #include "structure-colour.glsl"
 #include "light-colour.glsl"
-#include "fresnel-to-f0.glsl"
 #include "structural-tint.glsl"
 #include "structural-pbr-state.glsl"
 #include "structural-setup.glsl"
 #include "structural-light-reflectance.glsl"
+#include "structural-light-brdf.glsl"
 #include "structural-env-f0.glsl"

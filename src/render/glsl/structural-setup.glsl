@@ -1,8 +1,8 @@
 // structuralSetup — once per pixel, before three.js's lights: the frame (N = three.js's shading
 // normal, normal maps included; V = the view direction; p = the view-space position), the eye's
 // texels, and the structure's reflectance F in the mirror direction reflect(−V, N) relative to a
-// white reflector (× uWhiteInv: Δ = 0 of a one-wave structure is F = 1), the F0 the environment
-// BRDF takes (fresnelToF0 at N·V), the blend weight and the direct tint (structuralTint of
+// white reflector (× uWhiteInv: Δ = 0 of a one-wave structure is F = 1) and, with physical
+// amplitudes, the bare base's (Δ = 0: the substrate alone), the blend weight and the direct tint (structuralTint of
 // three.js's blended specular colour). Derivatives (footprint, uv frame): uniform control flow.
 void structuralSetup( vec3 N, vec3 V, vec3 p, vec3 specularBlended ) {
 	scN = N;
@@ -15,14 +15,18 @@ void structuralSetup( vec3 N, vec3 V, vec3 p, vec3 specularBlended ) {
 	scG = globalValue( vScUv );
 	componentTexels( V, N, scT, scB, scE0, scE1 );
 #ifdef ISOTROPIC_STRUCTURE
-	vec4 mirrorOpd = structureOpdFromTexels( scE0, scE1, scE0, scE1, scG );
+	scMirrorOpd = structureOpdFromTexels( scE0, scE1, scE0, scE1, scG );
 #else
-	vec4 mirrorOpd = lightOpd( reflect( - V, N ), N, scT, scB, scE0, scE1, scG );
+	scMirrorOpd = lightOpd( reflect( - V, N ), N, scT, scB, scE0, scE1, scG );
 #endif
-	scFootprint = opdFootprint( mirrorOpd );
+	scFootprint = opdFootprint( scMirrorOpd );
 	float cosV = clamp( dot( N, V ), 0.0, 1.0 );
-	scMirrorF = max( structureColour( mirrorOpd, cosV, scFootprint ), 0.0 ) * uWhiteInv;
-	scMirrorF0 = fresnelToF0( scMirrorF, cosV );
+	scMirrorF = max( structureColour( scMirrorOpd, cosV, scFootprint ), 0.0 ) * uWhiteInv;
+#ifdef REFLECTANCE_COS_AXIS
+	scBareF = max( structureColour( vec4( 0.0 ), cosV, vec2( 0.0 ) ), 0.0 ) * uWhiteInv;
+#else
+	scBareF = vec3( 1.0 );
+#endif
 	scStrength = clamp( uStructureStrength, 0.0, 1.0 );
 #ifdef USE_STRUCTURE_STRENGTH_MAP
 	scStrength *= texture( uStructureStrengthMap, vScUv ).r;
