@@ -125,11 +125,12 @@ async function load(bytes: ArrayBuffer, ours: boolean): Promise<GLTF> {
 export interface PbrRender { width: number; height: number; rgba: number[]; materialTypes: string[]; errors: string[] }
 
 /** Renders a loaded asset into a float target: room environment, one directional light, camera fitted to the bounds. */
-function renderLoaded(root: THREE.Object3D, size: number, o: { shadows: boolean; camera?: 'front' | 'above' }): { rgba: number[]; errors: string[] } {
+function renderLoaded(root: THREE.Object3D, size: number, o: { shadows: boolean; camera?: 'front' | 'above'; dimEnvironment?: boolean }): { rgba: number[]; errors: string[] } {
   const c = renderContext();
   const r = c.renderer;
   const scene = new THREE.Scene();
   scene.environment = c.envMap;
+  if (o.dimEnvironment) scene.environmentIntensity = 0.25; // the room would fill a shadow in
   scene.add(root);
   const light = new THREE.DirectionalLight(0xffffff, 2.5);
   light.position.set(-1.5, 3, 2);
@@ -144,7 +145,6 @@ function renderLoaded(root: THREE.Object3D, size: number, o: { shadows: boolean;
     sc.left = sc.bottom = -radius; sc.right = sc.top = radius; sc.near = 0.1; sc.far = 20;
     light.target.position.copy(centre);
     light.position.copy(centre).add(new THREE.Vector3(-3, 3, 0.5)); // from the side: the shadow falls beside the box, in view
-    scene.environmentIntensity = 0.25; // the room would fill the shadow in
     root.traverse((x) => { x.castShadow = true; x.receiveShadow = true; });
   }
   const cam = new THREE.PerspectiveCamera(35, 1, radius / 50, radius * 50);
@@ -191,8 +191,8 @@ export async function pbrCompare(kind: PbrAsset, o: { thicknessG?: number; size?
   for (const ours of [false, true]) {
     const gltf = await load(bytes, ours);
     const types: string[] = [];
-    gltf.scene.traverse((x) => { const m = (x as THREE.Mesh).material; if (m) for (const y of Array.isArray(m) ? m : [m]) types.push(`${(x as THREE.Mesh).type}:${y.type}${(y as StructuralPhysicalMaterial).structure ? '+structure' : ''}`); });
-    const r = renderLoaded(gltf.scene, size, { shadows: o.shadows ?? kind === 'shadow', camera: kind === 'shadow' ? 'above' : 'front' });
+    gltf.scene.traverse((x) => { const m = (x as THREE.Mesh).material; if (m) for (const y of Array.isArray(m) ? m : [m]) types.push(`${(x as THREE.InstancedMesh).isInstancedMesh ? 'InstancedMesh' : (x as THREE.Mesh).type}:${y.type}${(y as StructuralPhysicalMaterial).structure ? '+structure' : ''}`); });
+    const r = renderLoaded(gltf.scene, size, { shadows: o.shadows ?? kind === 'shadow', camera: kind === 'shadow' ? 'above' : 'front', dimEnvironment: kind === 'shadow' });
     out[ours ? 'ours' : 'three'] = { width: size, height: size, rgba: r.rgba, materialTypes: types, errors: r.errors };
     disposeAll(gltf.scene);
   }
@@ -250,4 +250,13 @@ export function pbrCloneCheck(): { isStructural: boolean; type: string; sameStru
   const out = { isStructural: k instanceof StructuralPhysicalMaterial, type: k.type, sameStructure: k.structure === structure, strength: k.structureStrength, direction: k.structureDirection, centre: k.structureCentre.toArray(), defines: Object.keys(k.defines ?? {}).sort() };
   m.dispose(); k.dispose(); structure.dispose();
   return out;
+}
+
+/** What GLTFExporter wrote for an asset: extensions used, skins, morph targets, node count. */
+export async function pbrAssetInfo(kind: PbrAsset): Promise<{ extensionsUsed: string[]; skins: number; morphTargets: number; nodes: number }> {
+  const b = new Uint8Array(await exportAsset(kind, 128));
+  const dv = new DataView(b.buffer);
+  const json = JSON.parse(new TextDecoder().decode(b.subarray(20, 20 + dv.getUint32(12, true))));
+  const morphTargets = (json.meshes ?? []).reduce((n: number, m: any) => n + m.primitives.reduce((k: number, p: any) => k + (p.targets?.length ?? 0), 0), 0);
+  return { extensionsUsed: json.extensionsUsed ?? [], skins: json.skins?.length ?? 0, morphTargets, nodes: json.nodes?.length ?? 0 };
 }

@@ -65,6 +65,12 @@ function colourDiff(a: Render, b: Render, pixels: number[]): { mean: number; max
 }
 
 const ASSETS = ['rough-dielectric', 'metal', 'skinned', 'morph', 'instanced', 'shadow'] as const;
+/** Measured (see the test's diagnostics), thresholds at about half (change) and twice (against three.js) the measured values. */
+const LIMITS: Record<string, { change: number; vsThree: number }> = {
+  // measured: change 7.40, 5.67, 4.05, 4.01, 8.82, 0.44 (the shadow scene is mostly a rough diffuse plane); against three.js 2.17, 6.25, 1.07, 1.51, 2.09, 0.25
+  'rough-dielectric': { change: 3.7, vsThree: 4.4 }, metal: { change: 2.8, vsThree: 12.5 }, skinned: { change: 2, vsThree: 2.2 },
+  morph: { change: 2, vsThree: 3 }, instanced: { change: 4.4, vsThree: 4.2 }, shadow: { change: 0.22, vsThree: 0.5 },
+};
 const films: Record<string, Pair> = {};
 const bare: Record<string, Pair> = {};
 
@@ -82,16 +88,22 @@ test('every asset loads through the plugin as StructuralPhysicalMaterial with a 
     assert.ok(three.materialTypes.length > 0);
     assert.deepEqual(ours.materialTypes, three.materialTypes.map((t) => `${t}+structure`), `${kind}: ${ours.materialTypes.join(', ')}`);
   }
-  assert.ok(films.skinned.ours.materialTypes[0].startsWith('SkinnedMesh:'));
-  assert.ok(films.instanced.ours.materialTypes[0].startsWith('InstancedMesh:'));
+  assert.ok(films.skinned.ours.materialTypes[0].startsWith('SkinnedMesh:'), films.skinned.ours.materialTypes.join());
+  assert.ok(films.instanced.ours.materialTypes.some((t) => t.startsWith('InstancedMesh:')), films.instanced.ours.materialTypes.join());
+  // what GLTFExporter wrote: a skin, a morph target, EXT_mesh_gpu_instancing
+  const info = async (k: string) => call<{ extensionsUsed: string[]; skins: number; morphTargets: number }>(s, 'pbrAssetInfo', k);
+  assert.equal((await info('skinned')).skins, 1);
+  assert.equal((await info('morph')).morphTargets, 1);
+  assert.ok((await info('instanced')).extensionsUsed.includes('EXT_mesh_gpu_instancing'));
   assert.deepEqual(s.pageErrors, []);
 });
 
-test('silhouettes agree with three.js: IoU ≥ 0.99 for every asset (film on and at thickness 0)', async () => {
+test('silhouettes agree with three.js: IoU ≥ 0.99 for every asset (film on and at thickness 0)', async (t) => {
   for (const kind of ASSETS) {
     bare[kind] = await pair(kind, 0);
     for (const [label, p] of [['film', films[kind]], ['thickness 0', bare[kind]]] as const) {
       const v = iou(p.three, p.ours);
+      if (label === 'film') t.diagnostic(`${kind}: IoU ${v.toFixed(4)}`);
       assert.ok(v >= 0.99, `${kind} (${label}): IoU ${v.toFixed(4)}`);
     }
     // the skinned, morphed and instanced assets are really posed / stretched / spread: three.js covers a good part of the frame
@@ -100,26 +112,29 @@ test('silhouettes agree with three.js: IoU ≥ 0.99 for every asset (film on and
   }
 });
 
-test('with the film at thickness 0 the render matches three.js\'s non-iridescent one (ΔE2000 mean ≤ 1, max ≤ 5)', () => {
+test('with the film at thickness 0 the render matches three.js\'s non-iridescent one (ΔE2000 mean ≤ 1, max ≤ 5; measured 0)', (t) => {
   for (const kind of ASSETS) {
     const p = bare[kind];
     const d = colourDiff(p.three, p.ours, interior(p.three, p.ours));
-    assert.ok(d.mean <= 1 && d.max <= 5, `${kind}: ΔE2000 mean ${d.mean.toFixed(3)}, max ${d.max.toFixed(3)}`);
+    t.diagnostic(`${kind}: ΔE2000 mean ${d.mean.toFixed(4)}, max ${d.max.toFixed(4)}`);
+    // physical amplitudes enter as the change over the bare base, so zero thickness is three.js's own F: only float noise remains
+    assert.ok(d.mean <= 0.01 && d.max <= 0.05, `${kind}: ΔE2000 mean ${d.mean.toFixed(3)}, max ${d.max.toFixed(3)}`);
   }
 });
 
-test('normal-map detail is kept: high-frequency energy inside the object within 20 % of three.js\'s', () => {
+test('normal-map detail is kept: high-frequency energy inside the object within 20 % of three.js\'s', (t) => {
   for (const kind of ['rough-dielectric', 'metal'] as const) {
     for (const [label, p] of [['film', films[kind]], ['thickness 0', bare[kind]]] as const) {
       const px = interior(p.three, p.ours);
       const a = hfEnergy(p.three, px), b = hfEnergy(p.ours, px);
       assert.ok(a > 0, `${kind}: three.js shows detail`);
+      t.diagnostic(`${kind} (${label}): HF energy ours/three ${(b / a).toFixed(3)}`);
       assert.ok(Math.abs(b / a - 1) <= 0.2, `${kind} (${label}): HF energy ours/three ${(b / a).toFixed(3)} (${b.toExponential(3)} / ${a.toExponential(3)})`);
     }
   }
 });
 
-test('shadows: where three.js\'s plane is shadowed (luminance < 0.6× the unshadowed render) ours is too', async () => {
+test('shadows: where three.js\'s plane is shadowed (luminance < 0.6× the unshadowed render) ours is too', async (t) => {
   const lit = await pair('shadow', 128, false);
   const sh = films.shadow;
   let n = 0, agree = 0, falseShadow = 0, lit3 = 0;
@@ -129,7 +144,19 @@ test('shadows: where three.js\'s plane is shadowed (luminance < 0.6× the unshad
     const ours = lum(sh.ours, i) / Math.max(lum(lit.ours, i), 1e-6);
     if (three < 0.6) { n++; if (ours < 0.6) agree++; } else { lit3++; if (ours < 0.6) falseShadow++; }
   }
+  t.diagnostic(`shadow pixels: three.js ${n}, ours agree ${agree}; lit pixels ${lit3}, ours shadowed there ${falseShadow}`);
   assert.ok(n > 100, `three.js shows a shadow (${n} pixels)`);
   assert.ok(agree / n >= 0.95, `ours shadowed in ${agree} of ${n} three.js shadow pixels`);
   assert.ok(falseShadow / lit3 <= 0.02, `ours shadowed in ${falseShadow} of ${lit3} pixels three.js lights`);
+});
+
+test('the film is on: it changes the colour against thickness 0, and lies near three.js\'s own iridescence of the same asset', (t) => {
+  for (const kind of ASSETS) {
+    const px = interior(films[kind].ours, bare[kind].ours);
+    const change = colourDiff(films[kind].ours, bare[kind].ours, px).mean;
+    const vsThree = colourDiff(films[kind].ours, films[kind].three, px).mean;
+    t.diagnostic(`${kind}: film vs thickness 0 mean ΔE2000 ${change.toFixed(2)}; ours vs three.js iridescence ${vsThree.toFixed(2)}`);
+    assert.ok(change > LIMITS[kind].change, `${kind}: the film changes the colour by ${change.toFixed(2)}`);
+    assert.ok(vsThree < LIMITS[kind].vsThree, `${kind}: ours vs three.js iridescence ${vsThree.toFixed(2)}`);
+  }
 });
