@@ -260,3 +260,14 @@ export async function pbrAssetInfo(kind: PbrAsset): Promise<{ extensionsUsed: st
   const morphTargets = (json.meshes ?? []).reduce((n: number, m: any) => n + m.primitives.reduce((k: number, p: any) => k + (p.targets?.length ?? 0), 0), 0);
   return { extensionsUsed: json.extensionsUsed ?? [], skins: json.skins?.length ?? 0, morphTargets, nodes: json.nodes?.length ?? 0 };
 }
+
+/** The messages of the ParameterErrors bad StructuralPhysicalMaterial parameters throw. */
+export function pbrBadParameters(): Record<string, string> {
+  const out: Record<string, string> = {};
+  const tryIt = (name: string, f: () => unknown) => { try { f(); out[name] = 'no error'; } catch (e) { out[name] = `${(e as Error).name}: ${(e as Error).message}`; } };
+  tryIt('structureStrength', () => new StructuralPhysicalMaterial({ structureStrength: 1.5 }));
+  tryIt('structureDirection', () => new StructuralPhysicalMaterial({ structureDirection: 'spiral' as StructureDirection }));
+  tryIt('structure', () => new StructuralPhysicalMaterial({ structure: new THREE.MeshBasicMaterial() as never }));
+  tryIt('structureAxis', () => new StructuralPhysicalMaterial({ structureAxis: new THREE.Vector3(0, 0, 0) }));
+  return out;
+}

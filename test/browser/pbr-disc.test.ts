@@ -1,0 +1,64 @@
+/**
+ * StructuralPhysicalMaterial beyond glTF: a compact disc (createCompactDiscMaterial: two
+ * gratings × sinc²) on a plain RingGeometry with no tangents, its tracks from the circular
+ * direction option (point light and camera above the disc on opposite sides, 128², float
+ * read-back); clone()/copy(); bad parameters.
+ */
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import type { HarnessSession } from '../../src/node/browser.js';
+import { call, hsv, session } from './helpers.js';
+
+interface Render { width: number; height: number; rgba: number[]; errors: string[] }
+let s: HarnessSession;
+before(async () => { s = await session(); });
+after(async () => { await s?.close(); });
+
+function stats(r: Render): { covered: number; saturated: number; hueBins: number; asymmetry: number } {
+  const W = r.width, H = r.height;
+  const rgb = (i: number) => [0, 1, 2].map((k) => Math.min(1, Math.max(0, r.rgba[4 * i + k])));
+  let covered = 0, saturated = 0, diff = 0, pairs = 0;
+  const bins = new Set<number>();
+  for (let y = 0; y < H; y++) for (let x = 0; x < W; x++) {
+    const i = y * W + x;
+    if (r.rgba[4 * i + 3] < 0.5) continue;
+    covered++;
+    const c = rgb(i);
+    const [h, sat, v] = hsv(c[0] * 255, c[1] * 255, c[2] * 255);
+    if (v > 0.1 && sat > 0.5) { saturated++; bins.add(Math.floor(h / 30)); }
+    const j = y * W + (W - 1 - x); // the mirror image: light, camera and disc are symmetric about x = 0
+    if (r.rgba[4 * j + 3] >= 0.5) { const d = rgb(j); diff += Math.abs(c[0] - d[0]) + Math.abs(c[1] - d[1]) + Math.abs(c[2] - d[2]); pairs++; }
+  }
+  return { covered, saturated, hueBins: bins.size, asymmetry: diff / pairs / 3 };
+}
+
+test('a CD material on a plain RingGeometry shows its tracks with the circular direction (no hand-made tangents)', async (t) => {
+  const circular = stats(await call<Render>(s, 'pbrDiscRing', { direction: 'circular', size: 128 }));
+  const none = stats(await call<Render>(s, 'pbrDiscRing', { direction: 'tangent', size: 128 })); // the ring has no tangent attribute
+  t.diagnostic(`circular: ${JSON.stringify(circular)}; without tangents: ${JSON.stringify(none)}`);
+  // measured: circular 1549 saturated pixels of 9014 in 12 hue bins of 30°, mirror asymmetry 0.0001; without tangents 781
+  assert.ok(circular.saturated > 0.1 * circular.covered, `diffraction colours on ${circular.saturated} of ${circular.covered} pixels`);
+  assert.ok(circular.hueBins >= 9, `${circular.hueBins} hue bins`);
+  assert.ok(circular.saturated > 1.4 * none.saturated, `circular tracks ${circular.saturated} vs the tangent-less fallback ${none.saturated}`);
+  assert.ok(circular.asymmetry < 0.0003, `circular tracks are symmetric about the light's plane: ${circular.asymmetry.toFixed(4)}`);
+  assert.deepEqual(s.pageErrors, []);
+});
+
+test('clone() (three.js: constructor without arguments, then copy()) keeps the structure, strength and direction', async () => {
+  const r = await call<any>(s, 'pbrCloneCheck');
+  assert.equal(r.isStructural, true);
+  assert.equal(r.type, 'MeshPhysicalMaterial');
+  assert.equal(r.sameStructure, true);
+  assert.ok(Math.abs(r.strength - 0.7) < 1e-9);
+  assert.equal(r.direction, 'circular');
+  assert.deepEqual(r.centre, [1, 2, 3]);
+  assert.ok(r.defines.includes('STRUCTURAL_COLOR') && r.defines.includes('STRUCTURE_DIR_CIRCULAR') && r.defines.includes('STRUCTURE_OWN_LOBE'), r.defines.join());
+});
+
+test('bad parameters throw ParameterError naming the parameter and its range', async () => {
+  const r = await call<Record<string, string>>(s, 'pbrBadParameters');
+  assert.match(r.structureStrength, /structureStrength.*\[0, 1\].*1\.5/);
+  assert.match(r.structureDirection, /structureDirection/);
+  assert.match(r.structure, /structure.*StructuralColorMaterial/);
+  assert.match(r.structureAxis, /structureAxis.*non-zero/);
+});
