@@ -7,6 +7,7 @@ import { runAliasing, runBench, runStructureBench } from '../render/bench.js';
 import * as pageExtras from '../render/three-iridescence-readback.js';
 import * as gltfPage from '../render/gltf-harness.js';
 import * as pbrPage from '../render/pbr-harness.js';
+import { runPbrBench } from '../render/bench-pbr.js';
 
-const api = { ...harness, ...pageExtras, ...gltfPage, ...pbrPage, runBench, runStructureBench, runAliasing, ready: true };
+const api = { ...harness, ...pageExtras, ...gltfPage, ...pbrPage, runBench, runStructureBench, runAliasing, runPbrBench, ready: true };
 (window as unknown as { structuralColor: typeof api }).structuralColor = api;

@@ -1,0 +1,23 @@
+/**
+ * Runs the physical-shading cost measurement (src/render/bench-pbr.ts) in headless Chromium and
+ * prints its rows as a table (or JSON with --json). Usage, after `npm run build`:
+ *   npx tsx scripts/bench-pbr.ts [--sizes 256,512] [--frames 9] [--modes three-iridescence,pbr-film] [--json]
+ */
+import { openHarness } from '../src/node/browser.js';
+
+const arg = (name: string, d: string) => { const i = process.argv.indexOf(name); return i > 0 ? process.argv[i + 1] : d; };
+const sizes = arg('--sizes', '512').split(',').map(Number);
+const frames = Number(arg('--frames', '9'));
+const modes = process.argv.includes('--modes') ? arg('--modes', '').split(',') : undefined;
+const s = await openHarness();
+try {
+  const rows = await s.page.evaluate((o) => (window as unknown as { structuralColor: { runPbrBench(o: unknown): Promise<Array<{ mode: string; size: number; median_ms: number; ratio_to_three_physical: number; frames: number }>> } }).structuralColor.runPbrBench(o), { sizes, frames, modes });
+  if (process.argv.includes('--json')) console.log(JSON.stringify(rows, null, 2));
+  else {
+    console.log('| mode | size | median ms | × three-physical |\n|---|---|---|---|');
+    for (const r of rows) console.log(`| ${r.mode} | ${r.size}² | ${r.median_ms.toFixed(1)} | ${r.ratio_to_three_physical.toFixed(2)} |`);
+  }
+  if (s.pageErrors.length) console.error('page errors:', s.pageErrors);
+} finally {
+  await s.close();
+}
