@@ -152,7 +152,7 @@ export async function loadStructuralGltf(bytes: ArrayBuffer, options: Structural
   }
   const converted = (plugin as StructuralColorGLTFPlugin | null)?.converted ?? [];
   const notes = [converted.length
-    ? `${converted.length} iridescent material(s) shaded by three.js's physical shading with our thin film (StructuralPhysicalMaterial); every other glTF property kept`
+    ? `${converted.length} iridescent mesh material(s) shaded by three.js's physical shading with our thin film (StructuralPhysicalMaterial); every other glTF property kept`
     : 'no material with a KHR_materials_iridescence film: loaded unchanged'];
   return { gltf, scene: gltf.scene, converted, notes };
 }

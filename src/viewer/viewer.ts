@@ -145,7 +145,8 @@ tick();
 
 // ---- glTF (issue 4, item 7): 'open .glb' button and drag and drop --------------------------
 // A chosen or dropped .glb/.gltf replaces the current scene; its KHR_materials_iridescence
-// materials are drawn by StructuralColorMaterial in physical mode (src/render/gltf-viewer.ts).
+// materials keep three.js's physical shading with our film as their specular reflectance (the
+// GLTFLoader plugin, src/render/gltf-structural-plugin.ts, through src/render/gltf-viewer.ts).
 import { installGltfOpener, loadGltfFile } from '../render/gltf-viewer.js';
 async function openGltf(file: File): Promise<void> {
   status(`loading ${file.name}…`);
