@@ -16,6 +16,9 @@ import { renderContext } from './harness.js';
 import { StructuralColorGLTFPlugin, structuresUnder } from './gltf-structural-plugin.js';
 import { StructuralPhysicalMaterial, type StructureDirection } from './structural-physical-material.js';
 import { createCompactDiscMaterial } from './structures.js';
+import { renderGltf } from './gltf-harness.js';
+import { gltfScene } from './gltf-viewer.js';
+import { placeCamera } from './scenes/index.js';
 
 export const PBR_ASSETS = ['rough-dielectric', 'metal', 'skinned', 'morph', 'instanced', 'shadow'] as const;
 export type PbrAsset = (typeof PBR_ASSETS)[number];
@@ -270,4 +273,33 @@ export function pbrBadParameters(): Record<string, string> {
   tryIt('structure', () => new StructuralPhysicalMaterial({ structure: new THREE.MeshBasicMaterial() as never }));
   tryIt('structureAxis', () => new StructuralPhysicalMaterial({ structureAxis: new THREE.Vector3(0, 0, 0) }));
   return out;
+}
+
+/**
+ * The `render --gltf` path (gltf-harness.ts renderGltf: the viewer's framing, lights and
+ * tone mapping, through the plugin) of an asset, and the same framing with a plain GLTFLoader
+ * (three.js alone): two PNGs, base64.
+ */
+export async function pbrRenderGltfPaths(kind: PbrAsset, o: { size?: number; thicknessG?: number } = {}): Promise<{ ours: string; three: string; notes: string[]; errors: string[] }> {
+  const size = checkInteger('size', o.size ?? 128, 16, 256);
+  const bytes = await exportAsset(kind, o.thicknessG ?? 128);
+  const u = new Uint8Array(bytes); let bin = '';
+  for (let i = 0; i < u.length; i += 0x8000) bin += String.fromCharCode(...u.subarray(i, i + 0x8000));
+  const ours = await renderGltf(btoa(bin), { width: size, height: size });
+  const c = renderContext();
+  const gltf = await load(bytes, false);
+  const v = gltfScene(c, { scene: gltf.scene, notes: [] }, 'asset');
+  try {
+    c.renderer.setSize(size, size, false);
+    v.camera.aspect = 1;
+    v.camera.updateProjectionMatrix();
+    placeCamera(v.camera, v.target, v.distance, v.defaultAzimuthDeg, v.defaultElevationDeg);
+    c.renderer.setRenderTarget(null);
+    c.renderer.render(v.scene, v.camera);
+    checkGlError(c);
+    const url = (c.renderer.domElement as HTMLCanvasElement).toDataURL('image/png');
+    return { ours: ours.pngBase64, three: url.slice(url.indexOf(',') + 1), notes: ours.notes, errors: [...ours.errors, ...c.errors] };
+  } finally {
+    v.dispose();
+  }
 }

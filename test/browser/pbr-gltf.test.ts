@@ -12,7 +12,7 @@
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import type { HarnessSession } from '../../src/node/browser.js';
-import { call, deltaE, session } from './helpers.js';
+import { call, decodePng, deltaE, session } from './helpers.js';
 
 interface Render { width: number; height: number; rgba: number[]; materialTypes: string[]; errors: string[] }
 interface Pair { three: Render; ours: Render }
@@ -159,4 +159,25 @@ test('the film is on: it changes the colour against thickness 0, and lies near t
     assert.ok(change > LIMITS[kind].change, `${kind}: the film changes the colour by ${change.toFixed(2)}`);
     assert.ok(vsThree < LIMITS[kind].vsThree, `${kind}: ours vs three.js iridescence ${vsThree.toFixed(2)}`);
   }
+});
+
+test('render --gltf (the viewer\'s framing, through the plugin) keeps the normal-map detail of a three.js-exported rough torus', async (t) => {
+  const r = await call<{ ours: string; three: string; notes: string[]; errors: string[] }>(s, 'pbrRenderGltfPaths', 'rough-dielectric', { size: 128 });
+  assert.deepEqual(r.errors, []);
+  assert.match(r.notes[0], /1 iridescent mesh material\(s\) shaded by three\.js's physical shading/);
+  const ours = decodePng(r.ours), three = decodePng(r.three);
+  // the object: pixels away from the viewer's grey background (0x202020) in both
+  const W = ours.width, bg = (im: typeof ours, i: number) => Math.abs(im.data[4 * i] - 32) + Math.abs(im.data[4 * i + 1] - 32) + Math.abs(im.data[4 * i + 2] - 32) < 6;
+  const l8 = (im: typeof ours, i: number) => 0.2126 * im.data[4 * i] + 0.7152 * im.data[4 * i + 1] + 0.0722 * im.data[4 * i + 2];
+  const px: number[] = [];
+  for (let y = 2; y < W - 2; y++) for (let x = 2; x < W - 2; x++) {
+    let ok = true;
+    for (let dy = -2; dy <= 2 && ok; dy++) for (let dx = -2; dx <= 2; dx++) { const j = (y + dy) * W + x + dx; if (bg(ours, j) || bg(three, j)) { ok = false; break; } }
+    if (ok) px.push(y * W + x);
+  }
+  const hf = (im: typeof ours) => { let e = 0; for (const i of px) { let m = 0; for (let dy = -1; dy <= 1; dy++) for (let dx = -1; dx <= 1; dx++) m += l8(im, i + dy * W + dx); const d = l8(im, i) - m / 9; e += d * d; } return e / px.length; };
+  const ratio = hf(ours) / hf(three);
+  t.diagnostic(`render --gltf: ${px.length} object pixels, HF energy ours/three ${ratio.toFixed(3)}`);
+  assert.ok(px.length > 1000, `${px.length} object pixels`);
+  assert.ok(Math.abs(ratio - 1) <= 0.2, `HF energy ours/three ${ratio.toFixed(3)}`);
 });
