@@ -208,12 +208,20 @@ export async function pbrCompare(kind: PbrAsset, o: { thicknessG?: number; size?
  * RingGeometry (no tangents), direction as given; a point light and the camera above the disc at
  * opposite sides; no environment. Linear float read-back.
  */
-export function pbrDiscRing(o: { direction?: StructureDirection; size?: number } = {}): PbrRender {
-  const size = checkInteger('size', o.size ?? 128, 16, 256);
+export function pbrDiscRing(o: { direction?: StructureDirection; size?: number; trackPitchNm?: number } = {}): PbrRender {
+  const structure = createCompactDiscMaterial({ trackPitchNm: o.trackPitchNm });
+  const mat = new StructuralPhysicalMaterial({ structure, color: 0xffffff, metalness: 1, roughness: 0.2, structureDirection: o.direction ?? 'circular', side: THREE.DoubleSide });
+  try {
+    return renderRing(mat, o.size ?? 128);
+  } finally {
+    mat.dispose(); structure.dispose();
+  }
+}
+
+function renderRing(mat: THREE.Material, sizeIn: number): PbrRender {
+  const size = checkInteger('size', sizeIn, 16, 256);
   const c = renderContext();
   const r = c.renderer;
-  const structure = createCompactDiscMaterial();
-  const mat = new StructuralPhysicalMaterial({ structure, color: 0xffffff, metalness: 1, roughness: 0.2, structureDirection: o.direction ?? 'circular', side: THREE.DoubleSide });
   const geo = new THREE.RingGeometry(0.25, 1, 96, 4);
   const mesh = new THREE.Mesh(geo, mat);
   mesh.rotation.x = -Math.PI / 2;
@@ -239,10 +247,32 @@ export function pbrDiscRing(o: { direction?: StructureDirection; size?: number }
     r.setRenderTarget(null);
     r.setClearColor(clear, clearAlpha);
     rt.dispose();
+    geo.dispose();
   }
   checkGlError(c);
-  mat.dispose(); structure.dispose(); geo.dispose();
   return { width: size, height: size, rgba: Array.from(px), materialTypes: [mat.type], errors: [...c.errors] };
+}
+
+/**
+ * Swapping the structure of a drawn material: a CD material rendered, its structure replaced by
+ * a DVD (740 nm tracks) and rendered again, against a fresh material made with the DVD.
+ * Returns the mean |Δrgb| of the swapped render against the CD render and against the fresh one.
+ */
+export function pbrStructureSwap(size = 64): { vsBefore: number; vsFresh: number } {
+  const cd = createCompactDiscMaterial(), dvd = createCompactDiscMaterial({ trackPitchNm: 740 });
+  const opts = { color: 0xffffff, metalness: 1, roughness: 0.2, structureDirection: 'circular' as const, side: THREE.DoubleSide };
+  const m = new StructuralPhysicalMaterial({ structure: cd, ...opts });
+  const fresh = new StructuralPhysicalMaterial({ structure: dvd, ...opts });
+  try {
+    const before = renderRing(m, size);
+    m.structure = dvd;
+    const after = renderRing(m, size);
+    const ref = renderRing(fresh, size);
+    const diff = (a: PbrRender, b: PbrRender) => { let d = 0; for (let i = 0; i < a.rgba.length; i++) if (i % 4 !== 3) d += Math.abs(a.rgba[i] - b.rgba[i]); return d / (a.rgba.length * 0.75); };
+    return { vsBefore: diff(after, before), vsFresh: diff(after, ref) };
+  } finally {
+    m.dispose(); fresh.dispose(); cd.dispose(); dvd.dispose();
+  }
 }
 
 /** clone() and copy(): the clone is a StructuralPhysicalMaterial with the same structure, strength and direction. */

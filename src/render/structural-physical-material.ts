@@ -171,6 +171,9 @@ export class StructuralPhysicalMaterial extends THREE.MeshPhysicalMaterial {
   set structure(s: StructuralColorMaterial | null) {
     if (s !== null && !(s instanceof StructuralColorMaterial)) throw new ParameterError('structure', 'must be a StructuralColorMaterial (from a structure factory) or null');
     if (s && (s.defines as Record<string, unknown>).TRANSMISSION_PASS !== undefined) throw new ParameterError('structure', 'must be a reflection structure, not a transmission pass (use transmission of MeshPhysicalMaterial for what is behind)');
+    // a new structure has its own uniform objects: they are bound at compile time, so the
+    // program key names the structure (three.js reuses a material's program for an equal key)
+    if (s !== this._structure) this.needsUpdate = true;
     this._structure = s;
     this.syncDefines();
   }
@@ -245,7 +248,7 @@ export class StructuralPhysicalMaterial extends THREE.MeshPhysicalMaterial {
   /** The structure's define-level switches may have changed since the last frame. */
   override onBeforeRender(): void { this.syncDefines(); }
 
-  override customProgramCacheKey(): string { return `structural-physical:${this._defineKey}`; }
+  override customProgramCacheKey(): string { return `structural-physical:${this._structure?.id ?? 'none'}:${this._defineKey}`; }
 
   override onBeforeCompile(shader: THREE.WebGLProgramParametersWithUniforms): void {
     if (!this._structure) return;

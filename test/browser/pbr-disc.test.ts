@@ -62,3 +62,10 @@ test('bad parameters throw ParameterError naming the parameter and its range', a
   assert.match(r.structure, /structure.*StructuralColorMaterial/);
   assert.match(r.structureAxis, /structureAxis.*non-zero/);
 });
+
+test('replacing the structure of a drawn material rebinds it: CD → DVD renders as a fresh DVD material', async (t) => {
+  const r = await call<{ vsBefore: number; vsFresh: number }>(s, 'pbrStructureSwap', 64);
+  t.diagnostic(JSON.stringify(r));
+  assert.ok(r.vsBefore > 1e-3, `the swap changes the render: ${r.vsBefore}`);
+  assert.ok(r.vsFresh < 1e-6, `and equals a fresh DVD material's: ${r.vsFresh}`);
+});
