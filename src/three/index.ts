@@ -14,6 +14,12 @@ export {
   type StructuralColorMaterialOptions, type StructureComponent, type IntensitySpec, type StructureAxis, type ReflectanceSource,
 } from './structural-color-material.js';
 
+// ── Inside three.js's physical shading: MeshPhysicalMaterial with a structure ────────────────
+export {
+  StructuralPhysicalMaterial, STRUCTURE_DIRECTIONS, STRUCTURE_LOBES,
+  type StructuralPhysicalParameters, type StructureDirection, type StructureLobe,
+} from './structural-physical-material.js';
+
 // ── Structures (the paper's, and physical amplitudes) ───────────────────────────────────────
 export { createThinFilmMaterial, setFilmIndex, filmScaleNm, createCompactDiscMaterial, type FilmOptions, type DiscOptions } from './structures.js';
 export {
@@ -39,6 +45,10 @@ export { globalMapFromTexture, microOpdTableFromTexture, type MicroOpdTablesInpu
 export { toDataTexture, sharedReflectanceFor } from './gpu-textures.js';
 
 // ── glTF (KHR_materials_iridescence) ────────────────────────────────────────────────────────
+export {
+  StructuralColorGLTFPlugin, loadStructuralGltf, structuresUnder,
+  type StructuralGltfOptions, type StructuralGltfMaterialInfo, type StructuralGltfResult,
+} from './gltf-structural-plugin.js';
 export {
   loadIridescentGltf, replaceIridescentMaterials, checkIridescenceExtensions, metalIndexFromF0, GltfIridescenceError,
   KHR_IRIDESCENCE_DEFAULTS, GLTF_THICKNESS_MAX_NM, GLTF_FILM_IOR_RANGE,

@@ -1,5 +1,5 @@
 /**
- * Entry of the headless harness page: exposes the page API (src/render/harness.ts) and the
+ * Entry of the headless harness page: exposes the page API (harness.ts) and the
  * benchmark as `window.structuralColor` for `render`, the browser tests and `bench`.
  */
 import * as harness from './harness.js';
@@ -9,6 +9,8 @@ import { profileFilmChange, profileLightChange, runSliderBench } from './slider-
 import { startupProfile } from './startup-bench.js';
 import * as pageExtras from './three-iridescence-readback.js';
 import * as gltfPage from './gltf-harness.js';
+import * as pbrPage from './pbr-harness.js';
+import { runPbrBench } from './bench-pbr.js';
 
-const api = { ...harness, ...pageExtras, ...gltfPage, runBench, runStructureBench, runAliasing, runClientBench, runSliderBench, profileLightChange, profileFilmChange, startupProfile, ready: true };
+const api = { ...harness, ...pageExtras, ...gltfPage, ...pbrPage, runBench, runPbrBench, runStructureBench, runAliasing, runClientBench, runSliderBench, profileLightChange, profileFilmChange, startupProfile, ready: true };
 (window as unknown as { structuralColor: typeof api }).structuralColor = api;
