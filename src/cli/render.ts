@@ -15,7 +15,7 @@ import { openHarness, type HarnessSession } from '../node/browser.js';
 import { action, parseNumberOption, UsageError } from './errors.js';
 
 // kept in step with src/render/scenes/common.ts SCENE_NAMES (that module imports three.js, which the CLI does not load)
-export const RENDER_SCENES = ['soap-bubble', 'star-bubble', 'cd', 'dvd', 'bluray', 'morpho-wing', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium', 'holographic-foil'] as const;
+export const RENDER_SCENES = ['soap-bubble', 'star-bubble', 'cd', 'dvd', 'bluray', 'morpho-wing', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium', 'holographic-foil', 'opal'] as const;
 /** Scenes without a thickness (the discs). */
 const DISC_SCENES: readonly string[] = ['cd', 'dvd', 'bluray'];
 /** Scenes whose thickness comes from a map. */
@@ -42,7 +42,20 @@ export interface RenderOptions {
   amplitudes?: string;
   lightPath?: string;
   waves?: string;
+  sphereDiameterNm?: string;
+  nSphere?: string;
+  nMatrix?: string;
+  planes?: string;
+  domainTiltDeg?: string;
+  opalBackground?: string;
 }
+
+/** The opal's options (flag, RenderOptions key); `render` refuses them for other scenes. */
+const OPAL_OPTIONS: readonly [keyof RenderOptions, string][] = [
+  ['sphereDiameterNm', '--sphere-diameter-nm'], ['nSphere', '--n-sphere'], ['nMatrix', '--n-matrix'],
+  ['planes', '--planes'], ['domainTiltDeg', '--domain-tilt-deg'], ['opalBackground', '--opal-background'],
+];
+export const OPAL_BACKGROUND_NAMES = ['black', 'white'] as const;
 
 /** What the page's renderGltf() takes (src/render/gltf-harness.ts), besides the asset. */
 export interface PageGltfRequest {
@@ -90,6 +103,23 @@ export function renderRequest(o: RenderOptions): PageRenderRequest {
     if (DISC_SCENES.includes(scene)) throw new ParameterError('--thickness-scale', `applies to the films and multilayers, not to ${scene}`);
     params.thicknessScale = checkNumber('--thickness-scale', ts, { min: 0, max: 50, minExclusive: true });
   }
+  if (scene !== 'opal') {
+    for (const [k, flag] of OPAL_OPTIONS) if (o[k] !== undefined) throw new ParameterError(flag, `applies to the opal scene, not to ${scene}`);
+  } else {
+    if (o.waves !== undefined) throw new ParameterError('--waves', 'is not used by the opal scene (its waves are the lattice planes: --planes)');
+    if (ts !== undefined) throw new ParameterError('--thickness-scale', 'is not used by the opal scene (the plane spacing follows --sphere-diameter-nm)');
+    const d = parseNumberOption('--sphere-diameter-nm', o.sphereDiameterNm);
+    if (d !== undefined) params.sphereDiameterNm = checkNumber('--sphere-diameter-nm', d, { min: 50, max: 2000, unit: 'nm' });
+    const ns = parseNumberOption('--n-sphere', o.nSphere);
+    if (ns !== undefined) params.nSphere = checkNumber('--n-sphere', ns, { min: 0, max: 10, minExclusive: true });
+    const nm = parseNumberOption('--n-matrix', o.nMatrix);
+    if (nm !== undefined) params.nMatrix = checkNumber('--n-matrix', nm, { min: 0, max: 10, minExclusive: true });
+    const pl = parseNumberOption('--planes', o.planes);
+    if (pl !== undefined) params.planes = checkInteger('--planes', pl, 1, 32);
+    const tilt = parseNumberOption('--domain-tilt-deg', o.domainTiltDeg);
+    if (tilt !== undefined) params.domainTiltDeg = checkNumber('--domain-tilt-deg', tilt, { min: 0, max: 60, unit: '°' });
+    if (o.opalBackground !== undefined) params.opalBackground = checkChoice('--opal-background', o.opalBackground, OPAL_BACKGROUND_NAMES);
+  }
   const req: PageRenderRequest = { scene, width, height, params };
   if (o.thicknessMap !== undefined && !MAP_SCENES.includes(scene)) throw new ParameterError('--thickness-map', `applies to ${MAP_SCENES.join(', ')}, not to ${scene}`);
   if (o.thicknessMap !== undefined) {
@@ -121,7 +151,7 @@ function checkCamera(o: RenderOptions): { cameraAzimuthDeg?: number; cameraEleva
 /** Scene options a glTF asset does not take (its materials carry their own film). */
 const SCENE_ONLY_OPTIONS: readonly [keyof RenderOptions, string][] = [
   ['thicknessMap', '--thickness-map'], ['thicknessScale', '--thickness-scale'], ['shading', '--shading'],
-  ['amplitudes', '--amplitudes'], ['lightPath', '--light-path'], ['waves', '--waves'],
+  ['amplitudes', '--amplitudes'], ['lightPath', '--light-path'], ['waves', '--waves'], ...OPAL_OPTIONS,
 ];
 
 /** Validates the options of `render --gltf FILE` (exported for tests); returns the asset's bytes and the page request. */
@@ -142,6 +172,7 @@ export function gltfRenderRequest(o: RenderOptions): { bytes: Buffer; req: PageG
 const PAGE_PARAMETER_FLAGS: Record<string, string> = {
   amplitudes: '--amplitudes', lightPath: '--light-path', waves: '--waves', thicknessScale: '--thickness-scale',
   'components[0].scaleNm': '--thickness-scale', illuminant: '--illuminant', shading: '--shading', thicknessMap: '--thickness-map',
+  sphereDiameterNm: '--sphere-diameter-nm', nSphere: '--n-sphere', nMatrix: '--n-matrix', planes: '--planes', domainTiltDeg: '--domain-tilt-deg', opalBackground: '--opal-background',
 };
 
 /**
@@ -222,6 +253,12 @@ export function registerRender(program: Command): void {
     .option('--amplitudes <model>', 'paper (equal waves) | fresnel (physical: Airy sum, transfer matrices); default: the scene\'s (paper for the bubbles and discs, fresnel for the multilayers, films on substrates and the Morpho wing)')
     .option('--light-path <path>', 'paper (texture under E × light RGB) | exact (texture under the light\'s spectrum) (default paper)')
     .option('--waves <m>', 'equal waves m of the paper mode, periods of a multilayer, coherent ridges of the Morpho wing, grooves of the holographic foil, 1 … 32 (default: the scene\'s)')
+    .option('--sphere-diameter-nm <nm>', 'opal: silica sphere diameter D, 50 … 2000 nm (default 260; opals 150–350); d111 = D √(2/3)')
+    .option('--n-sphere <n>', 'opal: sphere index, (0, 10] (default 1.45, silica)')
+    .option('--n-matrix <n>', 'opal: index between the spheres, (0, 10] (default 1.0, air; natural opal ≈ 1.33–1.43)')
+    .option('--planes <N>', 'opal: coherently reflecting (111) planes per domain (equal waves), 1 … 32 (default 20)')
+    .option('--domain-tilt-deg <deg>', 'opal: largest tilt of a domain\'s planes from the surface, 0 … 60° (default 20)')
+    .option('--opal-background <body>', 'opal: black (dark body) | white (milky diffuse body) (default black)')
     .action(action(async (opts: RenderOptions) => {
       if ((opts.scene === undefined) === (opts.gltf === undefined)) throw new ParameterError('--scene', 'give exactly one of --scene <name> or --gltf <file.glb>');
       if (opts.gltf !== undefined) {

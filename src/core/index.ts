@@ -28,3 +28,4 @@ export * from './light-spectrum-error.js';
 export * from './accuracy.js';
 export * from './combined.js';
 export * from './multilayer-paper.js';
+export * from './opal.js';

@@ -17,7 +17,8 @@
  * ISOTROPIC_STRUCTURE (set from the data: no table varies along D·U, e.g. a film),
  * REFLECTANCE_COS_AXIS (the texture's rows are cosθi: physical amplitudes, issue 4 item 1),
  * FILTER_OPD (footprint filtering along Δ, item 5; on by default) and TRANSMISSION_PASS (the
- * 1 − R tint of what is behind a film).
+ * 1 − R tint of what is behind a film); DOMAIN_TILT (crystal domains: the global
+ * texture's G, B tilt the normal, opal).
  *
  * Issue 4 additions: the light path (item 4) — 'paper' (texture under E × light RGB) or
  * 'exact' (a texture built under the light, from `reflectanceSource`, cached per light);
@@ -117,6 +118,13 @@ export interface StructuralColorMaterialOptions {
   mirrorLights?: boolean;
   /** Skip the gamut step and output raw linear sRGB (for float read-back tests). */
   unclipped?: boolean;
+  /**
+   * Crystal domains (default false): the global texture's G and B channels are the components
+   * along the surface frame (T, B) of a tilted structure normal (e.g. an opal domain's lattice
+   * planes, core opal.ts), which replaces the surface normal for every lookup, light lobe and
+   * mirror direction. Needs a globalMap and per-pixel shading (a define: DOMAIN_TILT).
+   */
+  domainTilt?: boolean;
 }
 
 const MAX_SCALE_NM = 100000;
@@ -178,6 +186,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   private _lightPath: LightPath;
   private _filterOpd: boolean;
   private _transmission: boolean;
+  private _domainTilt: boolean;
   /** GPU copies of the reflectance (and integral) textures, per TextureData: switching the light back is free. */
   private _reflectanceGpu = new Map<TextureData, { r: THREE.DataTexture; i: THREE.DataTexture }>();
 
@@ -200,10 +209,12 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     o.components.forEach((c, i) => checkComponent(c, i, maxWaves));
     this._components = o.components.map((c) => ({ ...c }));
     this._globalMap = o.globalMap ?? null;
+    this._domainTilt = o.domainTilt === undefined ? false : checkBoolean('domainTilt', o.domainTilt);
+    if (this._domainTilt && !this._globalMap) throw new ParameterError('domainTilt', 'needs a globalMap (its G, B channels hold the tilted normals)');
     this._intensity = o.intensity ?? null;
     if (this._intensity) this.checkIntensity(this._intensity);
     this._components.forEach((c, i) => this.checkFits(i, c.scaleNm, c.useGlobalMap ? this._globalMap : null, c.tables));
-    this._shading = checkChoice('shading', o.shading ?? 'per-pixel', SHADING_MODES);
+    this._shading = this.checkShading(o.shading ?? 'per-pixel');
     this._mode = this.checkMode(o.mode ?? 'lookup');
     this._spectralSamples = checkInteger('spectralSamples', o.spectralSamples ?? 81, 2, 471);
     this._mirrorLights = o.mirrorLights === undefined ? false : checkBoolean('mirrorLights', o.mirrorLights);
@@ -291,7 +302,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     if (this._dropWithoutDispose) this._reflectanceGpu.clear();
     else { for (const g of this._reflectanceGpu.values()) { g.r.dispose(); g.i.dispose(); } this._reflectanceGpu.clear(); }
     this.bindReflectance();
-    u.uGlobalMap.value = this.own('global', this._globalMap ? toDataTexture(this._globalMap, THREE.LinearFilter, THREE.RepeatWrapping, 1) : constantTexture(1));
+    u.uGlobalMap.value = this.own('global', this._globalMap ? toDataTexture(this._globalMap, THREE.LinearFilter, THREE.RepeatWrapping, this._domainTilt ? 4 : 1) : constantTexture(1));
     if (this._intensity) this.uploadIntensity(); else this.own('intensity', null);
     this.uploadLight();
   }
@@ -379,6 +390,16 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     this.uniforms.uSpectralWeights.value = this._mode === 'spectral' ? this.own('spectral', spectralWeightsTexture(this._illuminant, this._spectralSamples)) : this.own('spectral', null);
   }
 
+  /** A shading mode valid for this material: the domain tilt is read per pixel only. */
+  private checkShading(s: ShadingMode): ShadingMode {
+    const v = checkChoice('shading', s, SHADING_MODES);
+    if (v === 'per-vertex' && this._domainTilt) throw new ParameterError('shading', "'per-vertex' is not available with domainTilt (the domains' normals are read per pixel)");
+    return v;
+  }
+
+  /** Whether the global map's G, B channels tilt the normal (crystal domains). */
+  get domainTilt(): boolean { return this._domainTilt; }
+
   /** A colour mode valid for this material: 'spectral' (the equal-wave reference) needs a waves-axis texture. */
   private checkMode(m: ColourMode): ColourMode {
     const v = checkChoice('mode', m, COLOUR_MODES);
@@ -405,6 +426,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
       REFLECTANCE_COS_AXIS: this._axis === 'cos',
       FILTER_OPD: this._filterOpd && this._reflectance.uAxis.quantity === 'opd_nm',
       TRANSMISSION_PASS: this._transmission,
+      DOMAIN_TILT: this._domainTilt,
     };
     let changed = false;
     for (const [k, on] of Object.entries(want)) {
@@ -469,9 +491,10 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   get globalMap(): TextureData | null { return this._globalMap; }
   set globalMap(map: TextureData | null) {
     if (map !== null && (!map || !(map.data instanceof Float32Array))) throw new ParameterError('globalMap', 'must be a TextureData or null');
+    if (map === null && this._domainTilt) throw new ParameterError('globalMap', 'a domainTilt material needs a global map (its G, B channels hold the tilted normals)');
     this._components.forEach((c, i) => { if (c.useGlobalMap) this.checkFits(i, c.scaleNm, map, c.tables); });
     this._globalMap = map;
-    this.uniforms.uGlobalMap.value = this.own('global', map ? toDataTexture(map, THREE.LinearFilter, THREE.RepeatWrapping, 1) : constantTexture(1));
+    this.uniforms.uGlobalMap.value = this.own('global', map ? toDataTexture(map, THREE.LinearFilter, THREE.RepeatWrapping, this._domainTilt ? 4 : 1) : constantTexture(1));
     this.applyDefines();
   }
 
@@ -523,7 +546,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   /** per-pixel (default) or per-vertex OPD; a define: switching recompiles. */
   get shading(): ShadingMode { return this._shading; }
   set shading(s: ShadingMode) {
-    this._shading = checkChoice('shading', s, SHADING_MODES);
+    this._shading = this.checkShading(s);
     this.applyDefines();
   }
 

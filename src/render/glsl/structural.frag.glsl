@@ -11,12 +11,16 @@
 // direction, L·H for a light (the incidence angle on the facet H that mirrors L into E).
 // FILTER_OPD: the Δ footprint of the pixel is fwidth of each lookup's own Δ (the mirror
 // direction's for the environment and MIRROR_LIGHTS), taken before any per-pixel branch.
+// DOMAIN_TILT: the normal is the crystal domain's plane normal from the global texture (opal).
 // TRANSMISSION_PASS: outputs only the colour of light passing straight through (1 − R texture at
 // the eye's Δ and N·E), which the blending multiplies into what is behind.
 #include "uniforms.glsl"
 #include "lights.glsl"
 #include "surface-frame.glsl"
 #include "global-value.glsl"
+#ifdef DOMAIN_TILT
+#include "domain-normal.glsl"
+#endif
 #include "component-texels.glsl"
 #include "micro-opd-decode.glsl"
 #include "structure-opd-from-texels.glsl"
@@ -36,6 +40,9 @@ void main() {
 	vec3 N = normalize( vNormal );
 	vec3 E = isOrthographic ? vec3( 0.0, 0.0, 1.0 ) : normalize( - vViewPosition );
 	if ( dot( N, E ) < 0.0 ) N = - N; // two-sided: the side facing the eye reflects
+#ifdef DOMAIN_TILT
+	N = domainNormal( N, vTangent, vUv ); // the domain's lattice-plane normal
+#endif
 #ifdef ISOTROPIC_STRUCTURE
 	vec3 T = vec3( 0.0 ), B = vec3( 0.0 ); // D·U does not matter: skip building the frame
 #else

@@ -11,7 +11,7 @@ import { SHADING_MODES, COLOUR_MODES, LIGHT_PATHS, type ColourMode, type LightPa
 export type Amplitudes = 'paper' | 'fresnel';
 export const AMPLITUDES: readonly Amplitudes[] = ['paper', 'fresnel'];
 
-export const SCENE_NAMES = ['soap-bubble', 'star-bubble', 'cd', 'dvd', 'bluray', 'morpho-wing', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium', 'holographic-foil'] as const;
+export const SCENE_NAMES = ['soap-bubble', 'star-bubble', 'cd', 'dvd', 'bluray', 'morpho-wing', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium', 'holographic-foil', 'opal'] as const;
 export type SceneName = (typeof SCENE_NAMES)[number];
 
 /** Every parameter of the scenes (the viewer's panel, the CLI's options). */
@@ -44,12 +44,29 @@ export interface SceneParams {
   amplitudes: Amplitudes;
   /** How the light spectrum enters: 'paper' (texture under E × light RGB) or 'exact' (texture under the light). */
   lightPath: LightPath;
+  /** Opal: silica sphere diameter D, nm, [50, 2000] (opals: 150–350). */
+  sphereDiameterNm: number;
+  /** Opal: sphere index, (0, 10] (silica 1.45). */
+  nSphere: number;
+  /** Opal: index between the spheres, (0, 10] (air 1.0; natural opal's hydrated silica ≈ 1.33–1.43). */
+  nMatrix: number;
+  /** Opal: (111) lattice planes that reflect coherently, the equal waves N, 1 … 32. */
+  planes: number;
+  /** Opal: largest tilt of a domain's planes from the surface, degrees, [0, 60]. */
+  domainTiltDeg: number;
+  /** Opal: 'black' (dark body, vivid colours) or 'white' (milky diffuse scattering under the colours). */
+  opalBackground: OpalBackground;
 }
+
+/** An opal's body under its play of colour: black opal or white (milky) opal. */
+export type OpalBackground = 'black' | 'white';
+export const OPAL_BACKGROUNDS: readonly OpalBackground[] = ['black', 'white'];
 
 export const DEFAULT_PARAMS: SceneParams = {
   thicknessMap: 'drainage', thicknessScale: 0.6, nFilm: 1.33, waves: 2, trackPitchNm: 1600, pitPitchNm: 2000, slitWidthNm: 3000,
   illuminant: 'D65', shading: 'per-pixel', mode: 'lookup', strength: 0.25, envIntensity: 0.2, shininess: 150, opacity: 0.1,
   amplitudes: 'paper', lightPath: 'paper',
+  sphereDiameterNm: 260, nSphere: 1.45, nMatrix: 1.0, planes: 20, domainTiltDeg: 20, opalBackground: 'black',
 };
 
 /** Validates a partial parameter set (ParameterError names the bad one). */
@@ -71,6 +88,12 @@ export function checkParams(p: Partial<SceneParams>): void {
   if (p.opacity !== undefined) checkNumber('opacity', p.opacity, { min: 0, max: 1 });
   if (p.amplitudes !== undefined) checkChoice('amplitudes', p.amplitudes, AMPLITUDES);
   if (p.lightPath !== undefined) checkChoice('lightPath', p.lightPath, LIGHT_PATHS);
+  if (p.sphereDiameterNm !== undefined) checkNumber('sphereDiameterNm', p.sphereDiameterNm, { min: 50, max: 2000, unit: 'nm' });
+  if (p.nSphere !== undefined) checkNumber('nSphere', p.nSphere, { min: 0, max: 10, minExclusive: true });
+  if (p.nMatrix !== undefined) checkNumber('nMatrix', p.nMatrix, { min: 0, max: 10, minExclusive: true });
+  if (p.planes !== undefined) checkInteger('planes', p.planes, 1, 32);
+  if (p.domainTiltDeg !== undefined) checkNumber('domainTiltDeg', p.domainTiltDeg, { min: 0, max: 60, unit: '°' });
+  if (p.opalBackground !== undefined) checkChoice('opalBackground', p.opalBackground, OPAL_BACKGROUNDS);
 }
 
 /** A scene of the viewer: the objects, its camera, its structural materials. */

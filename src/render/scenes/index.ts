@@ -2,11 +2,13 @@
 import { createSoapBubbleScene, createStarBubbleScene } from './bubble.js';
 import { createBlurayScene, createCdScene, createDvdScene } from './cd.js';
 import { createStructureScene } from './structure-scenes.js';
+import { createOpalScene } from './opal.js';
 import type { SceneFactory, SceneName } from './common.js';
 export * from './common.js';
 export { createSoapBubbleScene, createStarBubbleScene, createStarGeometry } from './bubble.js';
 export { createBlurayScene, createCdScene, createDiscGeometry, createDvdScene } from './cd.js';
 export * from './structure-scenes.js';
+export { createOpalScene, createCabochonGeometry, opalDomainMap } from './opal.js';
 
 export const SCENES: Record<SceneName, SceneFactory> = {
   'soap-bubble': createSoapBubbleScene,
@@ -20,4 +22,5 @@ export const SCENES: Record<SceneName, SceneFactory> = {
   'oil-slick': createStructureScene('oil-slick'),
   'anodised-titanium': createStructureScene('anodised-titanium'),
   'holographic-foil': createStructureScene('holographic-foil'),
+  opal: createOpalScene,
 };

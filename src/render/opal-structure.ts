@@ -1,0 +1,80 @@
+/**
+ * Opal as StructuralColorMaterial data (core opal.ts): every crystal domain is N lattice
+ * planes, the paper's N equal waves with the successive OPD of the Bragg–Snell law,
+ *   Δ = 2 d₁₁₁ √(n_eff² − sin²θ),
+ * which is exactly the thin-film OPD (paper eq. 8, split as eq. 9 + 10) of a layer of index
+ * n_eff and thickness d₁₁₁ at θi = θo: the micro tables are the thin film's at n_eff, the scale
+ * is d₁₁₁, m = N. The global texture is the domain map (buildOpalDomainMap): R scales d₁₁₁ per
+ * domain, G and B tilt the normal to the domain's planes (the material's domainTilt), so each
+ * domain reflects around its own mirror direction and its colour changes with the view.
+ * The material adds its reflection over the opal's body (transparent, opacity 0): draw the
+ * body (black or milky white) first on the same geometry.
+ */
+import {
+  buildThinFilmOpdTables, checkInteger, opalEffectiveIndex, opalPlaneSpacingNm, ParameterError, type TextureData,
+} from '../core/index.js';
+import { StructuralColorMaterial, type StructuralColorMaterialOptions } from './structural-color-material.js';
+
+type OpalMaterialOptions = Pick<StructuralColorMaterialOptions,
+  'illuminant' | 'lightPath' | 'mode' | 'envMap' | 'envIntensity' | 'strength' | 'shininess' | 'unclipped' | 'filterOpd'>;
+
+export interface OpalLattice {
+  /** Sphere diameter D, nm, [50, 2000]. */
+  sphereDiameterNm: number;
+  /** Sphere index, (0, 10]. */
+  nSphere: number;
+  /** Matrix index, (0, 10]. */
+  nMatrix: number;
+}
+
+export interface OpalOptions extends OpalMaterialOptions, Partial<OpalLattice> {
+  /** The domain map (core buildOpalDomainMap): R = d / d₁₁₁, G, B = plane normal along (T, B). */
+  domainMap: TextureData;
+  /** Coherently reflecting (111) planes N = equal waves, 1 … rows of the reflectance texture (default 20). */
+  planes?: number;
+}
+
+/** The micro tables (a film of n_eff in air) and the scale d₁₁₁ of a lattice; ParameterError on a bad value. */
+export function opalComponent(l: OpalLattice): { tables: ReturnType<typeof buildThinFilmOpdTables>; scaleNm: number; nEff: number } {
+  const nEff = opalEffectiveIndex(l.nSphere, l.nMatrix);
+  if (nEff <= 1) throw new ParameterError('nSphere', `the packing's effective index must exceed the outside's (air, 1), got n_eff = ${nEff.toFixed(4)} from nSphere ${l.nSphere}, nMatrix ${l.nMatrix}`);
+  return { tables: buildThinFilmOpdTables(nEff, 1), scaleNm: opalPlaneSpacingNm(l.sphereDiameterNm), nEff };
+}
+
+/** An opal's play of colour (see the module comment). Throws ParameterError on a bad option. */
+export function createOpalMaterial(o: OpalOptions): StructuralColorMaterial {
+  if (!o || !o.domainMap || !(o.domainMap.data instanceof Float32Array)) throw new ParameterError('domainMap', 'must be a domain map TextureData (core buildOpalDomainMap)');
+  const c = opalComponent({ sphereDiameterNm: o.sphereDiameterNm ?? 250, nSphere: o.nSphere ?? 1.45, nMatrix: o.nMatrix ?? 1.0 });
+  const planes = checkInteger('planes', o.planes ?? 20, 1, 4096);
+  const m = new StructuralColorMaterial({
+    components: [{ tables: c.tables, scaleNm: c.scaleNm, axis: 'tangent', waves: planes, useGlobalMap: true }],
+    globalMap: o.domainMap, domainTilt: true,
+    illuminant: o.illuminant, lightPath: o.lightPath, mode: o.mode, envMap: o.envMap, envIntensity: o.envIntensity, strength: o.strength,
+    shininess: o.shininess ?? 80, unclipped: o.unclipped, filterOpd: o.filterOpd,
+    // a domain is a mirror facing its planes with a narrow lobe: lights share the mirror OPD
+    mirrorLights: true,
+    transparent: true, opacity: 0,
+  });
+  m.depthWrite = false;
+  return m;
+}
+
+/**
+ * Throws the ParameterError (named sphereDiameterNm, or the lattice's own parameter) that
+ * setOpalLattice(m, l) with the domain map `map` would throw, changing nothing: the largest
+ * OPD must fit the reflectance texture.
+ */
+export function checkOpalLattice(m: StructuralColorMaterial, l: OpalLattice, map: TextureData | null = m.globalMap): ReturnType<typeof opalComponent> {
+  const c = opalComponent(l);
+  try { m.checkScale(0, c.scaleNm, map, c.tables); } catch (e) {
+    if (e instanceof ParameterError) throw new ParameterError('sphereDiameterNm', `${l.sphereDiameterNm} nm is too large for the reflectance texture (${e.message})`);
+    throw e;
+  }
+  return c;
+}
+
+/** Sets an opal material's lattice and (optionally) domain map together, validated first; nothing changes on error. */
+export function setOpalLattice(m: StructuralColorMaterial, l: OpalLattice, map: TextureData = m.globalMap!): void {
+  const c = checkOpalLattice(m, l, map);
+  m.batch(() => { if (m.globalMap !== map) m.globalMap = map; m.setTables(0, c.tables); m.setScale(0, c.scaleNm); });
+}
