@@ -28,9 +28,10 @@ import { type Complex } from '../core/complex.js';
 import { DISPERSION_REFERENCE_WAVELENGTH_NM, isDispersive, isMaterialName, material, MATERIAL_NAMES, parseIndexOrMaterial, type DispersiveIndex } from '../core/dispersion.js';
 import { airyFilmOpdNm, airyFilmSpectra } from '../core/thin-film-airy.js';
 import { MAX_REPEAT, MAX_LAYERS, LAYER_THICKNESS_MAX_NM, multilayerPeriodOpdNm, multilayerSpectra, type Layer } from '../core/multilayer.js';
+import { FCC_FILL_FRACTION, OPAL_DEFAULTS, OPAL_DIAMETER_MAX_NM, OPAL_DIAMETER_MIN_NM, OPAL_MAX_PLANES, opalEffectiveIndex, opalPeakFwhmNm, opalPlaneSpacingNm } from '../core/opal.js';
 import { action, parseNumberOption } from './errors.js';
 
-export const STRUCTURES = ['thin-film', 'grating', 'multilayer'] as const;
+export const STRUCTURES = ['thin-film', 'grating', 'multilayer', 'opal'] as const;
 export const AMPLITUDES = ['paper', 'fresnel'] as const;
 
 /**
@@ -107,6 +108,66 @@ interface SpectrumOptions {
   nSubstrate?: string;
   layers?: string;
   repeat?: string;
+  sphereDiameterNm?: string;
+  nSphere?: string;
+  nMatrix?: string;
+  planes?: string;
+  domainTiltDeg?: string;
+}
+
+/** The opal's own options (camelCase keys of SpectrumOptions). */
+const OPAL_ONLY: readonly (keyof SpectrumOptions)[] = ['sphereDiameterNm', 'nSphere', 'nMatrix', 'planes', 'domainTiltDeg'];
+
+/**
+ * `--structure opal` (core opal.ts): one domain's Bragg reflection, N = --planes equal waves
+ * with Δ = 2 d₁₁₁ √(n_eff² − n_o² sin²θ) (the Bragg–Snell law; n_eff² = f n_sphere² + (1 − f)
+ * n_matrix², f = 0.74). --domain-tilt-deg α tilts the planes in the plane of incidence: the
+ * angles to the plane normal are θi − α and θo + α (signed, θo measured like θi on the other
+ * side), and θo defaults to the planes' mirror direction θi − 2α. θi ≠ θo (relative to the
+ * planes) uses the paper's Δin + Δout split (eq. 9 + 10 at n_eff).
+ */
+function computeOpal(o: SpectrumOptions): Record<string, unknown> {
+  rejectOptions(o, ['thicknessNm', 'nFilm', 'pitchNm', 'layers', 'repeat', 'nSubstrate', 'waves'], 'is not used with --structure opal (give --sphere-diameter-nm, --n-sphere, --n-matrix, --planes, --domain-tilt-deg)');
+  if (o.amplitudes !== undefined && o.amplitudes !== 'paper') throw new ParameterError('--amplitudes', `the opal has the paper mode only (N equal waves, one per lattice plane), got ${JSON.stringify(o.amplitudes)}`);
+  const illuminant = parseIlluminant(o.illuminant ?? 'E', '--illuminant');
+  const diameter = checkNumber('--sphere-diameter-nm', parseNumberOption('--sphere-diameter-nm', o.sphereDiameterNm) ?? OPAL_DEFAULTS.sphereDiameterNm, { min: OPAL_DIAMETER_MIN_NM, max: OPAL_DIAMETER_MAX_NM, unit: 'nm' });
+  const nSphere = checkIndex('--n-sphere', parseNumberOption('--n-sphere', o.nSphere) ?? OPAL_DEFAULTS.nSphere);
+  const nMatrix = checkIndex('--n-matrix', parseNumberOption('--n-matrix', o.nMatrix) ?? OPAL_DEFAULTS.nMatrix);
+  const nOutside = checkIndex('--n-outside', parseNumberOption('--n-outside', o.nOutside) ?? 1);
+  const planes = checkInteger('--planes', parseNumberOption('--planes', o.planes) ?? OPAL_DEFAULTS.planes, 1, OPAL_MAX_PLANES);
+  const tiltDeg = checkNumber('--domain-tilt-deg', parseNumberOption('--domain-tilt-deg', o.domainTiltDeg) ?? 0, { min: -60, max: 60, unit: '°' });
+  const thetaInDeg = parseNumberOption('--theta-in-deg', o.thetaInDeg) ?? 0;
+  checkAngleDeg('--theta-in-deg', thetaInDeg);
+  const thetaOutDeg = parseNumberOption('--theta-out-deg', o.thetaOutDeg) ?? thetaInDeg - 2 * tiltDeg;
+  checkAngleDeg('--theta-out-deg', thetaOutDeg);
+  const inPlanesDeg = thetaInDeg - tiltDeg, outPlanesDeg = thetaOutDeg + tiltDeg;
+  const inPlanes = checkAngleDeg('--theta-in-deg (relative to the tilted planes)', inPlanesDeg);
+  const outPlanes = checkAngleDeg('--theta-out-deg (relative to the tilted planes)', outPlanesDeg);
+  const nEff = opalEffectiveIndex(nSphere, nMatrix);
+  const d111 = opalPlaneSpacingNm(diameter);
+  const tir = thinFilmIsTotallyReflected(Math.sin(inPlanes), nEff, nOutside) || thinFilmIsTotallyReflected(Math.sin(outPlanes), nEff, nOutside);
+  const opdNm = tir ? 0 : thinFilmOpd(d111, inPlanes, outPlanes, nEff, nOutside);
+  const reflectance = equalWavesSpectrum(opdNm, tir ? 1 : planes);
+  const xyz = spectrumToXYZ(reflectance, illuminant);
+  return {
+    structure: 'opal',
+    amplitudes: 'paper',
+    illuminant: illuminant.name,
+    waves: planes,
+    theta_in_deg: thetaInDeg, theta_out_deg: thetaOutDeg, domain_tilt_deg: tiltDeg,
+    theta_in_planes_deg: inPlanesDeg, theta_out_planes_deg: outPlanesDeg,
+    sphere_diameter_nm: diameter, n_sphere: nSphere, n_matrix: nMatrix, n_outside: nOutside,
+    fill_fraction: FCC_FILL_FRACTION, n_effective: nEff, plane_spacing_nm: d111, planes,
+    total_internal_reflection: tir,
+    bragg_wavelength_nm: tir ? null : opdNm,
+    peak_fwhm_nm: tir ? null : opalPeakFwhmNm(opdNm, planes),
+    opd_nm: opdNm,
+    wavelength_nm: Array.from(WAVELENGTHS_NM),
+    reflectance: Array.from(reflectance),
+    xyz,
+    linear_srgb: xyzToLinearSRGB(xyz),
+    samples: SAMPLE_COUNT,
+  };
 }
 
 /** The stderr note printed when --n-substrate selects the fresnel mode. */
@@ -119,6 +180,8 @@ export const SUBSTRATE_SELECTS_FRESNEL_NOTE = 'structural-color: note: --n-subst
  */
 export function computeSpectrum(o: SpectrumOptions, note: (line: string) => void = (line) => { process.stderr.write(`${line}\n`); }): Record<string, unknown> {
   const structure = checkChoice('--structure', o.structure, STRUCTURES);
+  if (structure === 'opal') return computeOpal(o);
+  rejectOptions(o, OPAL_ONLY, 'is only used with --structure opal');
   if (structure !== 'multilayer') rejectOptions(o, ['layers', 'repeat'], 'is only used with --structure multilayer');
   if (o.amplitudes === undefined && o.nSubstrate !== undefined) {
     if (structure === 'grating') throw new ParameterError('--n-substrate', 'is not used with --structure grating (the grating has the paper mode only, equal amplitudes, no substrate)');
@@ -246,7 +309,7 @@ export function registerSpectrum(program: Command): void {
   program
     .command('spectrum')
     .description('Reflectance spectrum, OPD, XYZ and linear sRGB of one structure at one geometry, as JSON')
-    .option('--structure <name>', 'thin-film | grating | multilayer', 'thin-film')
+    .option('--structure <name>', 'thin-film | grating | multilayer | opal', 'thin-film')
     .option('--amplitudes <mode>', 'paper (m equal waves, the paper) | fresnel (exact Fresnel amplitudes, Airy sum / transfer matrices, s and p averaged; thin film and multilayer). Default paper, or fresnel when --n-substrate is given')
     .option('--n-substrate <n>', `substrate index below the film or stack: real or complex n+κi (e.g. 1.5, 0.96+6.69i; n in (0, 10], κ in [0, 10]) or a material (${MATERIAL_NAMES.join(', ')}; N(λ) per wavelength). Fresnel mode only, and selects it when --amplitudes is not given; default 1, air`)
     .option('--layers <list>', `multilayer period, n:thickness_nm,… from the outside down (e.g. 1.56:80,1.0:120 or tio2:58.5,sio2:94.2; n real, n+κi or a material), 1 … ${MAX_LAYERS} layers, thickness 0 … 1e6 nm`)
@@ -258,6 +321,11 @@ export function registerSpectrum(program: Command): void {
     .option('--theta-in-deg <deg>', 'angle of incidence, degrees, (−90, 90) (default 0)')
     .option('--theta-out-deg <deg>', 'exit angle, degrees, (−90, 90); thin film: default θin; grating: signed, default −θin (specular)')
     .option('--waves <m>', `number of interfering equal waves m, 1 … ${MAX_WAVES} (default 2 for a film, 8 for a grating)`)
+    .option('--sphere-diameter-nm <nm>', `opal: sphere diameter D, ${OPAL_DIAMETER_MIN_NM} … ${OPAL_DIAMETER_MAX_NM} nm (default ${OPAL_DEFAULTS.sphereDiameterNm}); d111 = D √(2/3)`)
+    .option('--n-sphere <n>', `opal: sphere index, (0, 10] (default ${OPAL_DEFAULTS.nSphere}, silica)`)
+    .option('--n-matrix <n>', `opal: index between the spheres, (0, 10] (default ${OPAL_DEFAULTS.nMatrix}, air); n_eff² = 0.74 n_sphere² + 0.26 n_matrix²`)
+    .option('--planes <N>', `opal: lattice planes reflecting coherently (equal waves), 1 … ${OPAL_MAX_PLANES} (default ${OPAL_DEFAULTS.planes})`)
+    .option('--domain-tilt-deg <deg>', 'opal: tilt of the domain\'s (111) planes in the plane of incidence, −60 … 60° (default 0); θout defaults to their mirror direction θin − 2·tilt')
     .option('--illuminant <name>', 'E | D65 | A | F11 | blackbody:<kelvin> (500 … 100000)', 'E')
     .action(action((opts: SpectrumOptions) => {
       process.stdout.write(`${JSON.stringify(computeSpectrum(opts), null, 2)}\n`);

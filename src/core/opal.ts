@@ -38,7 +38,7 @@ export const OPAL_DIAMETER_MAX_NM = 2000;
 export const OPAL_MAX_PLANES = 4096;
 
 /** Silica spheres (n ≈ 1.45, Sanders 1964) in air: a synthetic opal; our defaults. */
-export const OPAL_DEFAULTS = { sphereDiameterNm: 250, nSphere: 1.45, nMatrix: 1.0, planes: 20 } as const;
+export const OPAL_DEFAULTS = { sphereDiameterNm: 260, nSphere: 1.45, nMatrix: 1.0, planes: 20 } as const;
 
 /**
  * Effective index of a packing (eq. 2): √(f n_sphere² + (1 − f) n_matrix²). Indices in

@@ -57,7 +57,7 @@ function sceneFor(name: SceneName): StructuralScene {
 }
 
 /** Sets up a scene for a request (parameters reset to the scene's defaults first) and sizes the canvas. */
-function prepare(req: RenderRequest): { s: StructuralScene; w: number; h: number } {
+export function prepare(req: RenderRequest): { s: StructuralScene; w: number; h: number } {
   const w = checkInteger('width', req.width ?? 512, 16, 4096);
   const h = checkInteger('height', req.height ?? 512, 16, 4096);
   const s = sceneFor(req.scene);

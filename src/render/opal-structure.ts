@@ -11,7 +11,7 @@
  * body (black or milky white) first on the same geometry.
  */
 import {
-  buildThinFilmOpdTables, checkInteger, opalEffectiveIndex, opalPlaneSpacingNm, ParameterError, type TextureData,
+  buildThinFilmOpdTables, checkInteger, OPAL_DEFAULTS, opalEffectiveIndex, opalPlaneSpacingNm, ParameterError, type TextureData,
 } from '../core/index.js';
 import { StructuralColorMaterial, type StructuralColorMaterialOptions } from './structural-color-material.js';
 
@@ -19,7 +19,7 @@ type OpalMaterialOptions = Pick<StructuralColorMaterialOptions,
   'illuminant' | 'lightPath' | 'mode' | 'envMap' | 'envIntensity' | 'strength' | 'shininess' | 'unclipped' | 'filterOpd'>;
 
 export interface OpalLattice {
-  /** Sphere diameter D, nm, [50, 2000]. */
+  /** Sphere diameter D, nm, [50, 2000] (default 260). */
   sphereDiameterNm: number;
   /** Sphere index, (0, 10]. */
   nSphere: number;
@@ -44,8 +44,8 @@ export function opalComponent(l: OpalLattice): { tables: ReturnType<typeof build
 /** An opal's play of colour (see the module comment). Throws ParameterError on a bad option. */
 export function createOpalMaterial(o: OpalOptions): StructuralColorMaterial {
   if (!o || !o.domainMap || !(o.domainMap.data instanceof Float32Array)) throw new ParameterError('domainMap', 'must be a domain map TextureData (core buildOpalDomainMap)');
-  const c = opalComponent({ sphereDiameterNm: o.sphereDiameterNm ?? 250, nSphere: o.nSphere ?? 1.45, nMatrix: o.nMatrix ?? 1.0 });
-  const planes = checkInteger('planes', o.planes ?? 20, 1, 4096);
+  const c = opalComponent({ sphereDiameterNm: o.sphereDiameterNm ?? OPAL_DEFAULTS.sphereDiameterNm, nSphere: o.nSphere ?? OPAL_DEFAULTS.nSphere, nMatrix: o.nMatrix ?? OPAL_DEFAULTS.nMatrix });
+  const planes = checkInteger('planes', o.planes ?? OPAL_DEFAULTS.planes, 1, 4096);
   const m = new StructuralColorMaterial({
     components: [{ tables: c.tables, scaleNm: c.scaleNm, axis: 'tangent', waves: planes, useGlobalMap: true }],
     globalMap: o.domainMap, domainTilt: true,

@@ -70,6 +70,11 @@ test('viewer: physical amplitudes, the exact light path, the D65 | F11 split vie
     await page.waitForFunction((n) => (document.getElementById('status')?.textContent ?? '').startsWith(n), scene);
   }
   await page.uncheck(`input[aria-labelledby="${split}"]`);
+  // the opal: its body switches between black and white opal
+  await select('scene', 'opal');
+  await page.waitForFunction(() => (document.getElementById('status')?.textContent ?? '').startsWith('opal'));
+  await select('body', 'white');
+  await page.waitForTimeout(300);
   // the jewel beetle opens in the physical mode and switches to the paper's equal waves and back
   await select('scene', 'jewel-beetle');
   await page.waitForFunction(() => /^jewel-beetle.*amplitudes fresnel/.test(document.getElementById('status')?.textContent ?? ''));
