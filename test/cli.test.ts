@@ -98,7 +98,7 @@ test('bad spectrum options: clear error naming the option and its range, non-zer
     [['--waves', '2.5'], /--waves/],
     [['--illuminant', 'D50'], /--illuminant: must be one of E, D65, A, F11, blackbody/],
     [['--illuminant', 'blackbody:10'], /--illuminant \(blackbody temperature\): must be in \[500, 100000\] K/],
-    [['--structure', 'opal'], /--structure: must be one of thin-film, grating/],
+    [['--structure', 'hologram'], /--structure: must be one of thin-film, grating/],
     [['--structure', 'grating', '--pitch-nm', '-1'], /--pitch-nm/],
   ];
   for (const [args, msg] of cases) {
