@@ -12,6 +12,8 @@ import { checkChoice, checkInteger, checkNumber, ParameterError } from '../core/
 import { parseIlluminant } from '../core/illuminants.js';
 import { THICKNESS_MAP_NAMES } from '../core/thickness-maps.js';
 import { openHarness, type HarnessSession } from '../node/browser.js';
+import { readTextureFolder } from '../node/texture-folder-reader.js';
+import { isTextureFolderError, textureFolderFiles } from '../core/texture-folder.js';
 import { action, parseNumberOption, UsageError } from './errors.js';
 
 // kept in step with src/render/scenes/common.ts SCENE_NAMES (that module imports three.js, which the CLI does not load)
@@ -48,6 +50,7 @@ export interface RenderOptions {
   planes?: string;
   domainTiltDeg?: string;
   opalBackground?: string;
+  textures?: string;
 }
 
 /** The opal's options (flag, RenderOptions key); `render` refuses them for other scenes. */
@@ -75,6 +78,23 @@ export interface PageRenderRequest {
   thicknessGrey?: { width: number; height: number; data: number[]; source: string };
   cameraAzimuthDeg?: number;
   cameraElevationDeg?: number;
+  /** A texture folder (`--textures DIR`, validated in Node): file name → base64 (manifest.json + .f32). */
+  textureFiles?: Record<string, string>;
+}
+
+/**
+ * Reads and validates a texture folder (`--textures DIR`, core texture-folder.ts) and packs it
+ * for the page; a bad folder is a UsageError naming the file and the problem.
+ */
+export async function textureFilesFor(dir: string): Promise<{ files: Record<string, string>; names: string[] }> {
+  let folder;
+  try { folder = await readTextureFolder(dir); } catch (e) {
+    if (isTextureFolderError(e)) throw new UsageError(`--textures: ${(e as Error).message.startsWith(dir) ? '' : `${dir}/`}${(e as Error).message}`);
+    throw e;
+  }
+  const files: Record<string, string> = {};
+  for (const [name, bytes] of textureFolderFiles(folder.textures.map((t) => t.texture))) files[name] = Buffer.from(bytes).toString('base64');
+  return { files, names: folder.textures.map((t) => t.texture.name) };
 }
 
 /** Grey levels in [0, 1] of a PNG (mean of R, G, B of the encoded values; row 0 = top). */
@@ -151,7 +171,7 @@ function checkCamera(o: RenderOptions): { cameraAzimuthDeg?: number; cameraEleva
 /** Scene options a glTF asset does not take (its materials carry their own film). */
 const SCENE_ONLY_OPTIONS: readonly [keyof RenderOptions, string][] = [
   ['thicknessMap', '--thickness-map'], ['thicknessScale', '--thickness-scale'], ['shading', '--shading'],
-  ['amplitudes', '--amplitudes'], ['lightPath', '--light-path'], ['waves', '--waves'], ...OPAL_OPTIONS,
+  ['amplitudes', '--amplitudes'], ['lightPath', '--light-path'], ['waves', '--waves'], ['textures', '--textures'], ...OPAL_OPTIONS,
 ];
 
 /** Validates the options of `render --gltf FILE` (exported for tests); returns the asset's bytes and the page request. */
@@ -172,7 +192,7 @@ export function gltfRenderRequest(o: RenderOptions): { bytes: Buffer; req: PageG
 const PAGE_PARAMETER_FLAGS: Record<string, string> = {
   amplitudes: '--amplitudes', lightPath: '--light-path', waves: '--waves', thicknessScale: '--thickness-scale',
   'components[0].scaleNm': '--thickness-scale', illuminant: '--illuminant', shading: '--shading', thicknessMap: '--thickness-map',
-  sphereDiameterNm: '--sphere-diameter-nm', nSphere: '--n-sphere', nMatrix: '--n-matrix', planes: '--planes', domainTiltDeg: '--domain-tilt-deg', opalBackground: '--opal-background',
+  textures: '--textures', sphereDiameterNm: '--sphere-diameter-nm', nSphere: '--n-sphere', nMatrix: '--n-matrix', planes: '--planes', domainTiltDeg: '--domain-tilt-deg', opalBackground: '--opal-background',
 };
 
 /**
@@ -214,7 +234,9 @@ function unwrap<T extends { errors: string[] }>(session: HarnessSession, res: Pa
 export async function renderInSession(session: HarnessSession, req: PageRenderRequest): Promise<Buffer> {
   const res = await session.page.evaluate(async (r) => {
     try {
-      return { ok: (window as unknown as { structuralColor: { render(r: unknown): { pngBase64: string; errors: string[] } } }).structuralColor.render(r) };
+      const api = (window as unknown as { structuralColor: { render(r: unknown): { pngBase64: string; errors: string[] }; renderWithTextures(r: unknown): Promise<{ pngBase64: string; errors: string[] }> } }).structuralColor;
+      if ((r as { textureFiles?: unknown }).textureFiles) return { ok: await api.renderWithTextures(r) };
+      return { ok: api.render(r) };
     } catch (e) {
       return { error: String((e as Error)?.message ?? e), parameter: (e as { parameter?: string })?.parameter ?? null };
     }
@@ -259,6 +281,7 @@ export function registerRender(program: Command): void {
     .option('--planes <N>', 'opal: coherently reflecting (111) planes per domain (equal waves), 1 … 32 (default 20)')
     .option('--domain-tilt-deg <deg>', 'opal: largest tilt of a domain\'s planes from the surface, 0 … 60° (default 20)')
     .option('--opal-background <body>', 'opal: black (dark body) | white (milky diffuse body) (default black)')
+    .option('--textures <dir>', 'a folder written by `textures` (and edited): its textures replace the scene\'s of the same role and name, per its manifest (micro OPD tables, reflectance, intensity, global textures); the .f32 is used when present, else the .exr')
     .action(action(async (opts: RenderOptions) => {
       if ((opts.scene === undefined) === (opts.gltf === undefined)) throw new ParameterError('--scene', 'give exactly one of --scene <name> or --gltf <file.glb>');
       if (opts.gltf !== undefined) {
@@ -274,6 +297,7 @@ export function registerRender(program: Command): void {
         return;
       }
       const req = renderRequest(opts);
+      if (opts.textures !== undefined) req.textureFiles = (await textureFilesFor(opts.textures)).files;
       const session = await openHarnessForCli();
       try {
         const png = await renderInSession(session, req);

@@ -29,3 +29,4 @@ export * from './accuracy.js';
 export * from './combined.js';
 export * from './multilayer-paper.js';
 export * from './opal.js';
+export * from './texture-folder.js';

@@ -540,6 +540,42 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     this.applyDefines();
   }
 
+  /**
+   * Replaces the reflectance texture by a fixed one (e.g. loaded from a texture folder), or
+   * null to return to the material's own source. A fixed texture has one light, so it needs
+   * lightPath 'paper'; its rows must be of the material's kind (waves or cosθi), hold every
+   * component's m, and its Δmax must hold the material's largest OPD. ParameterError otherwise,
+   * and nothing changes.
+   */
+  setReflectanceTexture(t: TextureData | null): void {
+    if (t === null) {
+      if (!this._source) throw new ParameterError('reflectance', 'this material was built with a fixed reflectance texture: there is no source to return to');
+      this.checkAllFit(this._source(this._lightPath === 'exact' ? this._illuminant : 'E'));
+      this._fixedReflectance = null;
+    } else {
+      if (!t || !(t.data instanceof Float32Array)) throw new ParameterError('reflectance', 'must be a reflectance TextureData or null');
+      if (this._lightPath === 'exact') throw new ParameterError('lightPath', "a fixed reflectance texture has one light: set lightPath 'paper' first");
+      const rowsAreWaves = t.vAxis.quantity === 'waves';
+      if (rowsAreWaves !== (this._axis === 'waves')) throw new ParameterError('reflectance', `rows must be ${this._axis === 'waves' ? 'waves m' : 'cosθi'} for this material, got ${t.vAxis.quantity}`);
+      if (rowsAreWaves) this._components.forEach((c, i) => { if (c.waves > t.height) throw new ParameterError('reflectance', `has ${t.height} rows, component ${i} uses m = ${c.waves}`); });
+      this.checkAllFit(t);
+      this._fixedReflectance = t;
+    }
+    this.uploadLight();
+    this.applyDefines();
+  }
+
+  /** Replaces the intensity (sinc²) texture; ParameterError if the material has no intensity term. */
+  setIntensityTexture(t: TextureData): void {
+    if (!this._intensity) throw new ParameterError('intensity', 'this material has no intensity texture');
+    if (!t || !(t.data instanceof Float32Array)) throw new ParameterError('intensity.texture', 'must be an intensity TextureData');
+    this._intensity = { ...this._intensity, texture: t };
+    this.uploadIntensity();
+  }
+
+  /** The intensity texture in use, or null. */
+  get intensityTexture(): TextureData | null { return this._intensity ? this._intensity.texture : null; }
+
   /** The reflectance texture in use (plain data). */
   get reflectanceTexture(): TextureData { return this._reflectance; }
 

@@ -7,6 +7,7 @@ import { runAliasing, runBench, runStructureBench } from '../render/bench.js';
 import * as pageExtras from '../render/three-iridescence-readback.js';
 import * as gltfPage from '../render/gltf-harness.js';
 import * as opalPage from '../render/opal-harness.js';
+import * as texturePage from '../render/texture-harness.js';
 
-const api = { ...harness, ...pageExtras, ...gltfPage, ...opalPage, runBench, runStructureBench, runAliasing, ready: true };
+const api = { ...harness, ...pageExtras, ...gltfPage, ...opalPage, ...texturePage, runBench, runStructureBench, runAliasing, ready: true };
 (window as unknown as { structuralColor: typeof api }).structuralColor = api;
