@@ -174,3 +174,7 @@ async function openGltf(file: File): Promise<void> {
 }
 const chooseGltf = installGltfOpener((f) => { void openGltf(f); });
 gui.add({ open: chooseGltf }, 'open').name('open .glb (or drop one)');
+
+// ---- texture folders: a drop target per texture slot (src/viewer/texture-drop.ts) ----------
+import { installTextureDropTargets } from './texture-drop.js';
+installTextureDropTargets(() => current?.materials ?? [], status);
