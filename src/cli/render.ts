@@ -51,6 +51,7 @@ export interface RenderOptions {
   domainTiltDeg?: string;
   opalBackground?: string;
   textures?: string;
+  timeS?: string;
 }
 
 /** The opal's options (flag, RenderOptions key); `render` refuses them for other scenes. */
@@ -140,6 +141,12 @@ export function renderRequest(o: RenderOptions): PageRenderRequest {
     if (tilt !== undefined) params.domainTiltDeg = checkNumber('--domain-tilt-deg', tilt, { min: 0, max: 60, unit: '°' });
     if (o.opalBackground !== undefined) params.opalBackground = checkChoice('--opal-background', o.opalBackground, OPAL_BACKGROUND_NAMES);
   }
+  const timeS = parseNumberOption('--time-s', o.timeS);
+  if (timeS !== undefined) {
+    if (scene !== 'soap-bubble' && scene !== 'star-bubble') throw new ParameterError('--time-s', `applies to the living film of soap-bubble and star-bubble, not to ${scene}`);
+    if (o.thicknessMap !== undefined) throw new ParameterError('--time-s', 'the living film replaces the thickness map: drop --thickness-map');
+    params.livingTimeS = checkNumber('--time-s', timeS, { min: 0, max: 3600, unit: 's' });
+  }
   const req: PageRenderRequest = { scene, width, height, params };
   if (o.thicknessMap !== undefined && !MAP_SCENES.includes(scene)) throw new ParameterError('--thickness-map', `applies to ${MAP_SCENES.join(', ')}, not to ${scene}`);
   if (o.thicknessMap !== undefined) {
@@ -171,7 +178,7 @@ function checkCamera(o: RenderOptions): { cameraAzimuthDeg?: number; cameraEleva
 /** Scene options a glTF asset does not take (its materials carry their own film). */
 const SCENE_ONLY_OPTIONS: readonly [keyof RenderOptions, string][] = [
   ['thicknessMap', '--thickness-map'], ['thicknessScale', '--thickness-scale'], ['shading', '--shading'],
-  ['amplitudes', '--amplitudes'], ['lightPath', '--light-path'], ['waves', '--waves'], ['textures', '--textures'], ...OPAL_OPTIONS,
+  ['amplitudes', '--amplitudes'], ['lightPath', '--light-path'], ['waves', '--waves'], ['textures', '--textures'], ['timeS', '--time-s'], ...OPAL_OPTIONS,
 ];
 
 /** Validates the options of `render --gltf FILE` (exported for tests); returns the asset's bytes and the page request. */
@@ -192,7 +199,7 @@ export function gltfRenderRequest(o: RenderOptions): { bytes: Buffer; req: PageG
 const PAGE_PARAMETER_FLAGS: Record<string, string> = {
   amplitudes: '--amplitudes', lightPath: '--light-path', waves: '--waves', thicknessScale: '--thickness-scale',
   'components[0].scaleNm': '--thickness-scale', illuminant: '--illuminant', shading: '--shading', thicknessMap: '--thickness-map',
-  textures: '--textures', sphereDiameterNm: '--sphere-diameter-nm', nSphere: '--n-sphere', nMatrix: '--n-matrix', planes: '--planes', domainTiltDeg: '--domain-tilt-deg', opalBackground: '--opal-background',
+  textures: '--textures', livingTimeS: '--time-s', sphereDiameterNm: '--sphere-diameter-nm', nSphere: '--n-sphere', nMatrix: '--n-matrix', planes: '--planes', domainTiltDeg: '--domain-tilt-deg', opalBackground: '--opal-background',
 };
 
 /**
@@ -281,6 +288,7 @@ export function registerRender(program: Command): void {
     .option('--planes <N>', 'opal: coherently reflecting (111) planes per domain (equal waves), 1 … 32 (default 20)')
     .option('--domain-tilt-deg <deg>', 'opal: largest tilt of a domain\'s planes from the surface, 0 … 60° (default 20)')
     .option('--opal-background <body>', 'opal: black (dark body) | white (milky diffuse body) (default black)')
+    .option('--time-s <T>', 'bubbles: the living film (GPU drainage, swirls, evaporation; deterministic) at simulated time T, 0 … 3600 s; paper amplitudes')
     .option('--textures <dir>', 'a folder written by `textures` (and edited): its textures replace the scene\'s of the same role and name, per its manifest (micro OPD tables, reflectance, intensity, global textures); the .f32 is used when present, else the .exr')
     .action(action(async (opts: RenderOptions) => {
       if ((opts.scene === undefined) === (opts.gltf === undefined)) throw new ParameterError('--scene', 'give exactly one of --scene <name> or --gltf <file.glb>');

@@ -30,3 +30,4 @@ export * from './combined.js';
 export * from './multilayer-paper.js';
 export * from './opal.js';
 export * from './texture-folder.js';
+export * from './film-drainage.js';

@@ -187,6 +187,8 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   private _filterOpd: boolean;
   private _transmission: boolean;
   private _domainTilt: boolean;
+  /** A GPU texture bound as the global texture instead of _globalMap's data (not owned). */
+  private _gpuGlobal: THREE.Texture | null = null;
   /** GPU copies of the reflectance (and integral) textures, per TextureData: switching the light back is free. */
   private _reflectanceGpu = new Map<TextureData, { r: THREE.DataTexture; i: THREE.DataTexture }>();
 
@@ -302,7 +304,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     if (this._dropWithoutDispose) this._reflectanceGpu.clear();
     else { for (const g of this._reflectanceGpu.values()) { g.r.dispose(); g.i.dispose(); } this._reflectanceGpu.clear(); }
     this.bindReflectance();
-    u.uGlobalMap.value = this.own('global', this._globalMap ? toDataTexture(this._globalMap, THREE.LinearFilter, THREE.RepeatWrapping, this._domainTilt ? 4 : 1) : constantTexture(1));
+    u.uGlobalMap.value = this._gpuGlobal ?? this.own('global', this._globalMap ? toDataTexture(this._globalMap, THREE.LinearFilter, THREE.RepeatWrapping, this._domainTilt ? 4 : 1) : constantTexture(1));
     if (this._intensity) this.uploadIntensity(); else this.own('intensity', null);
     this.uploadLight();
   }
@@ -494,7 +496,31 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     if (map === null && this._domainTilt) throw new ParameterError('globalMap', 'a domainTilt material needs a global map (its G, B channels hold the tilted normals)');
     this._components.forEach((c, i) => { if (c.useGlobalMap) this.checkFits(i, c.scaleNm, map, c.tables); });
     this._globalMap = map;
+    this._gpuGlobal = null;
     this.uniforms.uGlobalMap.value = this.own('global', map ? toDataTexture(map, THREE.LinearFilter, THREE.RepeatWrapping, this._domainTilt ? 4 : 1) : constantTexture(1));
+    this.applyDefines();
+  }
+
+  /**
+   * Binds a GPU texture (e.g. a simulation's render target; R = global value) as the global
+   * texture, declaring its largest value maxValue for the OPD-range check, [0, 1000]; the
+   * texture is not owned (not disposed here). `name` labels the stand-in TextureData that
+   * `globalMap` then returns (meta.thicknessMaxNm = thicknessMaxNm when given). Setting
+   * `globalMap` unbinds it. ParameterError if the largest OPD would not fit.
+   */
+  setGlobalGpuTexture(tex: THREE.Texture, maxValue: number, name = 'gpu-global', thicknessMaxNm?: number): void {
+    if (!tex || !(tex as THREE.Texture).isTexture) throw new ParameterError('globalTexture', 'must be a three.js texture');
+    checkNumber('maxValue', maxValue, { min: 0, max: 1000 });
+    const standIn: TextureData = {
+      name, description: 'a GPU texture bound as the global texture', width: 1, height: 1, data: new Float32Array([maxValue, maxValue, maxValue, 1]),
+      uAxis: { quantity: 'u', unit: '1', min: 0, max: 1, samples: 1, label: 'u' }, vAxis: { quantity: 'v', unit: '1', min: 0, max: 1, samples: 1, label: 'v' },
+      channels: ['global_value', 'unused', 'unused', 'unused'], meta: thicknessMaxNm === undefined ? { gpu: true } : { gpu: true, thicknessMaxNm },
+    };
+    this._components.forEach((c, i) => { if (c.useGlobalMap) this.checkFits(i, c.scaleNm, standIn, c.tables); });
+    this._globalMap = standIn;
+    this._gpuGlobal = tex;
+    this.own('global', null);
+    this.uniforms.uGlobalMap.value = tex;
     this.applyDefines();
   }
 

@@ -78,6 +78,12 @@ opal.add(params, 'nMatrix', 1.0, 1.45, 0.005).name('n_matrix').onChange((v: numb
 opal.add(params, 'planes', 1, 32, 1).name('lattice planes N').onChange((v: number) => applyParams({ planes: v }));
 opal.add(params, 'domainTiltDeg', 0, 60, 1).name('domain tilt (°)').onChange((v: number) => applyParams({ domainTiltDeg: v }));
 opal.add(params, 'opalBackground', ['black', 'white']).name('body').onChange((v: SceneParams['opalBackground']) => applyParams({ opalBackground: v }));
+const livingUi = { living: false, playing: false, speed: 20, timeS: 0 };
+const livingFolder = gui.addFolder('living bubble');
+livingFolder.add(livingUi, 'living').name('living film').onChange((on: boolean) => applyParams({ livingTimeS: on ? livingUi.timeS : null, ...(on ? { amplitudes: 'paper' as const } : {}) }));
+livingFolder.add(livingUi, 'playing').name('play');
+livingFolder.add(livingUi, 'speed', 1, 100, 1).name('speed (× real time)');
+const timeController = livingFolder.add(livingUi, 'timeS', 0, 600, 1).name('time (s)').onChange((t: number) => { if (livingUi.living) applyParams({ livingTimeS: t }); });
 const common = gui.addFolder('rendering');
 common.add(params, 'waves', 1, 32, 1).name('waves m').onChange((v: number) => applyParams({ waves: v }));
 common.add(ui, 'illuminantKind', [...ILLUMINANT_NAMES, 'blackbody']).name('light spectrum').onChange(() => applyParams({ illuminant: illuminantName() }));
@@ -135,11 +141,25 @@ function renderSplit(sc: StructuralScene): void {
   }
 }
 
+let lastTick = performance.now();
+/** Play: the film's time advances by speed × the real time since the last frame (the frame at a time is deterministic). */
+function advanceLiving(): void {
+  const now = performance.now();
+  const dt = Math.min(0.25, (now - lastTick) / 1000);
+  lastTick = now;
+  if (!livingUi.living || !livingUi.playing || !current || !current.name.endsWith('bubble')) return;
+  livingUi.timeS = livingUi.timeS + dt * livingUi.speed;
+  if (livingUi.timeS > 600) livingUi.timeS = 0;
+  timeController.updateDisplay();
+  applyParams({ livingTimeS: livingUi.timeS });
+}
+
 let frames = 0, last = performance.now();
 function tick(): void {
   requestAnimationFrame(tick);
   if (!current) return;
   controls?.update();
+  advanceLiving();
   if (ui.compareLights) renderSplit(current);
   else renderer.render(current.scene, current.camera);
   frames++;

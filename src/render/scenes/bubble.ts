@@ -8,7 +8,8 @@ import type { RenderContext } from '../environment.js';
 import { createThinFilmMaterial, filmScaleNm, setFilmIndex } from '../structures.js';
 import { createPhysicalFilmMaterial, createPhysicalFilmTransmissionMaterial, physicalThicknessMap } from '../physical-structures.js';
 import type { StructuralColorMaterial } from '../structural-color-material.js';
-import { buildThinFilmOpdTables, type TextureData } from '../../core/index.js';
+import { buildThinFilmOpdTables, LIVING_FILM_MAX_NM, ParameterError, type TextureData } from '../../core/index.js';
+import { LivingFilmSimulation } from '../living-film.js';
 import { addSunAndLamp, applySurfaceParams, checkParams, createBackdrop, DEFAULT_PARAMS, disposeObject, thicknessMapData, type SceneName, type SceneParams, type StructuralScene } from './common.js';
 
 /** A sphere pushed out into a five-pointed star in its equatorial plane (paper Fig. 11), with normals and tangents. */
@@ -84,7 +85,11 @@ function createBubbleScene(ctx: RenderContext, name: SceneName, geometry: THREE.
   addSunAndLamp(scene, { intensity: 1.5, position: [-3, 4, 5] }, { intensity: 6, position: [2.5, 1.5, 2.5] });
   const camera = new THREE.PerspectiveCamera(35, 1, 0.1, 100);
   const target = new THREE.Vector3(0, 0, 0);
+  // the living film (livingTimeS ≠ null): a GPU simulation, built on first use
+  let living: LivingFilmSimulation | null = null;
   const restore = () => {
+    living?.invalidate();
+    if (living && params.livingTimeS !== null) living.advanceTo(params.livingTimeS);
     material.rebuildTextures({ afterContextLoss: true }); material.envMap = ctx.envMap; scene.environment = ctx.envMap;
     if (physical) { physical.refl.rebuildTextures({ afterContextLoss: true }); physical.trans.rebuildTextures({ afterContextLoss: true }); physical.refl.envMap = ctx.envMap; }
   };
@@ -95,10 +100,12 @@ function createBubbleScene(ctx: RenderContext, name: SceneName, geometry: THREE.
       checkParams(p);
       // validate the resulting OPD range before changing anything (the texture's Δmax)
       const next = { ...params, ...p };
+      if (next.livingTimeS !== null && next.amplitudes !== 'paper') throw new ParameterError('livingTimeS', `the living film is drawn with the paper's amplitudes only; set amplitudes 'paper' (got '${next.amplitudes}')`);
       const nextMap = thicknessMapData(next.thicknessMap);
       const nextScale = filmScaleNm(nextMap, next.thicknessScale);
       const nextTables = next.nFilm !== params.nFilm ? buildThinFilmOpdTables(next.nFilm, 1) : undefined; // ~4 ms
       material.checkScale(0, nextScale, nextMap, nextTables);
+      if (next.livingTimeS !== null) material.checkScale(0, LIVING_FILM_MAX_NM, null, nextTables); // the living film's h ≤ LIVING_FILM_MAX_NM
       if (next.amplitudes === 'fresnel') physicalMaterials().refl.checkScale(0, nextScale, derivedMap(nextMap), nextTables);
       // validated above: apply the tables, map and scale together (each alone may not fit)
       material.batch(() => {
@@ -107,9 +114,15 @@ function createBubbleScene(ctx: RenderContext, name: SceneName, geometry: THREE.
           if (physical) { self.materials.splice(self.materials.indexOf(physical.refl), 2); scene.remove(physical.tint); physical.refl.dispose(); physical.trans.dispose(); physical = null; }
         }
         Object.assign(params, p);
-        if (p.thicknessMap !== undefined) material.globalMap = thicknessMapData(params.thicknessMap);
+        if (p.thicknessMap !== undefined || material.globalMap?.meta.gpu) material.globalMap = thicknessMapData(params.thicknessMap);
         material.setScale(0, filmScaleNm(material.globalMap, params.thicknessScale));
       });
+      if (params.livingTimeS !== null) {
+        // h from the simulation: global value h / LIVING_FILM_MAX_NM, scale LIVING_FILM_MAX_NM (thicknessScale does not apply)
+        living ??= new LivingFilmSimulation(ctx.renderer);
+        living.advanceTo(params.livingTimeS);
+        material.batch(() => { material.setGlobalGpuTexture(living!.globalTexture, 1, 'living-film', LIVING_FILM_MAX_NM); material.setScale(0, LIVING_FILM_MAX_NM); });
+      }
       material.setWaves(0, params.waves);
       material.lightPath = params.lightPath;
       material.illuminant = params.illuminant;
@@ -142,6 +155,7 @@ function createBubbleScene(ctx: RenderContext, name: SceneName, geometry: THREE.
       if (i >= 0) ctx.onRestore.splice(i, 1);
       mesh.material = material;
       if (physical) { scene.remove(physical.tint); physical.refl.dispose(); physical.trans.dispose(); }
+      living?.dispose();
       disposeObject(scene);
     },
   };

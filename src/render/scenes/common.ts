@@ -56,6 +56,11 @@ export interface SceneParams {
   domainTiltDeg: number;
   /** Opal: 'black' (dark body, vivid colours) or 'white' (milky diffuse scattering under the colours). */
   opalBackground: OpalBackground;
+  /**
+   * Bubbles: simulated time of the living film, s, [0, 3600] (core film-drainage.ts, GPU
+   * render-to-texture), or null for the static thickness map. Paper amplitudes only.
+   */
+  livingTimeS: number | null;
 }
 
 /** An opal's body under its play of colour: black opal or white (milky) opal. */
@@ -67,6 +72,7 @@ export const DEFAULT_PARAMS: SceneParams = {
   illuminant: 'D65', shading: 'per-pixel', mode: 'lookup', strength: 0.25, envIntensity: 0.2, shininess: 150, opacity: 0.1,
   amplitudes: 'paper', lightPath: 'paper',
   sphereDiameterNm: 260, nSphere: 1.45, nMatrix: 1.0, planes: 20, domainTiltDeg: 20, opalBackground: 'black',
+  livingTimeS: null,
 };
 
 /** Validates a partial parameter set (ParameterError names the bad one). */
@@ -94,6 +100,7 @@ export function checkParams(p: Partial<SceneParams>): void {
   if (p.planes !== undefined) checkInteger('planes', p.planes, 1, 32);
   if (p.domainTiltDeg !== undefined) checkNumber('domainTiltDeg', p.domainTiltDeg, { min: 0, max: 60, unit: '°' });
   if (p.opalBackground !== undefined) checkChoice('opalBackground', p.opalBackground, OPAL_BACKGROUNDS);
+  if (p.livingTimeS !== undefined && p.livingTimeS !== null) checkNumber('livingTimeS', p.livingTimeS, { min: 0, max: 3600, unit: 's' });
 }
 
 /** A scene of the viewer: the objects, its camera, its structural materials. */

@@ -1,0 +1,114 @@
+/**
+ * A living soap bubble: the film thickness h(p, t) on the sphere (p a unit direction) evolving
+ * by gravity drainage, swirls and evaporation. The model is the thickness equation of the thin
+ * film (lubrication) approximation used for soap films and bubbles, in the form of Huang,
+ * Iseringhausen, Kneiphof, Shao, Hullin and Wang 2020, "Chemomechanical simulation of soap film
+ * flow on spherical bubbles" (ACM TOG 39(4):41), with their chemical (surfactant) part replaced
+ * by a prescribed swirl field:
+ *   ∂h/∂t + ∇_s·(h u) = −E,   u = u_drain + u_swirl                                    (1)
+ *   u_drain = (ρ g h² / (3 μ R)) ĝ,   ĝ = −∇_s y = −(ŷ − y p)                           (2)
+ * (2) is the plug-flow drainage of a film with mobile surfaces (mean velocity ρ g h²/(3μ) along
+ * the slope; Mysels, Shinoda & Frankel 1959, "Soap films: studies of their thinning"), in
+ * radians per second on a bubble of radius R. With ∇_s·ĝ = −Δ_s y = 2y on the unit sphere,
+ *   ∂h/∂t + (3 k h² ĝ + u_swirl)·∇_s h = −2 k h³ y − E,   k = ρ g / (3 μ R)              (3)
+ * which the GPU integrates semi-Lagrangian (backtrace along the characteristic velocity, then
+ * the source), on a cube map (no pole singularity), fixed time step from t = 0 (deterministic).
+ * Its vertical-film solution h ≈ √(s / (3 k' t)) (s the distance from the top) is Mysels's
+ * drainage law: thin at the top, thickening downward, iso-thickness lines (colour bands)
+ * moving down as t grows.
+ *
+ * Labelled approximations and model choices:
+ * - swirls: u_swirl = p × ∇_s ψ, a divergence-free field from a stream function ψ of a few
+ *   Gaussian vortices that drift in longitude (our stand-in for Huang et al.'s Marangoni and
+ *   thermal convection cells; divergence-free, so it carries thin patches without thinning);
+ * - evaporation E: a constant thinning rate (default 1 nm/s, our choice within the
+ *   0.1–10 nm/s reported for soap films in room air);
+ * - black film: thinning stops at h_black (default 10 nm, a Newton black film; disjoining
+ *   pressure halts it), so the top turns black and stays;
+ * - the bottom drop: below y = −0.55 the film relaxes toward h_drop with time τ (the pendant
+ *   drop that drained fluid collects in), which keeps the bottom bounded; h never exceeds
+ *   hMaxNm (the reflectance texture's range: the initial profile and h_drop lie below it, and
+ *   thickening elsewhere is slower than the relaxation and the evaporation).
+ */
+import { checkNumber } from './errors.js';
+
+export interface LivingFilmParams {
+  /** Bubble radius R, m, [0.001, 0.5] (default 0.01). */
+  radiusM: number;
+  /** Liquid viscosity μ, Pa·s, [1e-4, 1] (default 1e-3, water). */
+  viscosityPaS: number;
+  /** Evaporation thinning rate E, nm/s, [0, 100] (default 1). */
+  evaporationNmPerS: number;
+  /** Black-film thickness h_black, nm, [1, 100] (default 10). */
+  blackFilmNm: number;
+  /** Initial thickness at the top and at the bottom, nm (defaults 650, 1050). */
+  initialTopNm: number;
+  initialBottomNm: number;
+  /** Swirl speed scale, rad/s at a vortex's rim, [0, 1] (default 0.02). */
+  swirlRadPerS: number;
+}
+
+export const LIVING_FILM_DEFAULTS: Readonly<LivingFilmParams> = {
+  radiusM: 0.01, viscosityPaS: 1e-3, evaporationNmPerS: 1, blackFilmNm: 10, initialTopNm: 650, initialBottomNm: 1050, swirlRadPerS: 0.02,
+};
+/** Largest thickness the living film reaches, nm (its global value 1). */
+export const LIVING_FILM_MAX_NM = 1200;
+/** The simulation's fixed time step, s: the frame at time T is the state after round(T / dt) steps from 0. */
+export const LIVING_FILM_DT_S = 1;
+/** Longest simulated time accepted, s. */
+export const LIVING_FILM_MAX_TIME_S = 3600;
+/** The bottom drop: relaxation target (nm) and time (s), and where it starts (y). */
+export const LIVING_FILM_DROP = { thicknessNm: 1050, tauS: 20, fromY: -0.55 } as const;
+export const GRAVITY_M_PER_S2 = 9.81;
+export const WATER_DENSITY_KG_PER_M3 = 1000;
+
+/** Validates a partial parameter set (ParameterError names the bad one) and fills the defaults. */
+export function checkLivingFilmParams(p: Partial<LivingFilmParams> = {}): LivingFilmParams {
+  const o = { ...LIVING_FILM_DEFAULTS, ...p };
+  checkNumber('radiusM', o.radiusM, { min: 0.001, max: 0.5, unit: 'm' });
+  checkNumber('viscosityPaS', o.viscosityPaS, { min: 1e-4, max: 1, unit: 'Pa·s' });
+  checkNumber('evaporationNmPerS', o.evaporationNmPerS, { min: 0, max: 100, unit: 'nm/s' });
+  checkNumber('blackFilmNm', o.blackFilmNm, { min: 1, max: 100, unit: 'nm' });
+  checkNumber('initialTopNm', o.initialTopNm, { min: o.blackFilmNm, max: LIVING_FILM_MAX_NM, unit: 'nm' });
+  checkNumber('initialBottomNm', o.initialBottomNm, { min: o.blackFilmNm, max: LIVING_FILM_MAX_NM, unit: 'nm' });
+  checkNumber('swirlRadPerS', o.swirlRadPerS, { min: 0, max: 1, unit: 'rad/s' });
+  return o;
+}
+
+/**
+ * k of eq. (3) in 1/(nm² s): ρ g / (3 μ R) with h in nm (the drainage velocity in rad/s is
+ * 3 k h² |ĝ| along the characteristic, k h² along the flow).
+ */
+export function drainageCoefficient(p: LivingFilmParams): number {
+  return (WATER_DENSITY_KG_PER_M3 * GRAVITY_M_PER_S2) / (3 * p.viscosityPaS * p.radiusM) * 1e-18;
+}
+
+/** Checks a simulated time T, s, [0, 3600]; returns the number of fixed steps to it. */
+export function livingFilmSteps(timeS: number): number {
+  checkNumber('timeS', timeS, { min: 0, max: LIVING_FILM_MAX_TIME_S, unit: 's' });
+  return Math.round(timeS / LIVING_FILM_DT_S);
+}
+
+/** The initial thickness at height y ∈ [−1, 1] (before the small deterministic ripple the GPU adds), nm. */
+export function livingFilmInitialNm(p: LivingFilmParams, y: number): number {
+  return p.initialTopNm + (p.initialBottomNm - p.initialTopNm) * (1 - y) / 2;
+}
+
+/**
+ * The swirl vortices at time t: centre (unit vector) and strength (rad/s, sign = sense), drifting
+ * in longitude at their own rates. Deterministic. Mid and low latitudes (thermal cells of a
+ * bubble warmed from below; our choice).
+ */
+export function swirlVortices(p: LivingFilmParams, timeS: number): { centre: [number, number, number]; strength: number }[] {
+  const base = [
+    { lat: 0.25, lon: 0.3, s: 1.0, drift: 0.004 }, { lat: -0.1, lon: 2.0, s: -0.8, drift: -0.003 },
+    { lat: 0.4, lon: 3.9, s: 0.7, drift: 0.005 }, { lat: -0.35, lon: 5.0, s: -1.0, drift: 0.002 },
+  ];
+  return base.map((v) => {
+    const lon = v.lon + v.drift * timeS;
+    const c = Math.cos(v.lat);
+    return { centre: [c * Math.sin(lon), Math.sin(v.lat), c * Math.cos(lon)], strength: v.s * p.swirlRadPerS };
+  });
+}
+/** Width σ of a swirl vortex on the unit sphere (radians ≈ chord). */
+export const SWIRL_SIGMA = 0.35;

@@ -1,0 +1,91 @@
+/**
+ * Page API for the living film's tests and measurements (window.structuralColor): thickness
+ * statistics at several simulated times (read back from the cube map), and the cost of one
+ * simulation step against a 512² frame of the soap bubble.
+ */
+import * as THREE from 'three';
+import { LIVING_FILM_MAX_NM, type LivingFilmParams } from '../core/index.js';
+import { checkGlError } from './environment.js';
+import { LivingFilmSimulation } from './living-film.js';
+import { prepare, renderContext } from './harness.js';
+
+export interface LivingFilmStats {
+  timeS: number;
+  /** Mean h over the top cap y > 0.8 and the bottom cap y < −0.8, nm. */
+  topMeanNm: number;
+  bottomMeanNm: number;
+  minNm: number;
+  maxNm: number;
+  /** Mean h in 20 bands of height y (band 0: y ∈ [−1, −0.9], band 19: [0.9, 1]), nm. */
+  bandMeansNm: number[];
+  /** Fraction of the top cap (y > 0.8) at the black film. */
+  topBlackFraction: number;
+  finite: boolean;
+}
+
+/** Runs a fresh simulation to each time (ascending) and reports the statistics. */
+export function livingFilmStats(req: { timesS: number[]; params?: Partial<LivingFilmParams>; faceSize?: number }): { stats: LivingFilmStats[]; errors: string[] } {
+  const c = renderContext();
+  const sim = new LivingFilmSimulation(c.renderer, req.params ?? {}, { faceSize: req.faceSize ?? 64 });
+  const stats: LivingFilmStats[] = [];
+  try {
+    for (const t of req.timesS) {
+      sim.advanceTo(t);
+      const { h, dir } = sim.readThickness();
+      let top = 0, nTop = 0, bot = 0, nBot = 0, min = Infinity, max = -Infinity, black = 0, finite = true;
+      const bands = new Array(20).fill(0), nb = new Array(20).fill(0);
+      for (let k = 0; k < h.length; k++) {
+        const v = h[k], y = dir[3 * k + 1];
+        if (!Number.isFinite(v)) finite = false;
+        min = Math.min(min, v); max = Math.max(max, v);
+        if (y > 0.8) { top += v; nTop++; if (v <= sim.params.blackFilmNm + 0.5) black++; }
+        if (y < -0.8) { bot += v; nBot++; }
+        const b = Math.min(19, Math.floor((y + 1) * 10));
+        bands[b] += v; nb[b]++;
+      }
+      stats.push({ timeS: t, topMeanNm: top / nTop, bottomMeanNm: bot / nBot, minNm: min, maxNm: max, bandMeansNm: bands.map((s, i) => s / nb[i]), topBlackFraction: black / nTop, finite });
+    }
+  } finally {
+    sim.dispose();
+  }
+  checkGlError(c);
+  return { stats, errors: [...c.errors] };
+}
+
+/**
+ * Cost of the simulation against the frame: median ms of `frames` 512² frames of the soap
+ * bubble alone, and of one simulation step + the global texture resampling alone, interleaved,
+ * each synchronised by a 1-pixel readPixels.
+ */
+export function livingFilmCost(req: { frames?: number; width?: number; height?: number } = {}): { frameMs: number; stepMs: number; ratio: number; maxNm: number; errors: string[] } {
+  const frames = req.frames ?? 9;
+  const { s } = prepare({ scene: 'soap-bubble', width: req.width ?? 512, height: req.height ?? 512 });
+  const c = renderContext();
+  const r = c.renderer;
+  const sim = new LivingFilmSimulation(r);
+  const gl = r.getContext();
+  const px = new Uint8Array(4);
+  const sync = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  const frameT: number[] = [], stepT: number[] = [];
+  try {
+    sim.advanceTo(0);
+    r.setRenderTarget(null);
+    r.render(s.scene, s.camera); sync();
+    for (let i = 0; i < frames; i++) {
+      let t0 = performance.now();
+      r.setRenderTarget(null);
+      r.render(s.scene, s.camera); sync();
+      frameT.push(performance.now() - t0);
+      t0 = performance.now();
+      sim.advanceTo((i + 1) * 1);
+      r.setRenderTarget(null); sync();
+      stepT.push(performance.now() - t0);
+    }
+  } finally {
+    sim.dispose();
+  }
+  const med = (a: number[]) => [...a].sort((x, y) => x - y)[a.length >> 1];
+  checkGlError(c);
+  void THREE;
+  return { frameMs: med(frameT), stepMs: med(stepT), ratio: med(stepT) / med(frameT), maxNm: LIVING_FILM_MAX_NM, errors: [...c.errors] };
+}
