@@ -1,6 +1,6 @@
 /**
  * The README's strip of living-bubble frames: `render --scene soap-bubble --time-s T` at
- * T = 0, 120, 240, 360, 480, 600 s (each 256², one harness session), side by side with the time
+ * T = 0, 120, 240, 360, 480, 600 s (each 256², camera elevation 25°, one harness session), side by side with the time
  * printed under each frame, written to docs/images/living-bubble-strip.png (or argv[2]).
  *   npx tsx scripts/living-bubble-strip.ts [out.png] [size]
  */
@@ -18,7 +18,7 @@ const label = 18;
 const strip = new Raster(size * times.length, size + label, [16, 18, 22]);
 try {
   for (const [k, t] of times.entries()) {
-    const png = PNG.sync.read(await renderInSession(session, renderRequest({ scene: 'soap-bubble', out: 'x.png', width: String(size), height: String(size), timeS: String(t) })));
+    const png = PNG.sync.read(await renderInSession(session, renderRequest({ scene: 'soap-bubble', out: 'x.png', width: String(size), height: String(size), timeS: String(t), cameraElevationDeg: '25' })));
     for (let y = 0; y < size; y++) for (let x = 0; x < size; x++) {
       const o = 4 * (y * size + x);
       strip.setPixel(k * size + x, y, [png.data[o], png.data[o + 1], png.data[o + 2]]);

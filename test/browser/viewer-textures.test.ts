@@ -49,3 +49,19 @@ test('viewer: a drop target per texture slot; loading a folder\'s micro tables r
   await page.waitForTimeout(300);
   assert.deepEqual(errors, []);
 });
+
+test('viewer: the living film plays (time advances, frames keep coming, no error) and pauses', async () => {
+  const id = async (label: string) => page.$$eval('.lil-gui .lil-name', (els, l) => els.find((e) => e.textContent === l)?.id ?? null, label);
+  const living = await id('living film'), play = await id('play');
+  assert.ok(living && play, 'panel has the living film and play toggles');
+  await page.check(`input[aria-labelledby="${living}"]`);
+  await page.check(`input[aria-labelledby="${play}"]`);
+  const timeInput = `input[aria-labelledby="${await id('time (s)')}"]`;
+  await page.waitForFunction((sel) => Number((document.querySelector(sel) as HTMLInputElement)?.value) > 5, timeInput);
+  await page.uncheck(`input[aria-labelledby="${play}"]`);
+  const paused = Number(await page.inputValue(timeInput));
+  await page.waitForTimeout(1500);
+  assert.equal(Number(await page.inputValue(timeInput)), paused, 'paused: the time stays');
+  assert.doesNotMatch(await page.getAttribute('#status', 'class') ?? '', /error/);
+  assert.deepEqual(errors, []);
+});
