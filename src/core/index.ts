@@ -69,6 +69,20 @@ export {
   type ElementSpec, type CombinedStructure, type CombinedSpectrum, type CombinedTextureOptions,
 } from './optics/combined.js';
 
+// ── Opal (optics/): Bragg reflection of an fcc colloidal crystal, domains ───────────────────
+export {
+  FCC_FILL_FRACTION, OPAL_DIAMETER_MIN_NM, OPAL_DIAMETER_MAX_NM, OPAL_MAX_PLANES, OPAL_DEFAULTS,
+  opalEffectiveIndex, opalPlaneSpacingNm, opalPlaneOpdNm, opalBraggWavelengthNm, opalPeakFwhmNm, buildOpalDomainMap,
+  type OpalDomainMapOptions,
+} from './optics/opal.js';
+
+// ── A living soap film (flow/): drainage, swirls, evaporation ───────────────────────────────
+export {
+  LIVING_FILM_DEFAULTS, LIVING_FILM_MAX_NM, LIVING_FILM_DT_S, LIVING_FILM_MAX_TIME_S, LIVING_FILM_DROP, GRAVITY_M_PER_S2, WATER_DENSITY_KG_PER_M3, SWIRL_SIGMA,
+  checkLivingFilmParams, drainageCoefficient, livingFilmSteps, livingFilmInitialNm, swirlVortices,
+  type LivingFilmParams,
+} from './flow/film-drainage.js';
+
 // ── The paper's textures (textures/) ────────────────────────────────────────────────────────
 export { axisValue, sampleBilinear, type TextureAxis, type TextureData } from './textures/texture-data.js';
 export {
@@ -82,6 +96,10 @@ export {
   THICKNESS_MAX_NM, THICKNESS_MAP_NAMES, buildThicknessMap, thicknessMapFromGrey, type ThicknessMapName, type ThicknessMapOptions,
 } from './textures/thickness-maps.js';
 export { decodeGreyscalePng, thicknessMapFromPng, PNG_MAX_SIDE, PNG_MAX_PIXELS, type GreyscaleImage } from './textures/png-greyscale.js';
+export {
+  TextureFolderError, TEXTURE_SLOTS, TEXTURE_FOLDER_MAX_SIZE, textureSlot, loadTextureFolder, isTextureFolderError, textureFolderFiles,
+  type DecodedImage, type TextureFolderDecoders, type TextureSlot, type LoadedTexture, type TextureFolder,
+} from './textures/texture-folder.js';
 export { buildDefaultTextures, buildLiveTextures, type DefaultTextureSet } from './textures/textures.js';
 export { buildReflectanceIntegralTexture, filteredReflectance } from './textures/reflectance-prefilter.js';
 export {

@@ -40,6 +40,15 @@ export {
   type MultilayerPresetOptions, type SubstrateFilm, type SubstrateFilmPresetOptions,
 } from './presets.js';
 
+// ── Opal ────────────────────────────────────────────────────────────────────────────────────
+export { createOpalMaterial, setOpalLattice, checkOpalLattice, opalComponent, type OpalLattice, type OpalOptions } from './opal-structure.js';
+
+// ── A living soap film: thickness simulated on the GPU ──────────────────────────────────────
+export { LivingFilmSimulation } from './living-film.js';
+
+// ── Texture folders (written by `structural-color textures`) in the browser ─────────────────
+export { BROWSER_DECODERS, decodeExrBrowser, decodePngBrowser } from './texture-decoders.js';
+
 // ── Textures: THREE.Texture in, DataTexture out ─────────────────────────────────────────────
 export { globalMapFromTexture, microOpdTableFromTexture, type MicroOpdTablesInput } from './texture-input.js';
 export { toDataTexture, sharedReflectanceFor } from './gpu-textures.js';

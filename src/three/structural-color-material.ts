@@ -17,7 +17,8 @@
  * ISOTROPIC_STRUCTURE (set from the data: no table varies along D·U, e.g. a film),
  * PHYSICAL_AMPLITUDES (the texture's rows are cosθi: physical amplitudes),
  * FILTER_OPD (footprint filtering along Δ; on by default) and TRANSMISSION_PASS (the
- * 1 − R tint of what is behind a film).
+ * 1 − R tint of what is behind a film); DOMAIN_TILT (crystal domains: the global
+ * texture's G, B tilt the normal, opal).
  *
  * The light path — 'paper' (texture under E × light RGB) or
  * 'exact' (a texture built under the light, from `reflectanceSource`, cached per light);
@@ -120,6 +121,13 @@ export interface StructuralColorMaterialOptions {
   mirrorLights?: boolean;
   /** Skip the gamut step and output raw linear sRGB (for float read-back tests). */
   unclipped?: boolean;
+  /**
+   * Crystal domains (default false): the global texture's G and B channels are the components
+   * along the surface frame (T, B) of a tilted structure normal (e.g. an opal domain's lattice
+   * planes, core opal.ts), which replaces the surface normal for every lookup, light lobe and
+   * mirror direction. Needs a globalMap and per-pixel shading (a define: DOMAIN_TILT).
+   */
+  domainTilt?: boolean;
 }
 
 const MAX_SCALE_NM = 100000;
@@ -196,6 +204,9 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   private _lightPath!: LightPath;
   private _filterOpd!: boolean;
   private _transmission!: boolean;
+  private _domainTilt!: boolean;
+  /** A GPU texture bound as the global texture instead of _globalMap's data (not owned). */
+  private _gpuGlobal: THREE.Texture | null = null;
   /** GPU copies of the reflectance (and integral) textures, per TextureData: switching the light back is free. */
   private _reflectanceGpu = new Map<TextureData, { r: THREE.DataTexture; i: THREE.DataTexture }>();
 
@@ -224,10 +235,12 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     const maxWaves = this._axis === 'paper' ? this._reflectance.height : 256;
     this._components = o.components.map((c, i) => checkComponent(c, i, maxWaves));
     this._globalMap = globalMapFrom(o.globalMap, 'globalMap');
+    this._domainTilt = o.domainTilt === undefined ? false : checkBoolean('domainTilt', o.domainTilt);
+    if (this._domainTilt && !this._globalMap) throw new ParameterError('domainTilt', 'needs a globalMap (its G, B channels hold the tilted normals)');
     this._intensity = o.intensity ?? null;
     if (this._intensity) this.checkIntensity(this._intensity);
     this._components.forEach((c, i) => this.checkFits(i, c.scaleNm, c.useGlobalMap ? this._globalMap : null, c.tables));
-    this._shading = checkChoice('shading', o.shading ?? 'per-pixel', SHADING_MODES);
+    this._shading = this.checkShading(o.shading ?? 'per-pixel');
     this._mode = this.checkMode(o.mode ?? 'lookup');
     this._spectralSamples = checkInteger('spectralSamples', o.spectralSamples ?? 81, 2, 471);
     this._mirrorLights = o.mirrorLights === undefined ? false : checkBoolean('mirrorLights', o.mirrorLights);
@@ -301,6 +314,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
       illuminant: this._illuminant, shading: this._shading, mode: this._mode, spectralSamples: this._spectralSamples,
       envMap: this.envMap, envIntensity: this.envIntensity, strength: this.strength, shininess: this.shininess,
       opacity: this.opacity, transparent: this.transparent, side: this.side, mirrorLights: this._mirrorLights, unclipped: this._unclipped,
+      domainTilt: this._domainTilt,
     };
   }
 
@@ -314,6 +328,10 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     if (this._owned) this.disposeTextures();
     super.copy(source);
     this.init(source.toOptions());
+    if (source._gpuGlobal) {
+      const g = source._globalMap!;
+      this.setGlobalGpuTexture(source._gpuGlobal, g.data[0], g.name, g.meta.thicknessMaxNm as number | undefined);
+    }
     // Material.copy's fields that init sets from options come back from the source as they are
     this.blending = source.blending; this.blendSrc = source.blendSrc; this.blendDst = source.blendDst; this.blendEquation = source.blendEquation;
     this.blendSrcAlpha = source.blendSrcAlpha; this.blendDstAlpha = source.blendDstAlpha; this.depthWrite = source.depthWrite; this.transparent = source.transparent;
@@ -353,7 +371,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     if (this._dropWithoutDispose) this._reflectanceGpu.clear();
     else { for (const g of this._reflectanceGpu.values()) { g.r.dispose(); g.i.dispose(); } this._reflectanceGpu.clear(); }
     this.bindReflectance();
-    u.uGlobalMap.value = this.own('global', this._globalMap ? toDataTexture(this._globalMap, THREE.LinearFilter, THREE.RepeatWrapping, 1) : constantTexture(1));
+    u.uGlobalMap.value = this._gpuGlobal ?? this.own('global', this._globalMap ? toDataTexture(this._globalMap, THREE.LinearFilter, THREE.RepeatWrapping, this._domainTilt ? 4 : 1) : constantTexture(1));
     if (this._intensity) this.uploadIntensity(); else this.own('intensity', null);
     this.uploadLight();
   }
@@ -457,6 +475,16 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     this.uniforms.uSpectralWeights.value = this._mode === 'spectral' ? this.own('spectral', spectralWeightsTexture(this._illuminant, this._spectralSamples)) : this.own('spectral', null);
   }
 
+  /** A shading mode valid for this material: the domain tilt is read per pixel only. */
+  private checkShading(s: ShadingMode): ShadingMode {
+    const v = checkChoice('shading', s, SHADING_MODES);
+    if (v === 'per-vertex' && this._domainTilt) throw new ParameterError('shading', "'per-vertex' is not available with domainTilt (the domains' normals are read per pixel)");
+    return v;
+  }
+
+  /** Whether the global map's G, B channels tilt the normal (crystal domains). */
+  get domainTilt(): boolean { return this._domainTilt; }
+
   /** A colour mode valid for this material: 'spectral' (the equal-wave reference) needs a waves-axis texture. */
   private checkMode(m: ColourMode): ColourMode {
     const v = checkChoice('mode', m, COLOUR_MODES);
@@ -483,6 +511,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
       PHYSICAL_AMPLITUDES: this._axis === 'physical',
       FILTER_OPD: this._filterOpd && this._reflectance.uAxis.quantity === 'opd_nm',
       TRANSMISSION_PASS: this._transmission,
+      DOMAIN_TILT: this._domainTilt,
     };
     let changed = false;
     for (const [k, on] of Object.entries(want)) {
@@ -548,9 +577,34 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   get globalMap(): TextureData | null { return this._globalMap; }
   set globalMap(input: TextureData | THREE.Texture | null) {
     const map = globalMapFrom(input, 'globalMap');
+    if (map === null && this._domainTilt) throw new ParameterError('globalMap', 'a domainTilt material needs a global map (its G, B channels hold the tilted normals)');
     this._components.forEach((c, i) => { if (c.useGlobalMap) this.checkFits(i, c.scaleNm, map, c.tables); });
     this._globalMap = map;
-    this.uniforms.uGlobalMap.value = this.own('global', map ? toDataTexture(map, THREE.LinearFilter, THREE.RepeatWrapping, 1) : constantTexture(1));
+    this._gpuGlobal = null;
+    this.uniforms.uGlobalMap.value = this.own('global', map ? toDataTexture(map, THREE.LinearFilter, THREE.RepeatWrapping, this._domainTilt ? 4 : 1) : constantTexture(1));
+    this.applyDefines();
+  }
+
+  /**
+   * Binds a GPU texture (e.g. a simulation's render target; R = global value) as the global
+   * texture, declaring its largest value maxValue for the OPD-range check, [0, 1000]; the
+   * texture is not owned (not disposed here). `name` labels the stand-in TextureData that
+   * `globalMap` then returns (meta.thicknessMaxNm = thicknessMaxNm when given). Setting
+   * `globalMap` unbinds it. ParameterError if the largest OPD would not fit.
+   */
+  setGlobalGpuTexture(tex: THREE.Texture, maxValue: number, name = 'gpu-global', thicknessMaxNm?: number): void {
+    if (!tex || !(tex as THREE.Texture).isTexture) throw new ParameterError('globalTexture', 'must be a three.js texture');
+    checkNumber('maxValue', maxValue, { min: 0, max: 1000 });
+    const standIn: TextureData = {
+      name, description: 'a GPU texture bound as the global texture', width: 1, height: 1, data: new Float32Array([maxValue, maxValue, maxValue, 1]),
+      uAxis: { quantity: 'u', unit: '1', min: 0, max: 1, samples: 1, label: 'u' }, vAxis: { quantity: 'v', unit: '1', min: 0, max: 1, samples: 1, label: 'v' },
+      channels: ['global_value', 'unused', 'unused', 'unused'], meta: thicknessMaxNm === undefined ? { gpu: true } : { gpu: true, thicknessMaxNm },
+    };
+    this._components.forEach((c, i) => { if (c.useGlobalMap) this.checkFits(i, c.scaleNm, standIn, c.tables); });
+    this._globalMap = standIn;
+    this._gpuGlobal = tex;
+    this.own('global', null);
+    this.uniforms.uGlobalMap.value = tex;
     this.applyDefines();
   }
 
@@ -596,13 +650,49 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     this.applyDefines();
   }
 
+  /**
+   * Replaces the reflectance texture by a fixed one (e.g. loaded from a texture folder), or
+   * null to return to the material's own source. A fixed texture has one light, so it needs
+   * lightPath 'paper'; its rows must be of the material's kind (waves or cosθi), hold every
+   * component's m, and its Δmax must hold the material's largest OPD. ParameterError otherwise,
+   * and nothing changes.
+   */
+  setReflectanceTexture(t: TextureData | null): void {
+    if (t === null) {
+      if (!this._source) throw new ParameterError('reflectance', 'this material was built with a fixed reflectance texture: there is no source to return to');
+      this.checkAllFit(this._source(this._lightPath === 'exact' ? this._illuminant : 'E'));
+      this._fixedReflectance = null;
+    } else {
+      if (!t || !(t.data instanceof Float32Array)) throw new ParameterError('reflectance', 'must be a reflectance TextureData or null');
+      if (this._lightPath === 'exact') throw new ParameterError('lightPath', "a fixed reflectance texture has one light: set lightPath 'paper' first");
+      const rowsAreWaves = t.vAxis.quantity === 'waves';
+      if (rowsAreWaves !== (this._axis === 'paper')) throw new ParameterError('reflectance', `rows must be ${this._axis === 'paper' ? 'waves m' : 'cosθi'} for this material, got ${t.vAxis.quantity}`);
+      if (rowsAreWaves) this._components.forEach((c, i) => { if (c.waves > t.height) throw new ParameterError('reflectance', `has ${t.height} rows, component ${i} uses m = ${c.waves}`); });
+      this.checkAllFit(t);
+      this._fixedReflectance = t;
+    }
+    this.uploadLight();
+    this.applyDefines();
+  }
+
+  /** Replaces the intensity (sinc²) texture; ParameterError if the material has no intensity term. */
+  setIntensityTexture(t: TextureData): void {
+    if (!this._intensity) throw new ParameterError('intensity', 'this material has no intensity texture');
+    if (!t || !(t.data instanceof Float32Array)) throw new ParameterError('intensity.texture', 'must be an intensity TextureData');
+    this._intensity = { ...this._intensity, texture: t };
+    this.uploadIntensity();
+  }
+
+  /** The intensity texture in use, or null. */
+  get intensityTexture(): TextureData | null { return this._intensity ? this._intensity.texture : null; }
+
   /** The reflectance texture in use (plain data). */
   get reflectanceTexture(): TextureData { return this._reflectance; }
 
   /** per-pixel (default) or per-vertex OPD; a define: switching recompiles. */
   get shading(): ShadingMode { return this._shading; }
   set shading(s: ShadingMode) {
-    this._shading = checkChoice('shading', s, SHADING_MODES);
+    this._shading = this.checkShading(s);
     this.applyDefines();
   }
 

@@ -13,13 +13,13 @@ import { checkChoice, checkInteger, checkNumber, ParameterError } from '../../co
 import { parseIlluminant } from '../../core/index.js';
 import { THICKNESS_MAP_NAMES } from '../../core/index.js';
 import { openHarness, type HarnessSession } from '../node/browser.js';
+import { readTextureFolder } from '../node/texture-folder-reader.js';
+import { isTextureFolderError, textureFolderFiles } from '../../core/index.js';
 import { action, parseNumberOption, UsageError } from './errors.js';
 
 import { SCENE_NAMES as RENDER_SCENES, DISC_SCENES, MAP_SCENES, type GltfRenderRequest as PageGltfRequest, type RenderRequest as PageRenderRequest, type SceneParamsJson } from '../harness/protocol.js';
-import { AMPLITUDE_MODELS, LIGHT_PATHS as RENDER_LIGHT_PATHS, SHADING_MODES as SHADINGS } from '../../core/index.js';
+import { AMPLITUDE_MODELS as RENDER_AMPLITUDES, LIGHT_PATHS as RENDER_LIGHT_PATHS, SHADING_MODES as SHADINGS } from '../../core/index.js';
 export { RENDER_SCENES };
-/** The scenes' amplitude models ('physical' is the scenes' name of the physical model). */
-export const RENDER_AMPLITUDES = ['paper', 'physical'] as const;
 /** Largest glTF file accepted, bytes (it travels to the page as base64). */
 export const GLTF_MAX_BYTES = 256 * 1024 * 1024;
 
@@ -38,6 +38,36 @@ export interface RenderOptions {
   amplitudes?: string;
   lightPath?: string;
   waves?: string;
+  sphereDiameterNm?: string;
+  nSphere?: string;
+  nMatrix?: string;
+  planes?: string;
+  domainTiltDeg?: string;
+  opalBackground?: string;
+  textures?: string;
+  timeS?: string;
+}
+
+/** The opal's options (flag, RenderOptions key); `render` refuses them for other scenes. */
+const OPAL_OPTIONS: readonly [keyof RenderOptions, string][] = [
+  ['sphereDiameterNm', '--sphere-diameter-nm'], ['nSphere', '--n-sphere'], ['nMatrix', '--n-matrix'],
+  ['planes', '--planes'], ['domainTiltDeg', '--domain-tilt-deg'], ['opalBackground', '--opal-background'],
+];
+export const OPAL_BACKGROUND_NAMES = ['black', 'white'] as const;
+
+/**
+ * Reads and validates a texture folder (`--textures DIR`, core texture-folder.ts) and packs it
+ * for the page; a bad folder is a UsageError naming the file and the problem.
+ */
+export async function textureFilesFor(dir: string): Promise<{ files: Record<string, string>; names: string[] }> {
+  let folder;
+  try { folder = await readTextureFolder(dir); } catch (e) {
+    if (isTextureFolderError(e)) throw new UsageError(`--textures: ${(e as Error).message.startsWith(dir) ? '' : `${dir}/`}${(e as Error).message}`);
+    throw e;
+  }
+  const files: Record<string, string> = {};
+  for (const [name, bytes] of textureFolderFiles(folder.textures.map((t) => t.texture))) files[name] = Buffer.from(bytes).toString('base64');
+  return { files, names: folder.textures.map((t) => t.texture.name) };
 }
 
 /** Grey levels in [0, 1] of a PNG (the core reader's rule, core/textures/png-greyscale.ts; row 0 = top). */
@@ -62,6 +92,29 @@ export function renderRequest(o: RenderOptions): PageRenderRequest {
   if (ts !== undefined) {
     if (DISC_SCENES.includes(scene)) throw new ParameterError('--thickness-scale', `applies to the films and multilayers, not to ${scene}`);
     params.thicknessScale = checkNumber('--thickness-scale', ts, { min: 0, max: 50, minExclusive: true });
+  }
+  if (scene !== 'opal') {
+    for (const [k, flag] of OPAL_OPTIONS) if (o[k] !== undefined) throw new ParameterError(flag, `applies to the opal scene, not to ${scene}`);
+  } else {
+    if (o.waves !== undefined) throw new ParameterError('--waves', 'is not used by the opal scene (its waves are the lattice planes: --planes)');
+    if (ts !== undefined) throw new ParameterError('--thickness-scale', 'is not used by the opal scene (the plane spacing follows --sphere-diameter-nm)');
+    const d = parseNumberOption('--sphere-diameter-nm', o.sphereDiameterNm);
+    if (d !== undefined) params.sphereDiameterNm = checkNumber('--sphere-diameter-nm', d, { min: 50, max: 2000, unit: 'nm' });
+    const ns = parseNumberOption('--n-sphere', o.nSphere);
+    if (ns !== undefined) params.nSphere = checkNumber('--n-sphere', ns, { min: 0, max: 10, minExclusive: true });
+    const nm = parseNumberOption('--n-matrix', o.nMatrix);
+    if (nm !== undefined) params.nMatrix = checkNumber('--n-matrix', nm, { min: 0, max: 10, minExclusive: true });
+    const pl = parseNumberOption('--planes', o.planes);
+    if (pl !== undefined) params.planes = checkInteger('--planes', pl, 1, 32);
+    const tilt = parseNumberOption('--domain-tilt-deg', o.domainTiltDeg);
+    if (tilt !== undefined) params.domainTiltDeg = checkNumber('--domain-tilt-deg', tilt, { min: 0, max: 60, unit: '°' });
+    if (o.opalBackground !== undefined) params.opalBackground = checkChoice('--opal-background', o.opalBackground, OPAL_BACKGROUND_NAMES);
+  }
+  const timeS = parseNumberOption('--time-s', o.timeS);
+  if (timeS !== undefined) {
+    if (scene !== 'soap-bubble' && scene !== 'star-bubble') throw new ParameterError('--time-s', `applies to the living film of soap-bubble and star-bubble, not to ${scene}`);
+    if (o.thicknessMap !== undefined) throw new ParameterError('--time-s', 'the living film replaces the thickness map: drop --thickness-map');
+    params.livingTimeS = checkNumber('--time-s', timeS, { min: 0, max: 3600, unit: 's' });
   }
   const req: PageRenderRequest = { scene, width, height, params };
   if (o.thicknessMap !== undefined && !MAP_SCENES.includes(scene)) throw new ParameterError('--thickness-map', `applies to ${MAP_SCENES.join(', ')}, not to ${scene}`);
@@ -94,7 +147,7 @@ function checkCamera(o: RenderOptions): { cameraAzimuthDeg?: number; cameraEleva
 /** Scene options a glTF asset does not take (its materials carry their own film). */
 const SCENE_ONLY_OPTIONS: readonly [keyof RenderOptions, string][] = [
   ['thicknessMap', '--thickness-map'], ['thicknessScale', '--thickness-scale'], ['shading', '--shading'],
-  ['amplitudes', '--amplitudes'], ['lightPath', '--light-path'], ['waves', '--waves'],
+  ['amplitudes', '--amplitudes'], ['lightPath', '--light-path'], ['waves', '--waves'], ['textures', '--textures'], ['timeS', '--time-s'], ...OPAL_OPTIONS,
 ];
 
 /** Validates the options of `render --gltf FILE` (exported for tests); returns the asset's bytes and the page request. */
@@ -117,6 +170,7 @@ export function gltfRenderRequest(o: RenderOptions): { bytes: Buffer; req: PageG
 const PAGE_PARAMETER_FLAGS: Record<string, string> = {
   amplitudes: '--amplitudes', lightPath: '--light-path', waves: '--waves', thicknessScale: '--thickness-scale',
   'components[0].scaleNm': '--thickness-scale', illuminant: '--illuminant', shading: '--shading', thicknessMap: '--thickness-map',
+  textures: '--textures', livingTimeS: '--time-s', sphereDiameterNm: '--sphere-diameter-nm', nSphere: '--n-sphere', nMatrix: '--n-matrix', planes: '--planes', domainTiltDeg: '--domain-tilt-deg', opalBackground: '--opal-background',
 };
 
 /**
@@ -158,7 +212,9 @@ function unwrap<T extends { errors: string[] }>(session: HarnessSession, res: Pa
 export async function renderInSession(session: HarnessSession, req: PageRenderRequest): Promise<Buffer> {
   const res = await session.page.evaluate(async (r) => {
     try {
-      return { ok: (window as unknown as { structuralColor: { render(r: unknown): { pngBase64: string; errors: string[] } } }).structuralColor.render(r) };
+      const api = (window as unknown as { structuralColor: { render(r: unknown): { pngBase64: string; errors: string[] }; renderWithTextures(r: unknown): Promise<{ pngBase64: string; errors: string[] }> } }).structuralColor;
+      if ((r as { textureFiles?: unknown }).textureFiles) return { ok: await api.renderWithTextures(r) };
+      return { ok: api.render(r) };
     } catch (e) {
       return { error: String((e as Error)?.message ?? e), parameter: (e as { parameter?: string })?.parameter ?? null };
     }
@@ -197,6 +253,14 @@ export function registerRender(program: Command): void {
     .option('--amplitudes <model>', 'paper (equal waves) | physical (Fresnel amplitudes: Airy sum, transfer matrices); default: the scene\'s (paper for the bubbles and discs, physical for the multilayers, films on substrates and the Morpho wing)')
     .option('--light-path <path>', 'paper (texture under E × light RGB) | exact (texture under the light\'s spectrum) (default paper)')
     .option('--waves <m>', 'equal waves m of the paper mode, periods of a multilayer, coherent ridges of the Morpho wing, grooves of the holographic foil, 1 … 32 (default: the scene\'s)')
+    .option('--sphere-diameter-nm <nm>', 'opal: silica sphere diameter D, 50 … 2000 nm (default 260; opals 150–350); d111 = D √(2/3)')
+    .option('--n-sphere <n>', 'opal: sphere index, (0, 10] (default 1.45, silica)')
+    .option('--n-matrix <n>', 'opal: index between the spheres, (0, 10] (default 1.0, air; natural opal ≈ 1.33–1.43)')
+    .option('--planes <N>', 'opal: coherently reflecting (111) planes per domain (equal waves), 1 … 32 (default 20)')
+    .option('--domain-tilt-deg <deg>', 'opal: largest tilt of a domain\'s planes from the surface, 0 … 60° (default 20)')
+    .option('--opal-background <body>', 'opal: black (dark body) | white (milky diffuse body) (default black)')
+    .option('--time-s <T>', 'bubbles: the living film (GPU drainage, swirls, evaporation; deterministic) at simulated time T, 0 … 3600 s; paper amplitudes')
+    .option('--textures <dir>', 'a folder written by `textures` (and edited): its textures replace the scene\'s of the same role and name, per its manifest (micro OPD tables, reflectance, intensity, global textures); the .f32 is used when present, else the .exr')
     .action(action(async (opts: RenderOptions) => {
       if ((opts.scene === undefined) === (opts.gltf === undefined)) throw new ParameterError('--scene', 'give exactly one of --scene <name> or --gltf <file.glb>');
       if (opts.gltf !== undefined) {
@@ -212,6 +276,7 @@ export function registerRender(program: Command): void {
         return;
       }
       const req = renderRequest(opts);
+      if (opts.textures !== undefined) req.textureFiles = (await textureFilesFor(opts.textures)).files;
       const session = await openHarnessForCli();
       try {
         const png = await renderInSession(session, req);

@@ -6,7 +6,7 @@
 import type { AmplitudeModel, ColourMode, LightPath, ShadingMode } from '../../core/index.js';
 
 /** The viewer's scenes, by name. */
-export const SCENE_NAMES = ['soap-bubble', 'star-bubble', 'cd', 'dvd', 'bluray', 'morpho-wing', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium', 'holographic-foil'] as const;
+export const SCENE_NAMES = ['soap-bubble', 'star-bubble', 'cd', 'dvd', 'bluray', 'morpho-wing', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium', 'holographic-foil', 'opal'] as const;
 export type SceneName = (typeof SCENE_NAMES)[number];
 /** Scenes without a thickness (the discs). */
 export const DISC_SCENES: readonly SceneName[] = ['cd', 'dvd', 'bluray'];
@@ -31,6 +31,13 @@ export interface SceneParamsJson {
   opacity?: number;
   amplitudes?: AmplitudeModel;
   lightPath?: LightPath;
+  sphereDiameterNm?: number;
+  nSphere?: number;
+  nMatrix?: number;
+  planes?: number;
+  domainTiltDeg?: number;
+  opalBackground?: 'black' | 'white';
+  livingTimeS?: number | null;
 }
 
 /** Grey levels in [0, 1], row 0 = the image's top (as a PNG stores it). */
@@ -49,6 +56,8 @@ export interface RenderRequest {
   cameraElevationDeg?: number;
   /** Names of scene objects to hide for this frame (tests: 'backdrop'). */
   hide?: string[];
+  /** A texture folder (`--textures DIR`, validated in Node): file name → base64 (manifest.json + .f32). */
+  textureFiles?: Record<string, string>;
 }
 
 /** What the page's render() returns. */
