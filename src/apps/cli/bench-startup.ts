@@ -8,7 +8,7 @@ import { spawnSync } from 'node:child_process';
 import { mkdtempSync, rmSync, statSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { launchBrowser, openHarness, PACKAGE_ROOT, startStaticServer } from '../node/browser.js';
+import { launchBrowser, openHarness, PACKAGE_ROOT, startStaticServer, VIEWER_PAGE } from '../node/browser.js';
 
 export interface StartupRow { what: string; ms: number }
 
@@ -22,7 +22,7 @@ export async function benchStartup(scene = 'soap-bubble', size = 512): Promise<S
   try {
     const page = await browser.newPage();
     await page.setViewportSize({ width: size, height: size });
-    await page.goto(`${server.url}index.html`);
+    await page.goto(`${server.url}${VIEWER_PAGE}`);
     await page.waitForFunction(() => (window as unknown as { structuralColorStartup?: { secondFrameMs?: number } }).structuralColorStartup?.secondFrameMs !== undefined, undefined, { timeout: 240_000 });
     const s = await page.evaluate(() => (window as unknown as { structuralColorStartup: Record<string, number> }).structuralColorStartup);
     rows.push({ what: 'viewer: page load → first frame', ms: r1(s.firstFrame) });

@@ -1,5 +1,5 @@
 /**
- * The page API of the headless harness (src/viewer/harness.html): what `structural-color
+ * The page API of the headless harness (src/apps/harness/index.html): what `structural-color
  * render`, the browser tests and `bench` call through page.evaluate. It renders the viewer's own
  * scenes (src/render/scenes) with the same render context — there is one renderer.
  */
