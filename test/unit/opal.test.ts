@@ -8,7 +8,7 @@ import {
 } from '../../src/core/index.js';
 import { computeSpectrum } from '../../src/apps/cli/spectrum.js';
 
-const BIN = new URL('../bin/structural-color.js', import.meta.url).pathname;
+const BIN = new URL('../../bin/structural-color.js', import.meta.url).pathname;
 const quiet = () => {};
 
 /** The spectrum's largest peak (1 nm grid) refined by a parabola through its neighbours, nm. */

@@ -11,7 +11,7 @@ import { PNG } from 'pngjs';
 import { buildThinFilmOpdTables, buildThicknessMap, buildReflectanceTexture, loadTextureFolder, textureFolderFiles, TextureFolderError } from '../../src/core/index.js';
 import { readTextureFolder } from '../../src/apps/node/texture-folder-reader.js';
 
-const BIN = new URL('../bin/structural-color.js', import.meta.url).pathname;
+const BIN = new URL('../../bin/structural-color.js', import.meta.url).pathname;
 const run = (...args: string[]) => spawnSync(process.execPath, [BIN, ...args], { encoding: 'utf8', maxBuffer: 64 << 20 });
 const base = mkdtempSync(join(tmpdir(), 'sc-texfolder-'));
 const folder = join(base, 'textures');
