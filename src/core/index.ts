@@ -64,6 +64,11 @@ export {
 export { multilayerGridPathDifferenceNm } from './optics/multilayer.js';
 export { equalWavePeriod, type EqualWavePeriod } from './optics/multilayer-paper.js';
 export { totallyReflectingInterfaces, type NamedMedium } from './optics/total-internal-reflection.js';
+
+// ── One structure at one geometry: the physics for each structure × amplitude model ────────
+export {
+  STRUCTURE_NAMES, structureSpectrum, type StructureName, type StructureSpectrumRequest, type StructureSpectrum,
+} from './optics/structure-spectrum.js';
 export {
   combinedStructureSpectrum, buildCombinedTexture,
   type ElementSpec, type CombinedStructure, type CombinedSpectrum, type CombinedTextureOptions,

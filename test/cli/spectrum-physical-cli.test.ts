@@ -27,7 +27,7 @@ test('default (paper) mode is unchanged: m = 2 equal waves at Δ = 2 n d cosθ',
   const R = equalWavesSpectrum(opd, 2);
   j.reflectance.forEach((r: number, i: number) => close(r, R[i], 1e-12, 'R'));
   assert.equal(j.waves, 2);
-  assert.equal(j.amplitudes, undefined, 'the paper default keeps its old JSON keys');
+  assert.equal(j.amplitudes, 'paper', 'every result names its amplitude model');
   const explicit = computeSpectrum({ ...base, thicknessNm: '500', thetaInDeg: '20', amplitudes: 'paper' });
   assert.deepEqual(explicit, j);
 });
@@ -127,7 +127,7 @@ test('--n-substrate without --amplitudes selects the physical amplitudes, with o
   assert.equal(notes.length, 1, 'an explicit --amplitudes prints no note');
   // without --n-substrate the default stays paper, silently
   const paper = computeSpectrum({ ...base, thicknessNm: '300' }, (l) => notes.push(l)) as Record<string, any>;
-  assert.equal(paper.amplitudes, undefined); assert.equal(notes.length, 1);
+  assert.equal(paper.amplitudes, 'paper'); assert.equal(notes.length, 1);
   // an explicit paper mode still refuses a substrate; a grating has no substrate either
   assert.throws(() => computeSpectrum({ ...base, amplitudes: 'paper', nSubstrate: 'bk7' }), (e: unknown) => e instanceof ParameterError && e.parameter === '--n-substrate');
   assert.throws(() => computeSpectrum({ structure: 'grating', illuminant: 'E', nSubstrate: '1.5' }), (e: unknown) => e instanceof ParameterError && e.parameter === '--n-substrate');

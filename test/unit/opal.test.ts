@@ -104,7 +104,7 @@ test('opal: bad input is a ParameterError naming the parameter; the CLI exits 2 
   assert.throws(() => buildOpalDomainMap({ maxTiltDeg: 80 }), (e: unknown) => e instanceof ParameterError && e.parameter === 'maxTiltDeg');
   assert.throws(() => computeSpectrum({ structure: 'opal', illuminant: 'E', planes: '0' }, quiet), /--planes: must be an integer in \[1, 4096\]/);
   assert.throws(() => computeSpectrum({ structure: 'opal', illuminant: 'E', thicknessNm: '300' }, quiet), /--thickness-nm: is not used with --structure opal/);
-  assert.throws(() => computeSpectrum({ structure: 'thin-film', illuminant: 'E', nSphere: '1.4' }, quiet), /--n-sphere: is only used with --structure opal/);
+  assert.throws(() => computeSpectrum({ structure: 'thin-film', illuminant: 'E', nSphere: '1.4' }, quiet), /--n-sphere: is not used with --structure thin-film; it is only used with --structure opal/);
   const r = spawnSync(process.execPath, [BIN, 'spectrum', '--structure', 'opal', '--sphere-diameter-nm', '5000'], { encoding: 'utf8' });
   assert.equal(r.status, 2);
   assert.equal(r.stderr.trim().split('\n').length, 1);

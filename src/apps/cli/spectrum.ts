@@ -1,39 +1,30 @@
 /**
  * `structural-color spectrum`: one structure at one geometry, as JSON — the reflectance
  * spectrum on the 360–830 nm grid, its OPD, XYZ (paper eq. 1–4) and unclipped linear sRGB.
+ * The physics is the core's structureSpectrum (core/optics/structure-spectrum.ts): this command
+ * parses the options into its request, names errors by their option, and writes the result.
  *
  * `--amplitudes paper` (default) is the paper's model of m equal waves; `--amplitudes physical`
- * is the physical mode: the exact Airy sum for a thin film (thin-film-airy.ts) or the
- * transfer-matrix method for `--structure multilayer` (multilayer.ts), s and p averaged, with a
- * substrate `--n-substrate` (real or complex, `0.96+6.69i`). `--n-substrate` without an explicit
- * `--amplitudes` selects the physical amplitudes (the paper mode has no substrate) and says so on stderr. The
- * physical mode is specular (θout = θin). `--structure multilayer --layers n:nm,n:nm,… --repeat
- * N` is a periodic stack; in paper mode it is m = N equal waves whose OPD is that of one period.
+ * is the exact Airy sum for a thin film or the transfer-matrix method for `--structure
+ * multilayer`, s and p averaged, with a substrate `--n-substrate` (real or complex,
+ * `0.96+6.69i`). `--n-substrate` without an explicit `--amplitudes` selects the physical
+ * amplitudes (the paper's model has no substrate) and says so on stderr.
  *
  * Indices (`--n-film`, `--n-substrate`, each `--layers` n) may also be catalogue material names
- * (dispersion.ts MATERIAL_NAMES: water, sio2, tio2, aluminium, …): the physical mode then uses
- * N(λ) at every wavelength; the paper mode, which has one OPD, uses N(550 nm). The JSON reports
- * a material index as {material, at_550nm: {re, im}}.
+ * (MATERIAL_NAMES: water, sio2, tio2, aluminium, …): the physical model then uses N(λ) at every
+ * wavelength; the paper's, which has one OPD, uses N(550 nm). The JSON reports a material index
+ * as {material, at_550nm: {re, im}}.
  */
 import type { Command } from 'commander';
-import { checkAngleDeg, checkChoice, checkInteger, checkNumber } from '../../core/index.js';
-import { parseIlluminant } from '../../core/index.js';
-import { spectrumToXYZ, xyzToLinearSRGB } from '../../core/index.js';
-import { equalWavesSpectrum, MAX_WAVES } from '../../core/index.js';
-import { checkIndex, thinFilmOpd, thinFilmIsTotallyReflected } from '../../core/index.js';
-import { gratingOpd } from '../../core/index.js';
-import { SAMPLE_COUNT, WAVELENGTHS_NM } from '../../core/index.js';
-import { ParameterError } from '../../core/index.js';
-import { type Complex } from '../../core/index.js';
-import { DISPERSION_REFERENCE_WAVELENGTH_NM, isDispersive, isMaterialName, material, MATERIAL_NAMES, parseIndexOrMaterial, type DispersiveIndex } from '../../core/index.js';
-import { airyFilmOpdNm, airyFilmSpectra } from '../../core/index.js';
-import { MAX_REPEAT, MAX_LAYERS, LAYER_THICKNESS_MAX_NM, multilayerPeriodOpdNm, multilayerSpectra, type Layer } from '../../core/index.js';
-import { FCC_FILL_FRACTION, OPAL_DEFAULTS, OPAL_DIAMETER_MAX_NM, OPAL_DIAMETER_MIN_NM, OPAL_MAX_PLANES, opalEffectiveIndex, opalPeakFwhmNm, opalPlaneSpacingNm } from '../../core/index.js';
-import { checkGridPathDifference, GRID_PATH_DIFFERENCE_MAX_NM, multilayerGridPathDifferenceNm, totallyReflectingInterfaces, type MultilayerStack } from '../../core/index.js';
-import { AMPLITUDE_MODELS, type AmplitudeModel } from '../../core/index.js';
+import {
+  checkNumber, structureSpectrum, ParameterError, parseIndexOrMaterial, isDispersive, DISPERSION_REFERENCE_WAVELENGTH_NM, MATERIAL_NAMES,
+  MAX_REPEAT, MAX_LAYERS, MAX_WAVES, LAYER_THICKNESS_MAX_NM, SAMPLE_COUNT, WAVELENGTHS_NM, STRUCTURE_NAMES,
+  OPAL_DEFAULTS, OPAL_DIAMETER_MAX_NM, OPAL_DIAMETER_MIN_NM, OPAL_MAX_PLANES, checkChoice,
+  type Complex, type DispersiveIndex, type Layer, type StructureSpectrumRequest,
+} from '../../core/index.js';
 import { action, parseNumberOption } from './errors.js';
 
-export const STRUCTURES = ['thin-film', 'grating', 'multilayer', 'opal'] as const;
+export const STRUCTURES = STRUCTURE_NAMES;
 
 /**
  * Parses `--layers` text `n:thicknessNm,n:thicknessNm,…` (n real, complex `n+κi` or a material
@@ -59,43 +50,14 @@ function complexJson(n: Complex): { re: number; im: number } {
   return { re: n.re, im: n.im };
 }
 
-/** JSON of a material index: its name and N(550 nm). */
-function materialJson(n: DispersiveIndex): { material: string; at_550nm: { re: number; im: number } } {
-  return { material: n.name, at_550nm: complexJson(n.at(DISPERSION_REFERENCE_WAVELENGTH_NM)) };
-}
-
-/** JSON of an index: for constants (a number when real, else {re, im}), materialJson for a material. */
-function indexJson(n: Complex | DispersiveIndex, realAsNumber: boolean): unknown {
-  if (isDispersive(n)) return materialJson(n);
+/** JSON of an index: a constant as a number when realAsNumber and real, else {re, im}; a material as its name and N(550 nm). */
+function indexJson(n: number | Complex | DispersiveIndex, realAsNumber: boolean): unknown {
+  if (typeof n === 'number') return realAsNumber ? n : { re: n, im: 0 };
+  if (isDispersive(n)) return { material: n.name, at_550nm: complexJson(n.at(DISPERSION_REFERENCE_WAVELENGTH_NM)) };
   return realAsNumber && n.im === 0 ? n.re : complexJson(n);
 }
 
-/**
- * Paper-mode film index: a real number (0, 10], or a material name, whose N(550 nm) must then
- * be real (the equal-wave model has one OPD, so one index: approximation for a dispersive film).
- */
-function parsePaperFilmIndex(parameter: string, text: string | undefined): { n: number; json: unknown } {
-  if (text !== undefined && isMaterialName(text)) {
-    const m = material(text, parameter);
-    const v = m.at(DISPERSION_REFERENCE_WAVELENGTH_NM);
-    if (v.im !== 0) throw new ParameterError(parameter, `${m.name} absorbs (κ = ${v.im} at ${DISPERSION_REFERENCE_WAVELENGTH_NM} nm); an absorbing film needs --amplitudes physical`);
-    return { n: checkIndex(parameter, v.re), json: materialJson(m) };
-  }
-  const n = checkIndex(parameter, parseNumberOption(parameter, text) ?? 1.33);
-  return { n, json: n };
-}
-
-/** The given option names (camelCase keys of SpectrumOptions) that are not allowed here. */
-function rejectOptions(o: SpectrumOptions, keys: readonly (keyof SpectrumOptions)[], why: string): void {
-  for (const k of keys) {
-    if (o[k] !== undefined) {
-      const flag = `--${String(k).replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`)}`;
-      throw new ParameterError(flag, why);
-    }
-  }
-}
-
-interface SpectrumOptions {
+export interface SpectrumOptions {
   structure: string;
   thicknessNm?: string;
   nFilm?: string;
@@ -116,218 +78,92 @@ interface SpectrumOptions {
   domainTiltDeg?: string;
 }
 
-/** The opal's own options (camelCase keys of SpectrumOptions). */
-const OPAL_ONLY: readonly (keyof SpectrumOptions)[] = ['sphereDiameterNm', 'nSphere', 'nMatrix', 'planes', 'domainTiltDeg'];
+/** The option of a request field: thicknessNm → --thickness-nm. */
+function flagOf(field: string): string {
+  return `--${field.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`)}`;
+}
+const FIELD_WORDS = /(?<![-\w])(structure|amplitudes|illuminant|thetaInDeg|thetaOutDeg|thicknessNm|nFilm|nOutside|nSubstrate|waves|pitchNm|layers|repeat|sphereDiameterNm|nSphere|nMatrix|planes|domainTiltDeg)\b(?! ')/g;
 
-/**
- * `--structure opal` (core opal.ts): one domain's Bragg reflection, N = --planes equal waves
- * with Δ = 2 d₁₁₁ √(n_eff² − n_o² sin²θ) (the Bragg–Snell law; n_eff² = f n_sphere² + (1 − f)
- * n_matrix², f = 0.74). --domain-tilt-deg α tilts the planes in the plane of incidence: the
- * angles to the plane normal are θi − α and θo + α (signed, θo measured like θi on the other
- * side), and θo defaults to the planes' mirror direction θi − 2α. θi ≠ θo (relative to the
- * planes) uses the paper's Δin + Δout split (eq. 9 + 10 at n_eff).
- */
-function computeOpal(o: SpectrumOptions): Record<string, unknown> {
-  rejectOptions(o, ['thicknessNm', 'nFilm', 'pitchNm', 'layers', 'repeat', 'nSubstrate', 'waves'], 'is not used with --structure opal (give --sphere-diameter-nm, --n-sphere, --n-matrix, --planes, --domain-tilt-deg)');
-  if (o.amplitudes !== undefined && o.amplitudes !== 'paper') throw new ParameterError('--amplitudes', `the opal has the paper mode only (N equal waves, one per lattice plane), got ${JSON.stringify(o.amplitudes)}`);
-  const illuminant = parseIlluminant(o.illuminant ?? 'E', '--illuminant');
-  const diameter = checkNumber('--sphere-diameter-nm', parseNumberOption('--sphere-diameter-nm', o.sphereDiameterNm) ?? OPAL_DEFAULTS.sphereDiameterNm, { min: OPAL_DIAMETER_MIN_NM, max: OPAL_DIAMETER_MAX_NM, unit: 'nm' });
-  const nSphere = checkIndex('--n-sphere', parseNumberOption('--n-sphere', o.nSphere) ?? OPAL_DEFAULTS.nSphere);
-  const nMatrix = checkIndex('--n-matrix', parseNumberOption('--n-matrix', o.nMatrix) ?? OPAL_DEFAULTS.nMatrix);
-  const nOutside = checkIndex('--n-outside', parseNumberOption('--n-outside', o.nOutside) ?? 1);
-  const planes = checkInteger('--planes', parseNumberOption('--planes', o.planes) ?? OPAL_DEFAULTS.planes, 1, OPAL_MAX_PLANES);
-  const tiltDeg = checkNumber('--domain-tilt-deg', parseNumberOption('--domain-tilt-deg', o.domainTiltDeg) ?? 0, { min: -60, max: 60, unit: '°' });
-  const thetaInDeg = parseNumberOption('--theta-in-deg', o.thetaInDeg) ?? 0;
-  checkAngleDeg('--theta-in-deg', thetaInDeg);
-  const thetaOutDeg = parseNumberOption('--theta-out-deg', o.thetaOutDeg) ?? thetaInDeg - 2 * tiltDeg;
-  checkAngleDeg('--theta-out-deg', thetaOutDeg);
-  const inPlanesDeg = thetaInDeg - tiltDeg, outPlanesDeg = thetaOutDeg + tiltDeg;
-  const inPlanes = checkAngleDeg('--theta-in-deg (relative to the tilted planes)', inPlanesDeg);
-  const outPlanes = checkAngleDeg('--theta-out-deg (relative to the tilted planes)', outPlanesDeg);
-  const nEff = opalEffectiveIndex(nSphere, nMatrix);
-  const d111 = opalPlaneSpacingNm(diameter);
-  const tir = thinFilmIsTotallyReflected(Math.sin(inPlanes), nEff, nOutside) || thinFilmIsTotallyReflected(Math.sin(outPlanes), nEff, nOutside);
-  const opdNm = tir ? 0 : thinFilmOpd(d111, inPlanes, outPlanes, nEff, nOutside);
-  const reflectance = equalWavesSpectrum(opdNm, tir ? 1 : planes);
-  const xyz = spectrumToXYZ(reflectance, illuminant);
-  return {
-    structure: 'opal',
-    amplitudes: 'paper',
-    illuminant: illuminant.name,
-    waves: planes,
-    theta_in_deg: thetaInDeg, theta_out_deg: thetaOutDeg, domain_tilt_deg: tiltDeg,
-    theta_in_planes_deg: inPlanesDeg, theta_out_planes_deg: outPlanesDeg,
-    sphere_diameter_nm: diameter, n_sphere: nSphere, n_matrix: nMatrix, n_outside: nOutside,
-    fill_fraction: FCC_FILL_FRACTION, n_effective: nEff, plane_spacing_nm: d111, planes,
-    total_internal_reflection: tir,
-    bragg_wavelength_nm: tir ? null : opdNm,
-    peak_fwhm_nm: tir ? null : opalPeakFwhmNm(opdNm, planes),
-    opd_nm: opdNm,
-    wavelength_nm: Array.from(WAVELENGTHS_NM),
-    reflectance: Array.from(reflectance),
-    xyz,
-    linear_srgb: xyzToLinearSRGB(xyz),
-    samples: SAMPLE_COUNT,
-  };
+/** The core's ParameterError in the CLI's words: fields become options, structure 'x' becomes --structure x. */
+function cliError(e: ParameterError): ParameterError {
+  const words = (t: string) => t
+    .replace(/\b(structure|amplitudes) '([\w-]+)'/g, (_m, k: string, v: string) => `${flagOf(k)} ${v}`)
+    .replace(/'(thin-film|grating|multilayer|opal)'/g, '--structure $1')
+    .replace(FIELD_WORDS, (w) => flagOf(w));
+  const detail = e.message.startsWith(`${e.parameter}: `) ? e.message.slice(e.parameter.length + 2) : e.message;
+  return new ParameterError(words(e.parameter), words(detail));
 }
 
 /** The stderr note printed when --n-substrate selects the physical amplitudes. */
 export const SUBSTRATE_SELECTS_PHYSICAL_NOTE = 'structural-color: note: --n-substrate selects --amplitudes physical (the paper mode has equal amplitudes, so no substrate)';
 
+/** The request structureSpectrum takes, from the option strings (numbers parsed strictly, each error naming its option). */
+export function spectrumRequest(o: SpectrumOptions): StructureSpectrumRequest {
+  const structure = checkChoice('--structure', o.structure, STRUCTURE_NAMES);
+  const num = (flag: string, text: string | undefined) => parseNumberOption(flag, text);
+  const req: StructureSpectrumRequest = { structure, illuminant: o.illuminant ?? 'E' };
+  if (o.amplitudes !== undefined) req.amplitudes = o.amplitudes as StructureSpectrumRequest['amplitudes'];
+  const set = <K extends keyof StructureSpectrumRequest>(k: K, v: StructureSpectrumRequest[K] | undefined) => { if (v !== undefined) req[k] = v; };
+  set('thetaInDeg', num('--theta-in-deg', o.thetaInDeg));
+  set('thetaOutDeg', num('--theta-out-deg', o.thetaOutDeg));
+  set('thicknessNm', num('--thickness-nm', o.thicknessNm));
+  if (o.nFilm !== undefined) req.nFilm = parseIndexOrMaterial('--n-film', o.nFilm);
+  set('nOutside', num('--n-outside', o.nOutside));
+  if (o.nSubstrate !== undefined) req.nSubstrate = parseIndexOrMaterial('--n-substrate', o.nSubstrate);
+  set('waves', num('--waves', o.waves));
+  set('pitchNm', num('--pitch-nm', o.pitchNm));
+  if (o.layers !== undefined || (structure === 'multilayer')) req.layers = parseLayers('--layers', o.layers);
+  set('repeat', num('--repeat', o.repeat));
+  set('sphereDiameterNm', num('--sphere-diameter-nm', o.sphereDiameterNm));
+  set('nSphere', num('--n-sphere', o.nSphere));
+  set('nMatrix', num('--n-matrix', o.nMatrix));
+  set('planes', num('--planes', o.planes));
+  set('domainTiltDeg', num('--domain-tilt-deg', o.domainTiltDeg));
+  return req;
+}
+
 /**
  * Computes the `spectrum` JSON object from raw option strings (exported for tests). Without
- * an explicit --amplitudes, --n-substrate selects the physical amplitudes and `note` receives one line saying
- * so (default: written to stderr).
+ * an explicit --amplitudes, --n-substrate selects the physical amplitudes and `note` receives
+ * one line saying so (default: written to stderr).
  */
 export function computeSpectrum(o: SpectrumOptions, note: (line: string) => void = (line) => { process.stderr.write(`${line}\n`); }): Record<string, unknown> {
-  const structure = checkChoice('--structure', o.structure, STRUCTURES);
-  if (structure === 'opal') return computeOpal(o);
-  rejectOptions(o, OPAL_ONLY, 'is only used with --structure opal');
-  if (structure !== 'multilayer') rejectOptions(o, ['layers', 'repeat'], 'is only used with --structure multilayer');
-  if (o.amplitudes === undefined && o.nSubstrate !== undefined) {
-    if (structure === 'grating') throw new ParameterError('--n-substrate', 'is not used with --structure grating (the grating has the paper mode only, equal amplitudes, no substrate)');
-    const result = computePhysicalOrMultilayer(structure, 'physical', o);
-    note(SUBSTRATE_SELECTS_PHYSICAL_NOTE); // only once the physical result exists: an error is then the only line
-    return result;
+  const req = spectrumRequest(o);
+  const implicit = o.amplitudes === undefined && o.nSubstrate !== undefined;
+  if (implicit) {
+    if (req.structure === 'grating' || req.structure === 'opal') throw new ParameterError('--n-substrate', `is not used with --structure ${req.structure} (it has the paper's model only, equal amplitudes, no substrate)`);
+    req.amplitudes = 'physical';
   }
-  const amplitudes = checkChoice('--amplitudes', o.amplitudes ?? 'paper', AMPLITUDE_MODELS);
-  if (amplitudes === 'paper') rejectOptions(o, ['nSubstrate'], 'is only used with --amplitudes physical (the paper mode has equal amplitudes, so no substrate); drop --amplitudes paper or --n-substrate');
-  if (structure === 'multilayer' || amplitudes === 'physical') return computePhysicalOrMultilayer(structure, amplitudes, o);
-  const illuminant = parseIlluminant(o.illuminant, '--illuminant');
-  const thetaInDeg = parseNumberOption('--theta-in-deg', o.thetaInDeg) ?? 0;
-  const thetaIn = checkAngleDeg('--theta-in-deg', thetaInDeg);
-  let opdNm: number;
-  let waves: number;
-  let reflectance: Float64Array;
-  const geometry: Record<string, unknown> = { theta_in_deg: thetaInDeg };
-  if (structure === 'thin-film') {
-    const thickness = checkNumber('--thickness-nm', parseNumberOption('--thickness-nm', o.thicknessNm) ?? 500, { min: 0, max: 100000, unit: 'nm' });
-    const film = parsePaperFilmIndex('--n-film', o.nFilm);
-    const nFilm = film.n;
-    const nOutside = checkIndex('--n-outside', parseNumberOption('--n-outside', o.nOutside) ?? 1);
-    const thetaOutDeg = parseNumberOption('--theta-out-deg', o.thetaOutDeg) ?? thetaInDeg;
-    const thetaOut = checkAngleDeg('--theta-out-deg', thetaOutDeg);
-    waves = checkInteger('--waves', parseNumberOption('--waves', o.waves) ?? 2, 1, MAX_WAVES);
-    const tir = thinFilmIsTotallyReflected(Math.sin(thetaIn), nFilm, nOutside) || thinFilmIsTotallyReflected(Math.sin(thetaOut), nFilm, nOutside);
-    // Under total internal reflection no wave enters the film: a single wave, R = 1.
-    opdNm = tir ? 0 : thinFilmOpd(thickness, thetaIn, thetaOut, nFilm, nOutside);
-    if (opdNm > 0) checkGridPathDifference('--thickness-nm', (waves - 1) * opdNm, (GRID_PATH_DIFFERENCE_MAX_NM * thickness) / ((waves - 1) * opdNm), ' nm', waves > 2 ? `(m − 1) Δ of the ${waves} equal waves` : 'Δ of the film');
-    reflectance = equalWavesSpectrum(opdNm, tir ? 1 : waves);
-    Object.assign(geometry, { theta_out_deg: thetaOutDeg, thickness_nm: thickness, n_film: film.json, n_outside: nOutside, total_internal_reflection: tir });
-  } else {
-    const pitch = checkNumber('--pitch-nm', parseNumberOption('--pitch-nm', o.pitchNm) ?? 1600, { min: 0, max: 1e6, minExclusive: true, unit: 'nm' });
-    const thetaOutDeg = parseNumberOption('--theta-out-deg', o.thetaOutDeg) ?? -thetaInDeg;
-    const thetaOut = checkAngleDeg('--theta-out-deg', thetaOutDeg);
-    waves = checkInteger('--waves', parseNumberOption('--waves', o.waves) ?? 8, 1, MAX_WAVES);
-    opdNm = gratingOpd(pitch, thetaIn, thetaOut);
-    reflectance = equalWavesSpectrum(opdNm, waves);
-    Object.assign(geometry, { theta_out_deg: thetaOutDeg, pitch_nm: pitch });
+  let r;
+  try { r = structureSpectrum(req); } catch (e) { throw e instanceof ParameterError ? cliError(e) : e; }
+  if (implicit) note(SUBSTRATE_SELECTS_PHYSICAL_NOTE); // only once the result exists: an error is then the only line
+  const values: Record<string, unknown> = {};
+  for (const [k, v] of Object.entries(r.values)) {
+    const key = k.replace(/[A-Z]/g, (c) => `_${c.toLowerCase()}`);
+    if (k === 'nFilm') values[key] = indexJson(v as number | Complex | DispersiveIndex, true);
+    else if (k === 'nSubstrate') values[key] = indexJson(v as number | Complex | DispersiveIndex, false);
+    else if (k === 'layers') values[key] = (v as Layer[]).map((l) => ({ n: indexJson(l.n as number | Complex | DispersiveIndex, true), thickness_nm: l.thicknessNm }));
+    else values[key] = v;
   }
-  const xyz = spectrumToXYZ(reflectance, illuminant);
+  const physical = r.reflectanceS !== undefined;
   return {
-    structure,
-    illuminant: illuminant.name,
-    waves,
-    ...geometry,
-    opd_nm: opdNm,
+    structure: r.structure,
+    amplitudes: r.amplitudes,
+    illuminant: r.illuminant,
+    waves: r.waves,
+    theta_in_deg: r.thetaInDeg,
+    theta_out_deg: r.thetaOutDeg,
+    ...values,
+    ...(r.totalInternalReflection !== undefined ? { total_internal_reflection: r.totalInternalReflection } : {}),
+    ...(r.totalInternalReflectionAt !== undefined ? { total_internal_reflection_at: r.totalInternalReflectionAt } : {}),
+    opd_nm: r.opdNm,
     wavelength_nm: Array.from(WAVELENGTHS_NM),
-    reflectance: Array.from(reflectance),
-    xyz,
-    linear_srgb: xyzToLinearSRGB(xyz),
+    reflectance: Array.from(r.reflectance),
+    ...(physical ? { reflectance_s: Array.from(r.reflectanceS!), reflectance_p: Array.from(r.reflectanceP!), transmittance: Array.from(r.transmittance!) } : {}),
+    xyz: r.xyz,
+    linear_srgb: r.linearSrgb,
     samples: SAMPLE_COUNT,
   };
-}
-
-/** --amplitudes physical (thin film, multilayer) and --structure multilayer (both modes). */
-function computePhysicalOrMultilayer(structure: (typeof STRUCTURES)[number], amplitudes: AmplitudeModel, o: SpectrumOptions): Record<string, unknown> {
-  if (structure === 'grating') throw new ParameterError('--amplitudes', 'physical applies to --structure thin-film and multilayer; a grating has the paper mode only (choose --amplitudes paper)');
-  const illuminant = parseIlluminant(o.illuminant ?? 'E', '--illuminant');
-  const thetaInDeg = parseNumberOption('--theta-in-deg', o.thetaInDeg) ?? 0;
-  const thetaIn = checkAngleDeg('--theta-in-deg', thetaInDeg);
-  const thetaOutDeg = parseNumberOption('--theta-out-deg', o.thetaOutDeg) ?? thetaInDeg;
-  checkAngleDeg('--theta-out-deg', thetaOutDeg);
-  const mode = amplitudes === 'physical' ? 'the physical mode' : 'a multilayer';
-  if (thetaOutDeg !== thetaInDeg) throw new ParameterError('--theta-out-deg', `${mode} is specular: must equal --theta-in-deg (${thetaInDeg}), got ${thetaOutDeg}`);
-  const cosThetaI = Math.cos(thetaIn);
-  const nOutside = checkIndex('--n-outside', parseNumberOption('--n-outside', o.nOutside) ?? 1);
-  const nSubstrate = o.nSubstrate === undefined ? { re: 1, im: 0 } : parseIndexOrMaterial('--n-substrate', o.nSubstrate);
-  const geometry: Record<string, unknown> = { theta_in_deg: thetaInDeg, theta_out_deg: thetaOutDeg };
-  let reflectance: Float64Array;
-  let opdNm: number;
-  let waves: number | null = null;
-  const extra: Record<string, unknown> = {};
-  if (structure === 'thin-film') {
-    rejectOptions(o, ['waves'], 'is not used with --amplitudes physical (the Airy sum adds every multiple reflection)');
-    const thickness = checkNumber('--thickness-nm', parseNumberOption('--thickness-nm', o.thicknessNm) ?? 500, { min: 0, max: 100000, unit: 'nm' });
-    const nFilm = parseIndexOrMaterial('--n-film', o.nFilm ?? '1.33');
-    const film = { nOutside, nFilm, nSubstrate, thicknessNm: thickness };
-    const spectra = withCliName('thicknessNm', '--thickness-nm', () => airyFilmSpectra(film, cosThetaI));
-    reflectance = spectra.reflectance;
-    // A dispersive film: Δ (and whether it totally reflects) at 550 nm.
-    opdNm = airyFilmOpdNm(film, cosThetaI);
-    const tirAt = totallyReflectingInterfaces('outside', nOutside, [{ name: 'film', n: at550(nFilm) }, { name: 'substrate', n: at550(nSubstrate) }], Math.sin(Math.abs(thetaIn)));
-    Object.assign(geometry, { thickness_nm: thickness, n_film: indexJson(nFilm, true), n_outside: nOutside, n_substrate: indexJson(nSubstrate, false), total_internal_reflection: tirAt.length > 0, total_internal_reflection_at: tirAt });
-    Object.assign(extra, { reflectance_s: Array.from(spectra.reflectanceS), reflectance_p: Array.from(spectra.reflectanceP), transmittance: Array.from(spectra.transmittance) });
-  } else {
-    rejectOptions(o, ['thicknessNm', 'nFilm', 'pitchNm'], 'is not used with --structure multilayer (give the layers with --layers n:thickness_nm,…)');
-    const layers = parseLayers('--layers', o.layers);
-    const repeat = checkInteger('--repeat', parseNumberOption('--repeat', o.repeat) ?? 1, 1, MAX_REPEAT);
-    const stack = { nOutside, layers, repeat, nSubstrate };
-    opdNm = multilayerPeriodOpdNm(stack, cosThetaI);
-    if (amplitudes === 'physical') {
-      rejectOptions(o, ['waves'], 'is not used with --amplitudes physical (the transfer-matrix method adds every multiple reflection)');
-      checkStackPathForGrid(stack, cosThetaI);
-      const spectra = multilayerSpectra(stack, cosThetaI);
-      reflectance = spectra.reflectance;
-      const tirAt = totallyReflectingInterfaces('outside', nOutside, [...layers.map((l, i) => ({ name: `layer ${i + 1}`, n: at550(l.n) })), { name: 'substrate', n: at550(nSubstrate) }], Math.sin(Math.abs(thetaIn)));
-      Object.assign(extra, { total_internal_reflection: tirAt.length > 0, total_internal_reflection_at: tirAt });
-      Object.assign(extra, { reflectance_s: Array.from(spectra.reflectanceS), reflectance_p: Array.from(spectra.reflectanceP), transmittance: Array.from(spectra.transmittance) });
-    } else {
-      if (o.waves === undefined && repeat > MAX_WAVES) throw new ParameterError('--repeat', `in paper mode is the number of equal waves m, so it must be an integer in [1, ${MAX_WAVES}] (or give --waves), got ${repeat}`);
-      waves = checkInteger('--waves', parseNumberOption('--waves', o.waves) ?? repeat, 1, MAX_WAVES);
-      if (waves > 1 && Math.abs(opdNm) > 0) checkGridPathDifference('--layers', (waves - 1) * Math.abs(opdNm), GRID_PATH_DIFFERENCE_MAX_NM / ((waves - 1) * Math.abs(opdNm)), ' × the given thicknesses', `(m − 1) Δ of the ${waves} equal waves`);
-      reflectance = equalWavesSpectrum(opdNm, waves);
-    }
-    Object.assign(geometry, {
-      layers: layers.map((l) => ({ n: indexJson(typeof l.n === 'number' ? { re: l.n, im: 0 } : l.n, true), thickness_nm: l.thicknessNm })),
-      repeat, n_outside: nOutside, n_substrate: indexJson(nSubstrate, false), period_opd_nm: opdNm,
-    });
-  }
-  const xyz = spectrumToXYZ(reflectance, illuminant);
-  return {
-    structure,
-    amplitudes,
-    illuminant: illuminant.name,
-    waves,
-    ...geometry,
-    opd_nm: opdNm,
-    wavelength_nm: Array.from(WAVELENGTHS_NM),
-    reflectance: Array.from(reflectance),
-    ...extra,
-    xyz,
-    linear_srgb: xyzToLinearSRGB(xyz),
-    samples: SAMPLE_COUNT,
-  };
-}
-
-/** A constant index, or a material's N at 550 nm (for reports: the TIR flag). */
-function at550(n: Complex | DispersiveIndex | number): Complex {
-  if (typeof n === 'number') return { re: n, im: 0 };
-  return isDispersive(n) ? n.at(DISPERSION_REFERENCE_WAVELENGTH_NM) : n;
-}
-
-/** Runs f, renaming a ParameterError for the API's `parameter` to the CLI option `flag`. */
-function withCliName<T>(parameter: string, flag: string, f: () => T): T {
-  try { return f(); } catch (e) {
-    if (e instanceof ParameterError && e.parameter === parameter) throw new ParameterError(flag, e.message.slice(parameter.length + 2));
-    throw e;
-  }
-}
-
-/** multilayerSpectra's grid limit, reported with the CLI's option names. */
-function checkStackPathForGrid(stack: MultilayerStack, cosThetaI: number): void {
-  const D = multilayerGridPathDifferenceNm(stack, cosThetaI);
-  checkGridPathDifference((stack.repeat ?? 1) > 1 ? '--layers × --repeat' : '--layers', D, GRID_PATH_DIFFERENCE_MAX_NM / D, ' × the given thicknesses', 'D = repeat · Σ 2 Re(n_j cosθ_j) d_j');
 }
 
 export function registerSpectrum(program: Command): void {
@@ -335,8 +171,8 @@ export function registerSpectrum(program: Command): void {
     .command('spectrum')
     .description('Reflectance spectrum, OPD, XYZ and linear sRGB of one structure at one geometry, as JSON')
     .option('--structure <name>', 'thin-film | grating | multilayer | opal', 'thin-film')
-    .option('--amplitudes <mode>', 'paper (m equal waves, the paper) | fresnel (exact Fresnel amplitudes, Airy sum / transfer matrices, s and p averaged; thin film and multilayer). Default paper, or fresnel when --n-substrate is given')
-    .option('--n-substrate <n>', `substrate index below the film or stack: real or complex n+κi (e.g. 1.5, 0.96+6.69i; n in (0, 10], κ in [0, 10]) or a material (${MATERIAL_NAMES.join(', ')}; N(λ) per wavelength). Fresnel mode only, and selects it when --amplitudes is not given; default 1, air`)
+    .option('--amplitudes <model>', 'paper (m equal waves, the paper) | physical (exact Fresnel amplitudes, Airy sum / transfer matrices, s and p averaged; thin film and multilayer). Default paper, or physical when --n-substrate is given')
+    .option('--n-substrate <n>', `substrate index below the film or stack: real or complex n+κi (e.g. 1.5, 0.96+6.69i; n in (0, 10], κ in [0, 10]) or a material (${MATERIAL_NAMES.join(', ')}; N(λ) per wavelength). --amplitudes physical only, and selects it when --amplitudes is not given; default 1, air`)
     .option('--layers <list>', `multilayer period, n:thickness_nm,… from the outside down (e.g. 1.56:80,1.0:120 or tio2:58.5,sio2:94.2; n real, n+κi or a material), 1 … ${MAX_LAYERS} layers, thickness 0 … 1e6 nm`)
     .option('--repeat <N>', `number of periods of --layers, 1 … ${MAX_REPEAT} (default 1; paper mode: m = N waves)`)
     .option('--thickness-nm <nm>', 'film thickness d, nm, 0 … 100000 (thin film; default 500), and at most an optical path difference 2 n d cosθ of 100000 nm (37594 nm for n = 1.33 at 0°), beyond which the 1 nm grid aliases the fringes')

@@ -1,0 +1,278 @@
+/**
+ * One structure at one geometry: which physics computes its reflectance for each structure ×
+ * amplitude model, in one function a library user can call (the `spectrum` command is a thin
+ * parser over it).
+ *
+ * | structure | 'paper' (m equal waves, paper eq. 1–4) | 'physical' (Fresnel amplitudes, s and p averaged) |
+ * |---|---|---|
+ * | thin-film | Δ of eq. 9 + 10 (θin and θout may differ) | the Airy sum on a substrate (thin-film-airy.ts), specular |
+ * | grating | Δ of eq. 11 | — (the paper's model only) |
+ * | multilayer | m = repeat equal waves of one period's Δ (multilayer-paper.ts) | transfer matrices (multilayer.ts), specular |
+ * | opal | N = planes equal waves of the (111) planes' Bragg–Snell Δ (opal.ts) | — |
+ *
+ * Every field a structure or model does not use is refused (no silent ignore), and every value
+ * is checked with a ParameterError naming its field. Angles are degrees in (−90, 90); lengths nm.
+ */
+import { ParameterError, checkAngleDeg, checkChoice, checkInteger, checkNumber } from '../errors.js';
+import { AMPLITUDE_MODELS, type AmplitudeModel } from '../vocabulary.js';
+import { parseIlluminant } from '../colour/illuminants.js';
+import { spectrumToXYZ, xyzToLinearSRGB, type Vec3 } from '../colour/colorimetry.js';
+import { checkGridPathDifference, GRID_PATH_DIFFERENCE_MAX_NM } from '../colour/grid-convergence.js';
+import { equalWavesSpectrum, MAX_WAVES } from './interference.js';
+import { checkIndex, thinFilmIsTotallyReflected, thinFilmOpd } from './thin-film.js';
+import { gratingOpd } from './grating.js';
+import type { Complex } from './complex.js';
+import { checkIndexOrMaterial, DISPERSION_REFERENCE_WAVELENGTH_NM, isDispersive, type DispersiveIndex, type IndexOrMaterial } from './dispersion.js';
+import { airyFilmOpdNm, airyFilmSpectra } from './thin-film-airy.js';
+import { MAX_REPEAT, multilayerGridPathDifferenceNm, multilayerPeriodOpdNm, multilayerSpectra, type Layer, type MultilayerStack } from './multilayer.js';
+import { totallyReflectingInterfaces } from './total-internal-reflection.js';
+import {
+  FCC_FILL_FRACTION, OPAL_DEFAULTS, OPAL_DIAMETER_MAX_NM, OPAL_DIAMETER_MIN_NM, OPAL_MAX_PLANES, opalEffectiveIndex, opalPeakFwhmNm, opalPlaneSpacingNm,
+} from './opal.js';
+
+export const STRUCTURE_NAMES = ['thin-film', 'grating', 'multilayer', 'opal'] as const;
+export type StructureName = (typeof STRUCTURE_NAMES)[number];
+
+/** What structureSpectrum takes. Defaults in the field docs; a field the structure does not use must be absent. */
+export interface StructureSpectrumRequest {
+  structure: StructureName;
+  /** 'paper' or 'physical' (thin film and multilayer). @default 'paper' */
+  amplitudes?: AmplitudeModel;
+  /** Light spectrum: E | D65 | A | F11 | blackbody:<K>. @default 'E' */
+  illuminant?: string;
+  /** Angle of incidence, degrees, (−90, 90). @default 0 */
+  thetaInDeg?: number;
+  /** Angle of the view, degrees, (−90, 90). @default θin (films, multilayers; the physical model is specular), −θin (gratings), the tilted planes' mirror direction (opal) */
+  thetaOutDeg?: number;
+  /** Thin film: thickness d, nm, [0, 100000]. @default 500 */
+  thicknessNm?: number;
+  /** Thin film: index, (0, 10] or a material; physical model: also n + iκ and n(λ). @default 1.33 */
+  nFilm?: IndexOrMaterial;
+  /** Index of the surrounding medium, (0, 10]. @default 1 */
+  nOutside?: number;
+  /** Physical model: the substrate, n, n + iκ or a material. @default 1 */
+  nSubstrate?: IndexOrMaterial;
+  /** Paper model: interfering waves m, [1, MAX_WAVES]. @default 2 (film), 8 (grating), repeat (multilayer) */
+  waves?: number;
+  /** Grating: pitch d, nm, (0, 1e6]. @default 1600 */
+  pitchNm?: number;
+  /** Multilayer: one period's layers from the outside down (required). */
+  layers?: readonly Layer[];
+  /** Multilayer: periods, [1, MAX_REPEAT]. @default 1 */
+  repeat?: number;
+  /** Opal: sphere diameter D, nm. @default 250 */
+  sphereDiameterNm?: number;
+  /** Opal: sphere index. @default 1.45 */
+  nSphere?: number;
+  /** Opal: index between the spheres. @default 1 */
+  nMatrix?: number;
+  /** Opal: (111) planes that reflect coherently, N equal waves. */
+  planes?: number;
+  /** Opal: tilt of the domain's planes in the plane of incidence, degrees, [−60, 60]. @default 0 */
+  domainTiltDeg?: number;
+}
+
+/** The result: the spectrum on the 360–830 nm grid, its OPD, colour, and the values used. */
+export interface StructureSpectrum {
+  structure: StructureName;
+  amplitudes: AmplitudeModel;
+  illuminant: string;
+  /** Equal waves m of the paper's model; null in the physical model. */
+  waves: number | null;
+  thetaInDeg: number;
+  thetaOutDeg: number;
+  /** The OPD Δ, nm (physical film with a dispersive index: at 550 nm; multilayer: one period's). */
+  opdNm: number;
+  reflectance: Float64Array;
+  /** Physical model: the s and p reflectances and the transmittance. */
+  reflectanceS?: Float64Array;
+  reflectanceP?: Float64Array;
+  transmittance?: Float64Array;
+  /** Whether any interface reflects totally (physical: the interfaces named in totalInternalReflectionAt). */
+  totalInternalReflection?: boolean;
+  totalInternalReflectionAt?: string[];
+  xyz: Vec3;
+  linearSrgb: Vec3;
+  /** The structure's values after defaults (thicknessNm, nFilm, layers, …; opal: nEffective, planeSpacingNm, braggWavelengthNm, …). */
+  values: Record<string, unknown>;
+}
+
+const FIELDS: readonly (keyof StructureSpectrumRequest)[] = [
+  'thicknessNm', 'nFilm', 'nOutside', 'nSubstrate', 'waves', 'pitchNm', 'layers', 'repeat', 'sphereDiameterNm', 'nSphere', 'nMatrix', 'planes', 'domainTiltDeg',
+];
+/** The fields each structure uses (the rest are refused). */
+const USES: Record<StructureName, readonly (keyof StructureSpectrumRequest)[]> = {
+  'thin-film': ['thicknessNm', 'nFilm', 'nOutside', 'nSubstrate', 'waves'],
+  grating: ['pitchNm', 'waves'],
+  multilayer: ['layers', 'repeat', 'nOutside', 'nSubstrate', 'waves'],
+  opal: ['sphereDiameterNm', 'nSphere', 'nMatrix', 'nOutside', 'planes', 'domainTiltDeg'],
+};
+
+function reject(req: StructureSpectrumRequest, keys: readonly (keyof StructureSpectrumRequest)[], why: string): void {
+  for (const k of keys) if (req[k] !== undefined) throw new ParameterError(k, why);
+}
+
+/** A constant index, or a material's N at 550 nm (the TIR flag). */
+function at550(n: IndexOrMaterial): Complex {
+  if (typeof n === 'number') return { re: n, im: 0 };
+  return isDispersive(n) ? n.at(DISPERSION_REFERENCE_WAVELENGTH_NM) : n;
+}
+
+/**
+ * The reflectance spectrum of one structure at one geometry (see the table above), with XYZ
+ * (paper eq. 1–4, white Y = 1 under the light) and unclipped linear sRGB. ParameterError names
+ * the request field.
+ */
+export function structureSpectrum(req: StructureSpectrumRequest): StructureSpectrum {
+  if (!req || typeof req !== 'object') throw new ParameterError('request', 'must be a StructureSpectrumRequest object');
+  const structure = checkChoice('structure', req.structure, STRUCTURE_NAMES);
+  const uses = USES[structure];
+  for (const k of FIELDS) if (!uses.includes(k) && req[k] !== undefined) {
+    const owner = (Object.keys(USES) as StructureName[]).filter((s) => USES[s].includes(k));
+    throw new ParameterError(k, `is not used with structure '${structure}'; it is only used with structure ${owner.map((s) => `'${s}'`).join(' or ')}`);
+  }
+  const illuminant = parseIlluminant(req.illuminant ?? 'E', 'illuminant');
+  if (structure === 'opal') return opalSpectrum(req, illuminant.name);
+  const amplitudes = checkChoice('amplitudes', req.amplitudes ?? 'paper', AMPLITUDE_MODELS);
+  if (amplitudes === 'paper') reject(req, ['nSubstrate'], "is only used with amplitudes 'physical' (the paper's model has equal amplitudes, so no substrate)");
+  if (structure === 'grating' && amplitudes === 'physical') throw new ParameterError('amplitudes', "'physical' applies to structure 'thin-film' and 'multilayer'; a grating has the paper's model only");
+  if (structure === 'multilayer' || amplitudes === 'physical') return physicalOrMultilayerSpectrum(structure as 'thin-film' | 'multilayer', amplitudes, req, illuminant.name);
+  const thetaInDeg = req.thetaInDeg ?? 0;
+  const thetaIn = checkAngleDeg('thetaInDeg', thetaInDeg);
+  let opdNm: number, waves: number, reflectance: Float64Array, thetaOutDeg: number;
+  const values: Record<string, unknown> = {};
+  let tir: boolean | undefined;
+  if (structure === 'thin-film') {
+    const thicknessNm = checkNumber('thicknessNm', req.thicknessNm ?? 500, { min: 0, max: 100000, unit: 'nm' });
+    const nFilm = paperFilmIndex(req.nFilm);
+    const nOutside = checkIndex('nOutside', req.nOutside ?? 1);
+    thetaOutDeg = req.thetaOutDeg ?? thetaInDeg;
+    const thetaOut = checkAngleDeg('thetaOutDeg', thetaOutDeg);
+    waves = checkInteger('waves', req.waves ?? 2, 1, MAX_WAVES);
+    tir = thinFilmIsTotallyReflected(Math.sin(thetaIn), nFilm.n, nOutside) || thinFilmIsTotallyReflected(Math.sin(thetaOut), nFilm.n, nOutside);
+    // Under total internal reflection no wave enters the film: a single wave, R = 1.
+    opdNm = tir ? 0 : thinFilmOpd(thicknessNm, thetaIn, thetaOut, nFilm.n, nOutside);
+    if (opdNm > 0) checkGridPathDifference('thicknessNm', (waves - 1) * opdNm, (GRID_PATH_DIFFERENCE_MAX_NM * thicknessNm) / ((waves - 1) * opdNm), ' nm', waves > 2 ? `(m − 1) Δ of the ${waves} equal waves` : 'Δ of the film');
+    reflectance = equalWavesSpectrum(opdNm, tir ? 1 : waves);
+    Object.assign(values, { thicknessNm, nFilm: nFilm.given, nOutside });
+  } else {
+    const pitchNm = checkNumber('pitchNm', req.pitchNm ?? 1600, { min: 0, max: 1e6, minExclusive: true, unit: 'nm' });
+    thetaOutDeg = req.thetaOutDeg ?? -thetaInDeg;
+    const thetaOut = checkAngleDeg('thetaOutDeg', thetaOutDeg);
+    waves = checkInteger('waves', req.waves ?? 8, 1, MAX_WAVES);
+    opdNm = gratingOpd(pitchNm, thetaIn, thetaOut);
+    reflectance = equalWavesSpectrum(opdNm, waves);
+    Object.assign(values, { pitchNm });
+  }
+  const xyz = spectrumToXYZ(reflectance, illuminant);
+  return { structure, amplitudes, illuminant: illuminant.name, waves, thetaInDeg, thetaOutDeg, opdNm, reflectance, totalInternalReflection: tir, xyz, linearSrgb: xyzToLinearSRGB(xyz), values };
+}
+
+/**
+ * The paper's film index: a real number (0, 10], or a material whose N(550 nm) must be real (the
+ * equal-wave model has one OPD, so one index: an approximation for a dispersive film).
+ */
+function paperFilmIndex(n: IndexOrMaterial | undefined): { n: number; given: number | DispersiveIndex } {
+  if (n === undefined) return { n: 1.33, given: 1.33 };
+  if (isDispersive(n)) {
+    const v = n.at(DISPERSION_REFERENCE_WAVELENGTH_NM);
+    if (v.im !== 0) throw new ParameterError('nFilm', `${n.name} absorbs (κ = ${v.im} at ${DISPERSION_REFERENCE_WAVELENGTH_NM} nm); an absorbing film needs amplitudes 'physical'`);
+    return { n: checkIndex('nFilm', v.re), given: n };
+  }
+  if (typeof n !== 'number') {
+    if (n && typeof n === 'object' && (n as Complex).im === 0) return { n: checkIndex('nFilm', (n as Complex).re), given: (n as Complex).re };
+    throw new ParameterError('nFilm', "must be a real index in (0, 10] or a transparent material in the paper's model (n + iκ needs amplitudes 'physical')");
+  }
+  return { n: checkIndex('nFilm', n), given: n };
+}
+
+function physicalOrMultilayerSpectrum(structure: 'thin-film' | 'multilayer', amplitudes: AmplitudeModel, req: StructureSpectrumRequest, illuminant: string): StructureSpectrum {
+  const thetaInDeg = req.thetaInDeg ?? 0;
+  const thetaIn = checkAngleDeg('thetaInDeg', thetaInDeg);
+  const thetaOutDeg = req.thetaOutDeg ?? thetaInDeg;
+  checkAngleDeg('thetaOutDeg', thetaOutDeg);
+  const mode = amplitudes === 'physical' ? "the physical model" : 'a multilayer';
+  if (thetaOutDeg !== thetaInDeg) throw new ParameterError('thetaOutDeg', `${mode} is specular: must equal thetaInDeg (${thetaInDeg}), got ${thetaOutDeg}`);
+  const cosThetaI = Math.cos(thetaIn);
+  const nOutside = checkIndex('nOutside', req.nOutside ?? 1);
+  const nSubstrate = checkIndexOrMaterial('nSubstrate', req.nSubstrate ?? 1);
+  const values: Record<string, unknown> = { nOutside, nSubstrate };
+  const out: Partial<StructureSpectrum> = {};
+  let reflectance: Float64Array, opdNm: number, waves: number | null = null;
+  const sinThetaI = Math.sin(Math.abs(thetaIn));
+  if (structure === 'thin-film') {
+    reject(req, ['waves'], "is not used with amplitudes 'physical' (the Airy sum adds every multiple reflection)");
+    const thicknessNm = checkNumber('thicknessNm', req.thicknessNm ?? 500, { min: 0, max: 100000, unit: 'nm' });
+    const nFilm = checkIndexOrMaterial('nFilm', req.nFilm ?? 1.33);
+    const film = { nOutside, nFilm, nSubstrate, thicknessNm };
+    const spectra = airyFilmSpectra(film, cosThetaI);
+    reflectance = spectra.reflectance;
+    // A dispersive film: Δ (and whether it totally reflects) at 550 nm.
+    opdNm = airyFilmOpdNm(film, cosThetaI);
+    const tirAt = totallyReflectingInterfaces('outside', nOutside, [{ name: 'film', n: at550(nFilm) }, { name: 'substrate', n: at550(nSubstrate) }], sinThetaI);
+    Object.assign(values, { thicknessNm, nFilm });
+    Object.assign(out, { reflectanceS: spectra.reflectanceS, reflectanceP: spectra.reflectanceP, transmittance: spectra.transmittance, totalInternalReflection: tirAt.length > 0, totalInternalReflectionAt: tirAt });
+  } else {
+    if (!req.layers || !Array.isArray(req.layers) || req.layers.length === 0) throw new ParameterError('layers', "is required with structure 'multilayer': one period's layers {n, thicknessNm} from the outside down");
+    const layers = req.layers;
+    const repeat = checkInteger('repeat', req.repeat ?? 1, 1, MAX_REPEAT);
+    const stack: MultilayerStack = { nOutside, layers, repeat, nSubstrate };
+    opdNm = multilayerPeriodOpdNm(stack, cosThetaI);
+    if (amplitudes === 'physical') {
+      reject(req, ['waves'], "is not used with amplitudes 'physical' (the transfer-matrix method adds every multiple reflection)");
+      const D = multilayerGridPathDifferenceNm(stack, cosThetaI);
+      checkGridPathDifference(repeat > 1 ? 'layers × repeat' : 'layers', D, GRID_PATH_DIFFERENCE_MAX_NM / D, ' × the given thicknesses', 'D = repeat · Σ 2 Re(n_j cosθ_j) d_j');
+      const spectra = multilayerSpectra(stack, cosThetaI);
+      reflectance = spectra.reflectance;
+      const tirAt = totallyReflectingInterfaces('outside', nOutside, [...layers.map((l, i) => ({ name: `layer ${i + 1}`, n: at550(l.n) })), { name: 'substrate', n: at550(nSubstrate) }], sinThetaI);
+      Object.assign(out, { reflectanceS: spectra.reflectanceS, reflectanceP: spectra.reflectanceP, transmittance: spectra.transmittance, totalInternalReflection: tirAt.length > 0, totalInternalReflectionAt: tirAt });
+    } else {
+      if (req.waves === undefined && repeat > MAX_WAVES) throw new ParameterError('repeat', `in the paper's model is the number of equal waves m, so it must be an integer in [1, ${MAX_WAVES}] (or give waves), got ${repeat}`);
+      waves = checkInteger('waves', req.waves ?? repeat, 1, MAX_WAVES);
+      if (waves > 1 && Math.abs(opdNm) > 0) checkGridPathDifference('layers', (waves - 1) * Math.abs(opdNm), GRID_PATH_DIFFERENCE_MAX_NM / ((waves - 1) * Math.abs(opdNm)), ' × the given thicknesses', `(m − 1) Δ of the ${waves} equal waves`);
+      reflectance = equalWavesSpectrum(opdNm, waves);
+    }
+    Object.assign(values, { layers, repeat, periodOpdNm: opdNm });
+  }
+  const ill = parseIlluminant(illuminant, 'illuminant');
+  const xyz = spectrumToXYZ(reflectance, ill);
+  return { structure, amplitudes, illuminant, waves, thetaInDeg, thetaOutDeg, opdNm, reflectance, ...out, xyz, linearSrgb: xyzToLinearSRGB(xyz), values };
+}
+
+/**
+ * One opal domain's Bragg reflection (opal.ts): N = planes equal waves with Δ = 2 d₁₁₁
+ * √(n_eff² − n_o² sin²θ) (the Bragg–Snell law; n_eff² = f n_sphere² + (1 − f) n_matrix², f =
+ * 0.74). domainTiltDeg α tilts the planes in the plane of incidence: the angles to the plane
+ * normal are θi − α and θo + α, and θo defaults to the planes' mirror direction θi − 2α.
+ */
+function opalSpectrum(req: StructureSpectrumRequest, illuminant: string): StructureSpectrum {
+  if (req.amplitudes !== undefined && req.amplitudes !== 'paper') throw new ParameterError('amplitudes', `the opal has the paper's model only (N equal waves, one per lattice plane), got ${JSON.stringify(req.amplitudes)}`);
+  const diameter = checkNumber('sphereDiameterNm', req.sphereDiameterNm ?? OPAL_DEFAULTS.sphereDiameterNm, { min: OPAL_DIAMETER_MIN_NM, max: OPAL_DIAMETER_MAX_NM, unit: 'nm' });
+  const nSphere = checkIndex('nSphere', req.nSphere ?? OPAL_DEFAULTS.nSphere);
+  const nMatrix = checkIndex('nMatrix', req.nMatrix ?? OPAL_DEFAULTS.nMatrix);
+  const nOutside = checkIndex('nOutside', req.nOutside ?? 1);
+  const planes = checkInteger('planes', req.planes ?? OPAL_DEFAULTS.planes, 1, OPAL_MAX_PLANES);
+  const tiltDeg = checkNumber('domainTiltDeg', req.domainTiltDeg ?? 0, { min: -60, max: 60, unit: '°' });
+  const thetaInDeg = req.thetaInDeg ?? 0;
+  checkAngleDeg('thetaInDeg', thetaInDeg);
+  const thetaOutDeg = req.thetaOutDeg ?? thetaInDeg - 2 * tiltDeg;
+  checkAngleDeg('thetaOutDeg', thetaOutDeg);
+  const inPlanesDeg = thetaInDeg - tiltDeg, outPlanesDeg = thetaOutDeg + tiltDeg;
+  const inPlanes = checkAngleDeg('thetaInDeg (relative to the tilted planes)', inPlanesDeg);
+  const outPlanes = checkAngleDeg('thetaOutDeg (relative to the tilted planes)', outPlanesDeg);
+  const nEffective = opalEffectiveIndex(nSphere, nMatrix);
+  const planeSpacingNm = opalPlaneSpacingNm(diameter);
+  const tir = thinFilmIsTotallyReflected(Math.sin(inPlanes), nEffective, nOutside) || thinFilmIsTotallyReflected(Math.sin(outPlanes), nEffective, nOutside);
+  const opdNm = tir ? 0 : thinFilmOpd(planeSpacingNm, inPlanes, outPlanes, nEffective, nOutside);
+  const reflectance = equalWavesSpectrum(opdNm, tir ? 1 : planes);
+  const xyz = spectrumToXYZ(reflectance, parseIlluminant(illuminant, 'illuminant'));
+  return {
+    structure: 'opal', amplitudes: 'paper', illuminant, waves: planes, thetaInDeg, thetaOutDeg, opdNm, reflectance, totalInternalReflection: tir,
+    xyz, linearSrgb: xyzToLinearSRGB(xyz),
+    values: {
+      domainTiltDeg: tiltDeg, thetaInPlanesDeg: inPlanesDeg, thetaOutPlanesDeg: outPlanesDeg, sphereDiameterNm: diameter, nSphere, nMatrix, nOutside,
+      fillFraction: FCC_FILL_FRACTION, nEffective, planeSpacingNm, planes,
+      braggWavelengthNm: tir ? null : opdNm, peakFwhmNm: tir ? null : opalPeakFwhmNm(opdNm, planes),
+    },
+  };
+}
