@@ -3,7 +3,6 @@
  * statistics at several simulated times (read back from the cube map), and the cost of one
  * simulation step against a 512² frame of the soap bubble.
  */
-import * as THREE from 'three';
 import { LIVING_FILM_MAX_NM, type LivingFilmParams } from '../core/index.js';
 import { checkGlError } from './environment.js';
 import { LivingFilmSimulation } from './living-film.js';
@@ -18,6 +17,8 @@ export interface LivingFilmStats {
   maxNm: number;
   /** Mean h in 20 bands of height y (band 0: y ∈ [−1, −0.9], band 19: [0.9, 1]), nm. */
   bandMeansNm: number[];
+  /** Standard deviation of h within each band (the variation along the longitude: swirls, patches), nm. */
+  bandStdNm: number[];
   /** Fraction of the top cap (y > 0.8) at the black film. */
   topBlackFraction: number;
   finite: boolean;
@@ -33,7 +34,7 @@ export function livingFilmStats(req: { timesS: number[]; params?: Partial<Living
       sim.advanceTo(t);
       const { h, dir } = sim.readThickness();
       let top = 0, nTop = 0, bot = 0, nBot = 0, min = Infinity, max = -Infinity, black = 0, finite = true;
-      const bands = new Array(20).fill(0), nb = new Array(20).fill(0);
+      const bands = new Array(20).fill(0), nb = new Array(20).fill(0), sq = new Array(20).fill(0);
       for (let k = 0; k < h.length; k++) {
         const v = h[k], y = dir[3 * k + 1];
         if (!Number.isFinite(v)) finite = false;
@@ -41,9 +42,9 @@ export function livingFilmStats(req: { timesS: number[]; params?: Partial<Living
         if (y > 0.8) { top += v; nTop++; if (v <= sim.params.blackFilmNm + 0.5) black++; }
         if (y < -0.8) { bot += v; nBot++; }
         const b = Math.min(19, Math.floor((y + 1) * 10));
-        bands[b] += v; nb[b]++;
+        bands[b] += v; nb[b]++; sq[b] += v * v;
       }
-      stats.push({ timeS: t, topMeanNm: top / nTop, bottomMeanNm: bot / nBot, minNm: min, maxNm: max, bandMeansNm: bands.map((s, i) => s / nb[i]), topBlackFraction: black / nTop, finite });
+      stats.push({ timeS: t, topMeanNm: top / nTop, bottomMeanNm: bot / nBot, minNm: min, maxNm: max, bandMeansNm: bands.map((s, i) => s / nb[i]), bandStdNm: bands.map((s, i) => Math.sqrt(Math.max(0, sq[i] / nb[i] - (s / nb[i]) ** 2))), topBlackFraction: black / nTop, finite });
     }
   } finally {
     sim.dispose();
@@ -86,6 +87,5 @@ export function livingFilmCost(req: { frames?: number; width?: number; height?: 
   }
   const med = (a: number[]) => [...a].sort((x, y) => x - y)[a.length >> 1];
   checkGlError(c);
-  void THREE;
   return { frameMs: med(frameT), stepMs: med(stepT), ratio: med(stepT) / med(frameT), maxNm: LIVING_FILM_MAX_NM, errors: [...c.errors] };
 }

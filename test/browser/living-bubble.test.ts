@@ -51,6 +51,15 @@ test('living film: the colour bands (iso-thickness lines at 700 and 500 nm) move
   }
 });
 
+test('living film: the swirls carry thin and thick patches along the bands (longitudinal variation ≫ without swirls)', async () => {
+  const still = await call<{ stats: Stats[]; errors: string[] }>(s, 'livingFilmStats', { timesS: [300], params: { swirlRadPerS: 0 } });
+  assert.deepEqual(still.errors, []);
+  const mid = (x: Stats) => x.bandStdNm.slice(6, 16).reduce((a, b) => a + b, 0) / 10; // y ∈ [−0.4, 0.6]
+  const withSwirl = mid(stats[5]), without = mid(still.stats[0]);
+  console.log(`# mean along-band std of h at 300 s, y ∈ [−0.4, 0.6]: ${withSwirl.toFixed(1)} nm with swirls, ${without.toFixed(1)} nm without`);
+  assert.ok(withSwirl > 2.5 * without, `swirls: ${withSwirl} vs ${without} nm`);
+});
+
 test('render --time-s: the frame at T is the same whatever came before; a later T differs', async () => {
   const frame = async (t: number) => {
     const r = await call<{ pngBase64: string; errors: string[] }>(s, 'render', { scene: 'soap-bubble', width: 96, height: 96, params: { livingTimeS: t } });
