@@ -15,7 +15,7 @@ let s: HarnessSession;
 before(async () => { s = await session(); });
 after(async () => { await s?.close(); });
 
-interface Stats { timeS: number; topMeanNm: number; bottomMeanNm: number; minNm: number; maxNm: number; bandMeansNm: number[]; topBlackFraction: number; finite: boolean }
+interface Stats { timeS: number; topMeanNm: number; bottomMeanNm: number; minNm: number; maxNm: number; bandMeansNm: number[]; bandStdNm: number[]; topBlackFraction: number; finite: boolean }
 const TIMES = [0, 60, 120, 180, 240, 300, 360, 420, 480, 540, 600];
 let stats: Stats[];
 
@@ -49,6 +49,15 @@ test('living film: the colour bands (iso-thickness lines at 700 and 500 nm) move
     for (let i = 1; i < ys.length; i++) assert.ok(ys[i] <= ys[i - 1] + 1e-9, `iso-${level} nm never moves up: ${ys[i - 1]} → ${ys[i]} at ${TIMES[i]} s`);
     assert.ok(ys[0] - ys.at(-1)! >= 0.8, `iso-${level} nm moves down by ${(ys[0] - ys.at(-1)!).toFixed(1)} in y`);
   }
+});
+
+test('living film: the swirls carry thin and thick patches along the bands (longitudinal variation ≫ without swirls)', async () => {
+  const still = await call<{ stats: Stats[]; errors: string[] }>(s, 'livingFilmStats', { timesS: [300], params: { swirlRadPerS: 0 } });
+  assert.deepEqual(still.errors, []);
+  const mid = (x: Stats) => x.bandStdNm.slice(6, 16).reduce((a: number, b: number) => a + b, 0) / 10; // y ∈ [−0.4, 0.6]
+  const withSwirl = mid(stats[5]), without = mid(still.stats[0]);
+  console.log(`# mean along-band std of h at 300 s, y ∈ [−0.4, 0.6]: ${withSwirl.toFixed(1)} nm with swirls, ${without.toFixed(1)} nm without`);
+  assert.ok(withSwirl > 2.5 * without, `swirls: ${withSwirl} vs ${without} nm`);
 });
 
 test('render --time-s: the frame at T is the same whatever came before; a later T differs', async () => {
