@@ -10,7 +10,8 @@
 import * as THREE from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
 import { GLTFLoader, type GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
-import { checkInteger } from '../core/index.js';
+import { checkInteger, thicknessMapFromGrey } from '../core/index.js';
+import { createPhysicalFilmMaterial } from './physical-structures.js';
 import { checkGlError } from './environment.js';
 import { renderContext } from './harness.js';
 import { StructuralColorGLTFPlugin, structuresUnder } from './gltf-structural-plugin.js';
@@ -331,5 +332,132 @@ export async function pbrRenderGltfPaths(kind: PbrAsset, o: { size?: number; thi
     return { ours: ours.pngBase64, three: url.slice(url.indexOf(',') + 1), notes: ours.notes, errors: [...ours.errors, ...c.errors] };
   } finally {
     v.dispose();
+  }
+}
+
+export const PBR_FEATURES = ['plain', 'map', 'normalMap', 'roughnessMap', 'metalness', 'clearcoat', 'transmission', 'alphaMap', 'aoMap', 'emissive', 'envMapIntensity', 'vertexColors', 'fog', 'clipping', 'logdepth', 'batched', 'instanced', 'morph', 'skinned', 'shadows'] as const;
+export type PbrFeature = (typeof PBR_FEATURES)[number];
+
+function checkerTexture(n = 16): THREE.DataTexture {
+  const px = new Uint8Array(n * n * 4);
+  for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) { const v = ((i >> 2) + (j >> 2)) % 2 ? 230 : 60; px.set([v, 255 - v, 128, 255], 4 * (j * n + i)); }
+  const t = new THREE.DataTexture(px, n, n, THREE.RGBAFormat);
+  t.wrapS = t.wrapT = THREE.RepeatWrapping;
+  t.needsUpdate = true;
+  return t;
+}
+
+/**
+ * One MeshPhysicalMaterial feature on a sphere (64², float read-back, room environment, one
+ * directional light): three.js's MeshPhysicalMaterial, our material with a zero-thickness
+ * physical film (a thickness map of zeros: d = 0, the bare base) and with a 400 nm film. Returns
+ * the largest |Δ| between three.js's render and the zero-film one, the mean |Δ| to the film
+ * one, and the covered pixel count. logdepth uses its own renderer (a constructor option).
+ */
+export function pbrFeature(feature: PbrFeature): { maxZeroDiff: number; meanFilmDiff: number; covered: number; errors: string[] } {
+  const zeroMap = thicknessMapFromGrey(4, 4, new Array(16).fill(0), 'zeros');
+  const zero = createPhysicalFilmMaterial({ nFilm: 1.4, nSubstrate: 1.5, thicknessMap: zeroMap, thicknessMinNm: 0, thicknessMaxNm: 400, illuminant: 'D65' });
+  const film = createPhysicalFilmMaterial({ nFilm: 1.4, nSubstrate: 1.5, thicknessMaxNm: 400, illuminant: 'D65' });
+  const tex = checkerTexture();
+  const params: THREE.MeshPhysicalMaterialParameters = { color: 0x404040, roughness: 0.3, metalness: 0 };
+  const f = feature;
+  if (f === 'map') params.map = tex;
+  if (f === 'normalMap') params.normalMap = bumpNormalMap(32, 3);
+  if (f === 'roughnessMap') params.roughnessMap = tex;
+  if (f === 'metalness') { params.metalness = 1; params.color = 0xffc860; }
+  if (f === 'clearcoat') { params.clearcoat = 1; params.clearcoatRoughness = 0.1; }
+  if (f === 'transmission') { params.transmission = 1; params.thickness = 0.5; }
+  if (f === 'alphaMap') { params.alphaMap = tex; params.transparent = true; }
+  if (f === 'aoMap') params.aoMap = tex;
+  if (f === 'emissive') { params.emissive = new THREE.Color(0x302000); params.emissiveMap = tex; }
+  if (f === 'vertexColors') params.vertexColors = true;
+  if (f === 'fog') params.fog = true;
+  if (f === 'clipping') params.clippingPlanes = [new THREE.Plane(new THREE.Vector3(1, 0.3, 0).normalize(), 0.2)];
+  const own = f === 'logdepth' ? new THREE.WebGLRenderer({ canvas: document.createElement('canvas'), logarithmicDepthBuffer: true }) : null;
+  const c = renderContext();
+  // envMapIntensity scales the material's own envMap (scene.environment has its own intensity)
+  if (f === 'envMapIntensity') { params.envMap = c.envMap; params.envMapIntensity = 0.3; }
+  const r = own ?? c.renderer;
+  const size = 64;
+  const geo = new THREE.SphereGeometry(0.9, 48, 24);
+  if (f === 'vertexColors') { const p = geo.attributes.position; const col = new Float32Array(p.count * 3); for (let i = 0; i < p.count; i++) col.set([0.5 + 0.5 * p.getX(i), 0.5 + 0.5 * p.getY(i), 0.6], 3 * i); geo.setAttribute('color', new THREE.BufferAttribute(col, 3)); }
+  if (f === 'morph') { const p = geo.attributes.position; const t = new Float32Array(p.count * 3); for (let i = 0; i < p.count; i++) t.set([p.getX(i) * 1.3, p.getY(i) * 0.7, p.getZ(i)], 3 * i); geo.morphAttributes.position = [new THREE.Float32BufferAttribute(t, 3)]; }
+  if (f === 'skinned') {
+    const p = geo.attributes.position, idx: number[] = [], w: number[] = [];
+    for (let i = 0; i < p.count; i++) { const k = p.getY(i) > 0 ? 1 : 0; idx.push(k, 0, 0, 0); w.push(1, 0, 0, 0); }
+    geo.setAttribute('skinIndex', new THREE.Uint16BufferAttribute(idx, 4)); geo.setAttribute('skinWeight', new THREE.Float32BufferAttribute(w, 4));
+  }
+  const render = (mat: THREE.Material): Float32Array => {
+    const scene = new THREE.Scene();
+    scene.environment = own ? null : c.envMap;
+    scene.background = null;
+    if (f === 'fog') scene.fog = new THREE.Fog(0x8090a0, 1.5, 3.5);
+    let obj: THREE.Object3D;
+    if (f === 'batched') {
+      const b = new THREE.BatchedMesh(2, 4096, 16384, mat);
+      const g = b.addGeometry(geo);
+      const m4 = new THREE.Matrix4();
+      b.setMatrixAt(b.addInstance(g), m4.makeTranslation(-0.45, 0, 0).multiply(new THREE.Matrix4().makeScale(0.5, 0.5, 0.5)));
+      b.setMatrixAt(b.addInstance(g), m4.makeTranslation(0.45, 0, 0).multiply(new THREE.Matrix4().makeScale(0.5, 0.5, 0.5)));
+      obj = b;
+    } else if (f === 'instanced') {
+      const im = new THREE.InstancedMesh(geo, mat, 3);
+      for (let i = 0; i < 3; i++) im.setMatrixAt(i, new THREE.Matrix4().makeTranslation(-0.6 + 0.6 * i, 0.3 * (i - 1), 0).multiply(new THREE.Matrix4().makeScale(0.35, 0.35, 0.35)));
+      obj = im;
+    } else if (f === 'skinned') {
+      const sm = new THREE.SkinnedMesh(geo, mat);
+      const b0 = new THREE.Bone(), b1 = new THREE.Bone();
+      b0.add(b1); sm.add(b0); sm.bind(new THREE.Skeleton([b0, b1]));
+      b1.position.x = 0.4; b1.rotation.z = 0.5;
+      obj = sm;
+    } else {
+      const m = new THREE.Mesh(geo, mat);
+      if (f === 'morph') { m.updateMorphTargets(); m.morphTargetInfluences![0] = 1; }
+      obj = m;
+    }
+    scene.add(obj);
+    const light = new THREE.DirectionalLight(0xffffff, 2);
+    light.position.set(-1, 2, 3);
+    scene.add(light);
+    if (f === 'shadows') {
+      light.castShadow = true; obj.castShadow = true;
+      const ground = new THREE.Mesh(new THREE.PlaneGeometry(4, 4), mat);
+      ground.position.z = -1; ground.receiveShadow = true;
+      scene.add(ground);
+    }
+    const cam = new THREE.PerspectiveCamera(40, 1, 0.1, 10);
+    cam.position.set(0, 0, 3);
+    cam.lookAt(0, 0, 0);
+    const rt = new THREE.WebGLRenderTarget(size, size, { type: THREE.FloatType, format: THREE.RGBAFormat });
+    const px = new Float32Array(size * size * 4);
+    const clear = r.getClearColor(new THREE.Color()), clearAlpha = r.getClearAlpha();
+    const local = r.localClippingEnabled, shadow = r.shadowMap.enabled;
+    r.setClearColor(0x000000, 0);
+    r.localClippingEnabled = f === 'clipping';
+    r.shadowMap.enabled = f === 'shadows';
+    try {
+      r.setRenderTarget(rt); r.clear(); r.render(scene, cam); r.readRenderTargetPixels(rt, 0, 0, size, size, px);
+    } finally {
+      r.setRenderTarget(null); r.setClearColor(clear, clearAlpha); r.localClippingEnabled = local; r.shadowMap.enabled = shadow; rt.dispose();
+      if (obj instanceof THREE.BatchedMesh) obj.dispose();
+    }
+    return px;
+  };
+  const three = new THREE.MeshPhysicalMaterial(params);
+  const oursZero = new StructuralPhysicalMaterial({ ...params, structure: zero });
+  const oursFilm = new StructuralPhysicalMaterial({ ...params, structure: film });
+  try {
+    const a = render(three), b = render(oursZero), d = render(oursFilm);
+    let maxZeroDiff = 0, filmDiff = 0, covered = 0;
+    for (let i = 0; i < size * size; i++) {
+      if (a[4 * i + 3] > 0) covered++;
+      for (let k = 0; k < 4; k++) maxZeroDiff = Math.max(maxZeroDiff, Math.abs(a[4 * i + k] - b[4 * i + k]));
+      for (let k = 0; k < 3; k++) filmDiff += Math.abs(a[4 * i + k] - d[4 * i + k]);
+    }
+    if (own) { const gl = r.getContext(); if (gl.getError() !== gl.NO_ERROR) c.errors.push('logdepth renderer: WebGL error'); } else checkGlError(c);
+    return { maxZeroDiff, meanFilmDiff: filmDiff / (3 * Math.max(covered, 1)), covered, errors: [...c.errors] };
+  } finally {
+    three.dispose(); oursZero.dispose(); oursFilm.dispose(); zero.dispose(); film.dispose(); tex.dispose(); geo.dispose();
+    own?.dispose();
   }
 }

@@ -1,0 +1,32 @@
+/**
+ * Every MeshPhysicalMaterial feature through StructuralPhysicalMaterial (a sphere, 64², float
+ * read-back): map, normalMap, roughnessMap, metalness, clearcoat, transmission, alphaMap, aoMap,
+ * emissive, envMapIntensity, vertex colours, fog, clipping planes, logarithmic depth, BatchedMesh,
+ * InstancedMesh, morph targets, SkinnedMesh, shadows. With a zero-thickness physical film (a
+ * thickness map of zeros) our render equals three.js's MeshPhysicalMaterial pixel for pixel
+ * (the structure enters as its change over the bare base); with a 400 nm film it differs.
+ */
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import type { HarnessSession } from '../../src/node/browser.js';
+import { call, session } from './helpers.js';
+
+let s: HarnessSession;
+before(async () => { s = await session(); });
+after(async () => { await s?.close(); });
+
+test('every MeshPhysicalMaterial feature: zero-thickness film = three.js exactly, a 400 nm film changes the render', async (t) => {
+  const features = await s.page.evaluate(() => (window as any).structuralColor.PBR_FEATURES as string[]);
+  assert.equal(features.length, 20);
+  for (const f of features) {
+    const r = await call<{ maxZeroDiff: number; meanFilmDiff: number; covered: number; errors: string[] }>(s, 'pbrFeature', f);
+    t.diagnostic(`${f}: max |Δ| at zero thickness ${r.maxZeroDiff}, mean |Δ| with the film ${r.meanFilmDiff.toFixed(4)}, ${r.covered} px`);
+    assert.deepEqual(r.errors, [], `${f}: no shader or WebGL errors`);
+    assert.ok(r.covered > 500, `${f}: the object is drawn (${r.covered} px)`);
+    // measured 0 for every feature
+    assert.ok(r.maxZeroDiff <= 1e-6, `${f}: zero-thickness film against three.js, max |Δ| ${r.maxZeroDiff}`);
+    // measured 0.0024 (logarithmic depth: its own renderer, no environment) to 0.028
+    assert.ok(r.meanFilmDiff >= 0.001, `${f}: the film changes the render by ${r.meanFilmDiff}`);
+  }
+  assert.deepEqual(s.pageErrors, []);
+});
