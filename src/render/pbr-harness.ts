@@ -461,3 +461,11 @@ export function pbrFeature(feature: PbrFeature): { maxZeroDiff: number; meanFilm
     own?.dispose();
   }
 }
+
+/** The same disc drawn by StructuralColorMaterial itself (the paper's shading) on the RingGeometry, direction as given. */
+export function colorMaterialDiscRing(o: { direction?: 'tangent' | 'circular' | 'uv'; size?: number } = {}): PbrRender {
+  const m = createCompactDiscMaterial({ unclipped: true });
+  m.side = THREE.DoubleSide;
+  m.structureDirection = o.direction ?? 'circular';
+  try { return renderRing(m, o.size ?? 128); } finally { m.dispose(); }
+}

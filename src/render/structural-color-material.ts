@@ -117,7 +117,23 @@ export interface StructuralColorMaterialOptions {
   mirrorLights?: boolean;
   /** Skip the gamut step and output raw linear sRGB (for float read-back tests). */
   unclipped?: boolean;
+  /**
+   * Where the structure's direction U (the tangent) comes from: 'tangent' (default: the geometry's
+   * tangent attribute), 'circular' (around structureCentre about structureAxis, object space: a
+   * disc on a plain CircleGeometry or RingGeometry) or 'uv' (the uv frame rotated by
+   * structureRotation; per-pixel shading only).
+   */
+  structureDirection?: 'tangent' | 'circular' | 'uv';
+  /** 'circular': the centre, object space (default the origin). */
+  structureCentre?: THREE.Vector3;
+  /** 'circular': the axis, object space (default +z, the axis of CircleGeometry and RingGeometry). */
+  structureAxis?: THREE.Vector3;
+  /** 'uv': rotation of U from the uv tangent, rad, counter-clockwise, [−2π, 2π] (default 0). */
+  structureRotation?: number;
 }
+
+/** Where StructuralColorMaterial's direction U comes from (see StructuralColorMaterialOptions.structureDirection). */
+export const COLOR_MATERIAL_DIRECTIONS = ['tangent', 'circular', 'uv'] as const;
 
 const MAX_SCALE_NM = 100000;
 
@@ -178,6 +194,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   private _lightPath: LightPath;
   private _filterOpd: boolean;
   private _transmission: boolean;
+  private _direction: 'tangent' | 'circular' | 'uv' = 'tangent';
   /** GPU copies of the reflectance (and integral) textures, per TextureData: switching the light back is free. */
   private _reflectanceGpu = new Map<TextureData, { r: THREE.DataTexture; i: THREE.DataTexture }>();
 
@@ -229,6 +246,9 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
       uIntensity: { value: null },
       uIntensityMeta: { value: new THREE.Vector4() },
       uIntensityComponent: { value: 0 },
+      uStructureCentre: { value: new THREE.Vector3() },
+      uStructureAxis: { value: new THREE.Vector3(0, 0, 1) },
+      uStructureRotation: { value: 0 },
     };
     for (let i = 0; i < 2; i++) {
       Object.assign(this.uniforms, {
@@ -258,6 +278,10 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     this.shininess = o.shininess ?? 0;
     this.opacity = o.opacity ?? 1;
     this.envMap = o.envMap ?? null;
+    if (o.structureCentre !== undefined) this.structureCentre = o.structureCentre;
+    if (o.structureAxis !== undefined) this.structureAxis = o.structureAxis;
+    if (o.structureRotation !== undefined) this.structureRotation = o.structureRotation;
+    if (o.structureDirection !== undefined) this.structureDirection = o.structureDirection;
     this.rebuildTextures();
     this.applyDefines();
   }
@@ -405,6 +429,8 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
       REFLECTANCE_COS_AXIS: this._axis === 'cos',
       FILTER_OPD: this._filterOpd && this._reflectance.uAxis.quantity === 'opd_nm',
       TRANSMISSION_PASS: this._transmission,
+      STRUCTURE_DIR_CIRCULAR: this._direction === 'circular',
+      STRUCTURE_DIR_UV: this._direction === 'uv',
     };
     let changed = false;
     for (const [k, on] of Object.entries(want)) {
@@ -523,9 +549,38 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   /** per-pixel (default) or per-vertex OPD; a define: switching recompiles. */
   get shading(): ShadingMode { return this._shading; }
   set shading(s: ShadingMode) {
-    this._shading = checkChoice('shading', s, SHADING_MODES);
+    const v = checkChoice('shading', s, SHADING_MODES);
+    if (v === 'per-vertex' && this._direction === 'uv') throw new ParameterError('shading', "'per-vertex' needs a vertex direction: structureDirection 'uv' is per-pixel only");
+    this._shading = v;
     this.applyDefines();
   }
+
+  /** Where U comes from: 'tangent', 'circular' or 'uv' (a define: switching recompiles). */
+  get structureDirection(): 'tangent' | 'circular' | 'uv' { return this._direction; }
+  set structureDirection(d: 'tangent' | 'circular' | 'uv') {
+    const v = checkChoice('structureDirection', d, COLOR_MATERIAL_DIRECTIONS);
+    if (v === 'uv' && this._shading === 'per-vertex') throw new ParameterError('structureDirection', "'uv' is per-pixel only (shading is 'per-vertex')");
+    this._direction = v;
+    this.applyDefines();
+  }
+
+  /** 'circular' direction: the centre, object space. */
+  get structureCentre(): THREE.Vector3 { return this.uniforms.uStructureCentre.value; }
+  set structureCentre(v: THREE.Vector3) {
+    if (!(v instanceof THREE.Vector3) || ![v.x, v.y, v.z].every(Number.isFinite)) throw new ParameterError('structureCentre', 'must be a THREE.Vector3 with finite components (object space)');
+    this.uniforms.uStructureCentre.value.copy(v);
+  }
+
+  /** 'circular' direction: the axis, object space (normalised here). */
+  get structureAxis(): THREE.Vector3 { return this.uniforms.uStructureAxis.value; }
+  set structureAxis(v: THREE.Vector3) {
+    if (!(v instanceof THREE.Vector3) || ![v.x, v.y, v.z].every(Number.isFinite) || v.lengthSq() === 0) throw new ParameterError('structureAxis', 'must be a non-zero THREE.Vector3 with finite components (object space)');
+    this.uniforms.uStructureAxis.value.copy(v).normalize();
+  }
+
+  /** 'uv' direction: rotation from the uv tangent, rad, [−2π, 2π]. */
+  get structureRotation(): number { return this.uniforms.uStructureRotation.value; }
+  set structureRotation(rad: number) { this.uniforms.uStructureRotation.value = checkNumber('structureRotation', rad, { min: -2 * Math.PI, max: 2 * Math.PI, unit: 'rad' }); }
 
   /** Lights share the mirror direction's OPD (a define: switching recompiles). */
   get mirrorLights(): boolean { return this._mirrorLights; }

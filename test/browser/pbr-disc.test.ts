@@ -69,3 +69,12 @@ test('replacing the structure of a drawn material rebinds it: CD → DVD renders
   assert.ok(r.vsBefore > 1e-3, `the swap changes the render: ${r.vsBefore}`);
   assert.ok(r.vsFresh < 1e-6, `and equals a fresh DVD material's: ${r.vsFresh}`);
 });
+
+test('StructuralColorMaterial takes the circular direction too: its CD on the RingGeometry shows the tracks', async (t) => {
+  const circular = stats(await call<Render>(s, 'colorMaterialDiscRing', { direction: 'circular', size: 128 }));
+  const none = stats(await call<Render>(s, 'colorMaterialDiscRing', { direction: 'tangent', size: 128 }));
+  t.diagnostic(`circular: ${JSON.stringify(circular)}; without tangents: ${JSON.stringify(none)}`);
+  assert.ok(circular.saturated > 0.1 * circular.covered, `diffraction colours on ${circular.saturated} of ${circular.covered} pixels`);
+  assert.ok(circular.hueBins >= 9, `${circular.hueBins} hue bins`);
+  assert.ok(circular.saturated > 1.4 * none.saturated, `circular tracks ${circular.saturated} vs the tangent-less fallback ${none.saturated}`);
+});

@@ -16,6 +16,7 @@
 #include "uniforms.glsl"
 #include "lights.glsl"
 #include "surface-frame.glsl"
+#include "uv-tangent-frame.glsl"
 #include "global-value.glsl"
 #include "component-texels.glsl"
 #include "micro-opd-decode.glsl"
@@ -39,8 +40,16 @@ void main() {
 #ifdef ISOTROPIC_STRUCTURE
 	vec3 T = vec3( 0.0 ), B = vec3( 0.0 ); // D·U does not matter: skip building the frame
 #else
+#ifdef STRUCTURE_DIR_UV
+	// U from the uv frame (screen-space derivatives), rotated by uStructureRotation
+	vec3 Bu;
+	vec3 Tu = uvTangent( vViewPosition, N, vUv, Bu );
+	vec3 T = surfaceFrame( N, cos( uStructureRotation ) * normalize( Tu ) + sin( uStructureRotation ) * normalize( Bu ) );
+	vec3 B = cross( N, T );
+#else
 	vec3 T = surfaceFrame( N, vTangent.xyz );
 	vec3 B = cross( N, T ) * ( vTangent.w < 0.0 ? - 1.0 : 1.0 );
+#endif
 #endif
 	float g = globalValue( vUv );
 #ifdef SPECTRAL_REFERENCE

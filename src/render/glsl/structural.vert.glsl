@@ -15,7 +15,12 @@ void main() {
 	vec4 mv = modelViewMatrix * vec4( position, 1.0 );
 	vViewPosition = mv.xyz;
 	vNormal = normalize( normalMatrix * normal );
+#ifdef STRUCTURE_DIR_CIRCULAR
+	// U around the centre (object space) about the axis: a disc's tracks, no tangent attribute needed
+	vTangent = vec4( ( modelViewMatrix * vec4( cross( uStructureAxis, position - uStructureCentre ), 0.0 ) ).xyz, 1.0 );
+#else
 	vTangent = vec4( ( modelViewMatrix * vec4( tangent.xyz, 0.0 ) ).xyz, tangent.w );
+#endif
 	vUv = uv;
 	gl_Position = projectionMatrix * mv;
 #ifdef PER_VERTEX_OPD

@@ -45,6 +45,13 @@ uniform float uStrength;      // scale of the structural reflection (1 = the pap
 uniform float uShininess;     // 0: lights weighted by N·L; n > 0: Blinn-Phong lobe (n + 8)/8 (N·H)^n N·L
 uniform float uEnvIntensity;  // scale of the environment reflection
 uniform float uOpacity;       // alpha of the surface (premultiplied blending)
+#ifdef STRUCTURE_DIR_CIRCULAR
+uniform vec3 uStructureCentre; // the structure's direction U runs around this point (object space)…
+uniform vec3 uStructureAxis;   // …about this axis (object space, unit)
+#endif
+#ifdef STRUCTURE_DIR_UV
+uniform float uStructureRotation; // U = the uv tangent rotated by this angle (rad, counter-clockwise)
+#endif
 #ifdef USE_ENV
 uniform samplerCube uEnvMap;  // three.js PMREM cube texture (world directions)
 #endif
