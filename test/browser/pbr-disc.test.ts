@@ -41,6 +41,11 @@ test('a CD material on a plain RingGeometry shows its tracks with the circular d
   assert.ok(circular.hueBins >= 9, `${circular.hueBins} hue bins`);
   assert.ok(circular.saturated > 1.4 * none.saturated, `circular tracks ${circular.saturated} vs the tangent-less fallback ${none.saturated}`);
   assert.ok(circular.asymmetry < 0.0003, `circular tracks are symmetric about the light's plane: ${circular.asymmetry.toFixed(4)}`);
+  // the uv direction (the ring's planar uvs: straight tracks along u) compiles and draws too
+  const uv = await call<Render>(s, 'pbrDiscRing', { direction: 'uv', size: 64 });
+  assert.deepEqual(uv.errors, []);
+  const u = stats(uv);
+  assert.ok(u.covered > 1000 && u.saturated > 0, `uv direction: ${JSON.stringify(u)}`);
   assert.deepEqual(s.pageErrors, []);
 });
 
