@@ -78,15 +78,34 @@ export class StructuralColorGLTFPlugin implements GLTFLoaderPlugin {
   }
 
   afterRoot(result: GLTF): Promise<void> {
-    const seen = new Set<THREE.Material>();
-    const visit = (m: THREE.Material) => {
-      if (seen.has(m)) return;
-      seen.add(m);
+    // Another extension's plugin (anisotropy, clearcoat, …) may have chosen the material type
+    // first (GLTFLoader takes the first plugin's answer): such iridescent MeshPhysicalMaterials
+    // are copied into a StructuralPhysicalMaterial (copy() takes every property).
+    const done = new Map<THREE.Material, THREE.Material>();
+    const visit = (m: THREE.Material): THREE.Material => {
+      const seen = done.get(m);
+      if (seen) return seen;
+      let out = m;
       const p = m as StructuralPhysicalMaterial;
-      if (p.isStructuralPhysicalMaterial && !p.structure && p.iridescence > 0) this.convert(p);
+      if (!p.isStructuralPhysicalMaterial && (m as THREE.MeshPhysicalMaterial).isMeshPhysicalMaterial && (m as THREE.MeshPhysicalMaterial).iridescence > 0) {
+        const n = new StructuralPhysicalMaterial();
+        n.copy(m as StructuralPhysicalMaterial);
+        const assoc = this.parser.associations.get(m);
+        if (assoc) this.parser.associations.set(n, assoc);
+        m.dispose();
+        out = n;
+      }
+      const q = out as StructuralPhysicalMaterial;
+      if (q.isStructuralPhysicalMaterial && !q.structure && q.iridescence > 0) this.convert(q);
+      done.set(m, out);
+      return out;
     };
     for (const scene of result.scenes ?? [result.scene]) {
-      scene.traverse((o) => { const mat = (o as THREE.Mesh).material; if (mat) for (const x of Array.isArray(mat) ? mat : [mat]) visit(x); });
+      scene.traverse((o) => {
+        const mesh = o as THREE.Mesh;
+        if (!mesh.material) return;
+        mesh.material = Array.isArray(mesh.material) ? mesh.material.map(visit) : visit(mesh.material);
+      });
     }
     return Promise.resolve();
   }

@@ -469,3 +469,37 @@ export function colorMaterialDiscRing(o: { direction?: 'tangent' | 'circular' | 
   m.structureDirection = o.direction ?? 'circular';
   try { return renderRing(m, o.size ?? 128); } finally { m.dispose(); }
 }
+
+/**
+ * The plugin's reading of one exported material: iridescence factor 0.8 with an iridescence
+ * texture, anisotropy 0.5 rotated 0.3 rad with a direction texture, metal or dielectric base.
+ * Returns what the loaded StructuralPhysicalMaterial holds.
+ */
+export async function pbrPluginInspect(o: { metal?: boolean } = {}): Promise<Record<string, unknown>> {
+  const m = new THREE.MeshPhysicalMaterial({
+    name: 'aniso-film', color: o.metal ? 0xffc860 : 0x202020, metalness: o.metal ? 1 : 0, roughness: 0.3, ior: 1.6,
+    iridescence: 0.8, iridescenceMap: thicknessTexture(200), iridescenceIOR: 1.45, iridescenceThicknessRange: [150, 450], iridescenceThicknessMap: thicknessTexture(128),
+    anisotropy: 0.5, anisotropyRotation: 0.3, anisotropyMap: thicknessTexture(90),
+  });
+  const scene = new THREE.Scene();
+  const geo = new THREE.PlaneGeometry(1, 1);
+  scene.add(new THREE.Mesh(geo, m));
+  const bytes = await new GLTFExporter().parseAsync(scene, { binary: true }) as ArrayBuffer;
+  const loader = new GLTFLoader();
+  let plugin: StructuralColorGLTFPlugin | null = null;
+  loader.register((p) => (plugin = new StructuralColorGLTFPlugin(p)));
+  const gltf = await loader.parseAsync(bytes, '');
+  const mesh = gltf.scene.getObjectByProperty('isMesh', true) as THREE.Mesh;
+  const x = mesh.material as StructuralPhysicalMaterial;
+  const sub = x.structure;
+  const out = {
+    isStructural: x instanceof StructuralPhysicalMaterial, hasStructure: !!sub, name: x.name,
+    strength: x.structureStrength, strengthMap: !!x.structureStrengthMap, threeIridescence: x.iridescence,
+    direction: x.structureDirection, rotation: x.structureRotation, directionMap: !!x.structureDirectionMap,
+    anisotropy: x.anisotropy, metalness: x.metalness, roughness: x.roughness, ior: x.ior,
+    thicknessMaxNm: sub ? sub.components[0].scaleNm : null, converted: (plugin as StructuralColorGLTFPlugin | null)?.converted ?? [],
+  };
+  disposeAll(gltf.scene);
+  geo.dispose(); m.dispose();
+  return out;
+}

@@ -83,3 +83,27 @@ test('StructuralColorMaterial takes the circular direction too: its CD on the Ri
   assert.ok(circular.hueBins >= 9, `${circular.hueBins} hue bins`);
   assert.ok(circular.saturated > 1.4 * none.saturated, `circular tracks ${circular.saturated} vs the tangent-less fallback ${none.saturated}`);
 });
+
+test('the glTF plugin reads iridescenceFactor and texture as the blend, the thickness range, the base, and KHR_materials_anisotropy as the direction', async () => {
+  for (const metal of [false, true]) {
+    const r = await call<any>(s, 'pbrPluginInspect', { metal });
+    assert.equal(r.isStructural, true);
+    assert.equal(r.hasStructure, true);
+    assert.equal(r.name, 'aniso-film');
+    assert.ok(Math.abs(r.strength - 0.8) < 1e-6, `strength ${r.strength}`);
+    assert.equal(r.strengthMap, true);
+    assert.equal(r.threeIridescence, 0, "three.js's own film is off");
+    assert.equal(r.direction, 'uv');
+    assert.ok(Math.abs(r.rotation - 0.3) < 1e-6, `rotation ${r.rotation}`);
+    assert.equal(r.directionMap, true);
+    assert.ok(Math.abs(r.anisotropy - 0.5) < 1e-6, 'the glTF anisotropy itself is kept');
+    assert.equal(r.metalness, metal ? 1 : 0);
+    assert.ok(Math.abs(r.roughness - 0.3) < 1e-6);
+    assert.equal(r.thicknessMaxNm, 450);
+    const c = r.converted[0];
+    assert.deepEqual([c.thicknessMinNm, c.thicknessMaxNm], [150, 450]);
+    assert.ok(Math.abs(c.nFilm - 1.45) < 1e-6);
+    if (metal) assert.equal(c.substrate.kind, 'metal');
+    else { assert.equal(c.substrate.kind, 'dielectric'); assert.ok(Math.abs(c.substrate.n - 1.6) < 1e-6); }
+  }
+});
