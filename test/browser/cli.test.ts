@@ -115,7 +115,7 @@ test('render --gltf draws an asset\'s KHR_materials_iridescence film with our ma
   const out = join(dir, 'gltf.png');
   const r = await run(['render', '--gltf', file, '--out', out, '--width', '96', '--height', '48', '--camera-elevation-deg', '0', '--illuminant', 'D65']);
   assert.equal(r.code, 0, r.stderr);
-  assert.match(r.stderr, /1 iridescent mesh material\(s\) rendered by StructuralColorMaterial/, 'the loader\'s notes are reported');
+  assert.match(r.stderr, /1 iridescent mesh material\(s\) shaded by three\.js's physical shading with our thin film/, 'the loader\'s notes are reported');
   const png = PNG.sync.read(readFileSync(out));
   assert.equal(png.width, 96);
   assert.equal(png.height, 48);
