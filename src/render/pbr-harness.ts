@@ -16,7 +16,10 @@ import { checkGlError } from './environment.js';
 import { renderContext } from './harness.js';
 import { StructuralColorGLTFPlugin, structuresUnder } from './gltf-structural-plugin.js';
 import { StructuralPhysicalMaterial, type StructureDirection } from './structural-physical-material.js';
-import { createCompactDiscMaterial } from './structures.js';
+import { createCompactDiscMaterial, createThinFilmMaterial } from './structures.js';
+import type { StructuralColorMaterial } from './structural-color-material.js';
+import { getScene } from './harness.js';
+import type { SceneName } from './scenes/index.js';
 import { renderGltf } from './gltf-harness.js';
 import { gltfScene } from './gltf-viewer.js';
 import { placeCamera } from './scenes/index.js';
@@ -501,5 +504,62 @@ export async function pbrPluginInspect(o: { metal?: boolean } = {}): Promise<Rec
   };
   disposeAll(gltf.scene);
   geo.dispose(); m.dispose();
+  return out;
+}
+
+/**
+ * Every structure through StructuralPhysicalMaterial on a sphere (48², float read-back): the
+ * factories (physical film, paper film on both light paths and in spectral mode, CD, DVD) and
+ * every scene's own structure material. Returns per structure the shader/WebGL errors and the
+ * mean |Δrgb| against a plain MeshPhysicalMaterial of the same base.
+ */
+export function pbrEveryStructure(): Array<{ name: string; errors: string[]; meanDiff: number }> {
+  const c = renderContext();
+  const size = 48;
+  const base = { color: 0x202020, roughness: 0.25, metalness: 0 };
+  const entries: Array<[string, () => StructuralColorMaterial, boolean]> = [
+    ['physical film', () => createPhysicalFilmMaterial({ nFilm: 1.33, thicknessMaxNm: 500 }), false],
+    ['paper film', () => createThinFilmMaterial({ thicknessScale: 0.4 }), false],
+    ['paper film, exact light path, D65', () => { const m = createThinFilmMaterial({ thicknessScale: 0.4, illuminant: 'D65' }); m.lightPath = 'exact'; return m; }, false],
+    ['paper film, spectral reference', () => createThinFilmMaterial({ thicknessScale: 0.4, mode: 'spectral' }), false],
+    ['CD', () => createCompactDiscMaterial(), true],
+    ['DVD', () => createCompactDiscMaterial({ trackPitchNm: 740 }), true],
+  ];
+  for (const name of ['jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium', 'morpho-wing', 'holographic-foil', 'bluray'] as SceneName[]) {
+    entries.push([`scene ${name}`, () => { const s = getScene(name); s.setParams(s.defaults); return s.materials[0]; }, false]);
+  }
+  const geo = new THREE.SphereGeometry(1, 48, 24);
+  const render = (mat: THREE.Material): Float32Array => {
+    const scene = new THREE.Scene();
+    scene.environment = c.envMap;
+    scene.add(new THREE.Mesh(geo, mat));
+    const light = new THREE.PointLight(0xffffff, 20, 0, 2);
+    light.position.set(-1.5, 2, 2.5);
+    scene.add(light);
+    const cam = new THREE.PerspectiveCamera(40, 1, 0.1, 10);
+    cam.position.set(0, 0, 3.2);
+    cam.lookAt(0, 0, 0);
+    const rt = new THREE.WebGLRenderTarget(size, size, { type: THREE.FloatType, format: THREE.RGBAFormat });
+    const px = new Float32Array(size * size * 4);
+    try { c.renderer.setRenderTarget(rt); c.renderer.clear(); c.renderer.render(scene, cam); c.renderer.readRenderTargetPixels(rt, 0, 0, size, size, px); } finally { c.renderer.setRenderTarget(null); rt.dispose(); }
+    return px;
+  };
+  const plain = new THREE.MeshPhysicalMaterial(base);
+  const ref = render(plain);
+  plain.dispose();
+  const out: Array<{ name: string; errors: string[]; meanDiff: number }> = [];
+  for (const [name, make, metal] of entries) {
+    const before = c.errors.length;
+    const structure = make();
+    const m = new StructuralPhysicalMaterial({ ...base, ...(metal ? { metalness: 1, color: 0xffffff } : {}), structure, structureDirection: 'circular' });
+    const px = render(m);
+    checkGlError(c);
+    let d = 0;
+    for (let i = 0; i < px.length; i++) if (i % 4 !== 3) d += Math.abs(px[i] - ref[i]);
+    out.push({ name, errors: c.errors.slice(before), meanDiff: d / (size * size * 3) });
+    m.dispose();
+    if (!name.startsWith('scene ')) structure.dispose();
+  }
+  geo.dispose();
   return out;
 }

@@ -30,3 +30,14 @@ test('every MeshPhysicalMaterial feature: zero-thickness film = three.js exactly
   }
   assert.deepEqual(s.pageErrors, []);
 });
+
+test('every structure goes through the physical shading: films (both amplitude models, both light paths, spectral), discs, multilayers, combined structures', async (t) => {
+  const r = await call<Array<{ name: string; errors: string[]; meanDiff: number }>>(s, 'pbrEveryStructure');
+  assert.equal(r.length, 13);
+  for (const x of r) {
+    t.diagnostic(`${x.name}: mean |Δrgb| against plain MeshPhysicalMaterial ${x.meanDiff.toFixed(4)}`);
+    assert.deepEqual(x.errors, [], `${x.name}: no shader or WebGL errors`);
+    // measured 0.022 (oil slick, a film on water) to 0.70 (discs, on a white metal base)
+    assert.ok(x.meanDiff > 0.01, `${x.name}: the structure shows (${x.meanDiff})`);
+  }
+});
