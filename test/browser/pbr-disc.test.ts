@@ -41,6 +41,11 @@ test('a CD material on a plain RingGeometry shows its tracks with the circular d
   assert.ok(circular.hueBins >= 9, `${circular.hueBins} hue bins`);
   assert.ok(circular.saturated > 1.4 * none.saturated, `circular tracks ${circular.saturated} vs the tangent-less fallback ${none.saturated}`);
   assert.ok(circular.asymmetry < 0.0003, `circular tracks are symmetric about the light's plane: ${circular.asymmetry.toFixed(4)}`);
+  // the uv direction (the ring's planar uvs: straight tracks along u) compiles and draws too
+  const uv = await call<Render>(s, 'pbrDiscRing', { direction: 'uv', size: 64 });
+  assert.deepEqual(uv.errors, []);
+  const u = stats(uv);
+  assert.ok(u.covered > 1000 && u.saturated > 0, `uv direction: ${JSON.stringify(u)}`);
   assert.deepEqual(s.pageErrors, []);
 });
 
@@ -68,4 +73,37 @@ test('replacing the structure of a drawn material rebinds it: CD → DVD renders
   t.diagnostic(JSON.stringify(r));
   assert.ok(r.vsBefore > 1e-3, `the swap changes the render: ${r.vsBefore}`);
   assert.ok(r.vsFresh < 1e-6, `and equals a fresh DVD material's: ${r.vsFresh}`);
+});
+
+test('StructuralColorMaterial takes the circular direction too: its CD on the RingGeometry shows the tracks', async (t) => {
+  const circular = stats(await call<Render>(s, 'colorMaterialDiscRing', { direction: 'circular', size: 128 }));
+  const none = stats(await call<Render>(s, 'colorMaterialDiscRing', { direction: 'tangent', size: 128 }));
+  t.diagnostic(`circular: ${JSON.stringify(circular)}; without tangents: ${JSON.stringify(none)}`);
+  assert.ok(circular.saturated > 0.1 * circular.covered, `diffraction colours on ${circular.saturated} of ${circular.covered} pixels`);
+  assert.ok(circular.hueBins >= 9, `${circular.hueBins} hue bins`);
+  assert.ok(circular.saturated > 1.4 * none.saturated, `circular tracks ${circular.saturated} vs the tangent-less fallback ${none.saturated}`);
+});
+
+test('the glTF plugin reads iridescenceFactor and texture as the blend, the thickness range, the base, and KHR_materials_anisotropy as the direction', async () => {
+  for (const metal of [false, true]) {
+    const r = await call<any>(s, 'pbrPluginInspect', { metal });
+    assert.equal(r.isStructural, true);
+    assert.equal(r.hasStructure, true);
+    assert.equal(r.name, 'aniso-film');
+    assert.ok(Math.abs(r.strength - 0.8) < 1e-6, `strength ${r.strength}`);
+    assert.equal(r.strengthMap, true);
+    assert.equal(r.threeIridescence, 0, "three.js's own film is off");
+    assert.equal(r.direction, 'uv');
+    assert.ok(Math.abs(r.rotation - 0.3) < 1e-6, `rotation ${r.rotation}`);
+    assert.equal(r.directionMap, true);
+    assert.ok(Math.abs(r.anisotropy - 0.5) < 1e-6, 'the glTF anisotropy itself is kept');
+    assert.equal(r.metalness, metal ? 1 : 0);
+    assert.ok(Math.abs(r.roughness - 0.3) < 1e-6);
+    assert.equal(r.thicknessMaxNm, 450);
+    const c = r.converted[0];
+    assert.deepEqual([c.thicknessMinNm, c.thicknessMaxNm], [150, 450]);
+    assert.ok(Math.abs(c.nFilm - 1.45) < 1e-6);
+    if (metal) assert.equal(c.substrate.kind, 'metal');
+    else { assert.equal(c.substrate.kind, 'dielectric'); assert.ok(Math.abs(c.substrate.n - 1.6) < 1e-6); }
+  }
 });
