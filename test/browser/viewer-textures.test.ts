@@ -26,7 +26,7 @@ before(async () => {
   page.on('pageerror', (e) => errors.push(e.message));
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.setDefaultTimeout(120_000);
-  await page.goto(`${server.url}index.html`);
+  await page.goto(`${server.url}viewer/index.html`);
   await page.waitForFunction(() => /soap-bubble/.test(document.getElementById('status')?.textContent ?? ''));
 });
 after(async () => { await browser?.close(); await server?.close(); rmSync(base, { recursive: true, force: true }); });

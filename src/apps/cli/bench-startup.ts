@@ -40,7 +40,7 @@ export async function benchStartup(scene = 'soap-bubble', size = 512): Promise<S
   try {
     const out = join(dir, 'out.png');
     const t0 = performance.now();
-    const res = spawnSync(process.execPath, [join(PACKAGE_ROOT, 'dist', 'cli', 'main.js'), 'render', '--scene', scene, '--width', String(size), '--height', String(size), '--out', out], { encoding: 'utf8' });
+    const res = spawnSync(process.execPath, [join(PACKAGE_ROOT, 'dist', 'apps', 'cli', 'main.js'), 'render', '--scene', scene, '--width', String(size), '--height', String(size), '--out', out], { encoding: 'utf8' });
     const ms = performance.now() - t0;
     if (res.status !== 0 || !statSync(out, { throwIfNoEntry: false })) throw new Error(`render failed: ${res.stderr}`);
     rows.push({ what: `render --scene ${scene} ${size}²: command → PNG`, ms: r1(ms) });
