@@ -45,12 +45,12 @@ export function registerBench(program: Command): void {
       let client: ClientRow[] = [];
       let sliders: SliderRow[] = [];
       // start-up needs fresh pages of its own: before the shared session
-      const startup: StartupRow[] = want('startup') ? await benchStartup('soap-bubble', 512) : [];
+      const startup: StartupRow[] = want('startup') ? await benchStartup('soap-bubble', sizes[0]) : [];
       const browser = only.some((x) => x !== 'textures' && x !== 'startup');
       const session = browser ? await openHarnessForCli() : null;
       try {
         if (session && want('client')) client = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runClientBench(o: unknown): Promise<ClientRow[]> } }).structuralColor.runClientBench(o), { sizes, frames });
-        if (session && want('sliders')) sliders = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runSliderBench(o: unknown): Promise<SliderRow[]> } }).structuralColor.runSliderBench(o), { size: 512, steps: 12 });
+        if (session && want('sliders')) sliders = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runSliderBench(o: unknown): Promise<SliderRow[]> } }).structuralColor.runSliderBench(o), { size: sizes[0], steps: 12 });
         if (session && want('bubble')) rows = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runBench(o: unknown): Promise<Row[]> } }).structuralColor.runBench(o), { sizes, frames });
         if (session && want('structures')) structures = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runStructureBench(o: unknown): Promise<StructureRow[]> } }).structuralColor.runStructureBench(o), { sizes, frames });
         // anti-aliasing error against a 16-spp (4×4 supersampled) reference, 96² (see src/render/bench.ts runAliasing)
@@ -69,7 +69,7 @@ export function registerBench(program: Command): void {
         process.stdout.write('(medians of 9 builds after one untimed; reference builds once)\n\n');
       }
       if (startup.length) {
-        process.stdout.write('start-up (soap bubble, 512²; each in a fresh page)                        ms\n');
+        process.stdout.write(`start-up (soap bubble, ${sizes[0]}²; each in a fresh page)${' '.repeat(24)}ms\n`);
         for (const t of startup) process.stdout.write(`${t.what.padEnd(64)} ${t.ms.toFixed(1).padStart(9)}\n`);
         process.stdout.write('\n');
       }
@@ -79,7 +79,7 @@ export function registerBench(program: Command): void {
         process.stdout.write(`(${frames} frames per row and size, interleaved; ratio to plain MeshPhysicalMaterial in the same rounds)\n\n`);
       }
       if (sliders.length) {
-        process.stdout.write('live sliders (client scene 512², one step per frame): case   steps   frame median ms   max ms   max × previous   change median / max ms   still frame ms\n');
+        process.stdout.write(`live sliders (client scene ${sizes[0]}², one step per frame): case   steps   frame median ms   max ms   max × previous   change median / max ms   still frame ms\n`);
         for (const r of sliders) process.stdout.write(`${r.case.padEnd(42)} ${String(r.steps).padStart(5)} ${r.median_ms.toFixed(1).padStart(10)} ${r.max_ms.toFixed(1).padStart(9)} ${r.max_ratio_to_previous.toFixed(2).padStart(9)} ${`${r.change_median_ms.toFixed(1)} / ${r.change_max_ms.toFixed(1)}`.padStart(16)} ${r.still_median_ms.toFixed(1).padStart(10)}\n`);
         process.stdout.write('(a frame = the change (texture rebuild, upload, new material) + the draw)\n\n');
       }

@@ -82,7 +82,7 @@ test('render rejects bad input with a one-line error and exit code 2', async () 
 });
 
 test('bench --json prints every bubble mode and every structure scene with medians and ratios, and the anti-aliasing errors under their own key', async () => {
-  const r = await run(['bench', '--json', '--frames', '3', '--sizes', '64']);
+  const r = await run(['bench', '--json', '--frames', '3', '--sizes', '64', '--only', 'bubble,structures,aliasing']);
   assert.equal(r.code, 0, r.stderr);
   const j = JSON.parse(r.stdout) as { results: { mode: string; size: number; median_ms: number; ratio_to_three_physical: number }[] };
   assert.deepEqual(j.results.map((x) => x.mode).sort(), ['spectral-reference', 'structural-color', 'structural-color-exact-light', 'structural-color-physical', 'structural-color-physical-two-pass', 'structural-color-unfiltered', 'three-iridescence', 'three-physical']);
@@ -103,6 +103,28 @@ test('bench --json prints every bubble mode and every structure scene with media
     assert.ok(x.median_ms > 0 && Number.isFinite(x.ratio_to_three_physical));
   }
   assert.equal(j.results.find((x) => x.mode === 'three-physical')!.ratio_to_three_physical, 1);
+});
+
+test('bench --json --only textures,startup,client,sliders: texture builds, start-up shares, the client scene rows as ratios, the slider drags', async () => {
+  const r = await run(['bench', '--json', '--frames', '3', '--sizes', '64', '--only', 'textures,startup,client,sliders']);
+  assert.equal(r.code, 0, r.stderr);
+  const j = JSON.parse(r.stdout) as {
+    textures: { texture: string; median_ms: number; target_ms: number | null }[];
+    startup: { what: string; ms: number }[];
+    client: { row: string; family: string; size: number; median_ms: number; ratio_to_three_physical: number }[];
+    sliders: { case: string; max_ratio_to_previous: number; change_median_ms: number }[];
+    results: unknown[];
+  };
+  assert.deepEqual(j.results, []); // the bubble section was not asked for
+  assert.ok(j.textures.length >= 10 && j.textures.every((t) => t.median_ms > 0));
+  assert.ok(j.textures.some((t) => t.target_ms === null), 'the exact reference builds are listed');
+  assert.ok(j.startup.some((s) => /page load → first frame/.test(s.what)) && j.startup.some((s) => /command → PNG/.test(s.what)));
+  assert.ok(j.startup.every((s) => s.ms >= 0));
+  for (const family of ['baseline', 'three-iridescence', 'film', 'film-mirror-lights', 'multilayer', 'disc', 'grating', 'reference']) assert.ok(j.client.some((c) => c.family === family), family);
+  assert.equal(j.client.find((c) => c.row === 'three-physical')!.ratio_to_three_physical, 1);
+  assert.ok(j.client.every((c) => c.size === 64 && c.median_ms > 0 && Number.isFinite(c.ratio_to_three_physical)));
+  assert.deepEqual(j.sliders.map((s) => s.case.split(',')[0]), ['blackbody temperature', 'n_film', 'n_substrate', 'layer thickness']);
+  assert.ok(j.sliders.every((s) => s.max_ratio_to_previous > 0 && s.change_median_ms >= 0));
 });
 
 test('render --gltf draws an asset\'s KHR_materials_iridescence film with our material: a PNG of the asked size, the film coloured', async () => {
