@@ -139,6 +139,7 @@ export function computeSpectrum(o: SpectrumOptions, note: (line: string) => void
   let reflectance: Float64Array;
   const geometry: Record<string, unknown> = { theta_in_deg: thetaInDeg };
   if (structure === 'thin-film') {
+    rejectOptions(o, ['pitchNm'], 'is only used with --structure grating');
     const thickness = checkNumber('--thickness-nm', parseNumberOption('--thickness-nm', o.thicknessNm) ?? 500, { min: 0, max: 100000, unit: 'nm' });
     const film = parsePaperFilmIndex('--n-film', o.nFilm);
     const nFilm = film.n;
@@ -153,6 +154,7 @@ export function computeSpectrum(o: SpectrumOptions, note: (line: string) => void
     reflectance = equalWavesSpectrum(opdNm, tir ? 1 : waves);
     Object.assign(geometry, { theta_out_deg: thetaOutDeg, thickness_nm: thickness, n_film: film.json, n_outside: nOutside, total_internal_reflection: tir });
   } else {
+    rejectOptions(o, ['nOutside', 'nFilm', 'thicknessNm'], 'is not used with --structure grating (its OPD d (sinθi + sinθo) has no index or thickness)');
     const pitch = checkNumber('--pitch-nm', parseNumberOption('--pitch-nm', o.pitchNm) ?? 1600, { min: 0, max: 1e6, minExclusive: true, unit: 'nm' });
     const thetaOutDeg = parseNumberOption('--theta-out-deg', o.thetaOutDeg) ?? -thetaInDeg;
     const thetaOut = checkAngleDeg('--theta-out-deg', thetaOutDeg);
@@ -195,6 +197,7 @@ function computePhysicalOrMultilayer(structure: (typeof STRUCTURES)[number], amp
   let waves: number | null = null;
   const extra: Record<string, unknown> = {};
   if (structure === 'thin-film') {
+    rejectOptions(o, ['pitchNm'], 'is only used with --structure grating');
     rejectOptions(o, ['waves'], 'is not used with --amplitudes fresnel (the Airy sum adds every multiple reflection)');
     const thickness = checkNumber('--thickness-nm', parseNumberOption('--thickness-nm', o.thicknessNm) ?? 500, { min: 0, max: 100000, unit: 'nm' });
     const nFilm = parseIndexOrMaterial('--n-film', o.nFilm ?? '1.33');

@@ -49,6 +49,18 @@ export function nCosTheta(nMedium: Complex, nSinTheta: number): Complex {
 }
 
 /**
+ * N cosθ in a medium of index nMedium for light from a transparent medium of index nOutside at
+ * incidence cosThetaI: √(N² − n₀² sin²θ₀) written as √((N − n₀)(N + n₀) + n₀² cos²θ₀) (real
+ * parts; κ enters through N²), which avoids the cancellation of 1 − cos²θ₀ near grazing
+ * incidence (there nCosTheta of the outside medium itself would round to 0 for cosθ₀ < 1e-8).
+ * Same branch as nCosTheta. Unitless.
+ */
+export function nCosThetaAt(nMedium: Complex, nOutside: number, cosThetaI: number): Complex {
+  const re = (nMedium.re - nOutside) * (nMedium.re + nOutside) - nMedium.im * nMedium.im + nOutside * nOutside * cosThetaI * cosThetaI;
+  return cSqrtUpper({ re, im: 2 * nMedium.re * nMedium.im });
+}
+
+/**
  * Complex cosθ in a medium of index nMedium given Snell's invariant nSinTheta = n₀ sinθ₀:
  * cosθ = √(N² − (n₀ sinθ₀)²) / N (Born & Wolf §14.2). Real in (0, 1] for a transparent medium
  * below the critical angle, i·(positive) beyond it (total internal reflection), complex in an
@@ -89,11 +101,14 @@ export function fresnelAmplitudes(n1: IndexOrMaterial, n2: IndexOrMaterial, cosT
  * Unchecked core of fresnelAmplitudes for an interface between any two media (either may
  * absorb) given the real Snell invariant nSinTheta = n₀ sinθ₀ of the incidence medium of a
  * stack. Used inside the Airy and transfer-matrix code, where inputs are already validated.
+ * q1, q2 (N cosθ of the two media) may be given, computed without cancellation by nCosThetaAt.
  */
-export function interfaceAmplitudes(N1: Complex, N2: Complex, nSinTheta: number): FresnelAmplitudes {
-  const q1 = nCosTheta(N1, nSinTheta); // N₁ cosθ₁
-  const q2 = nCosTheta(N2, nSinTheta); // N₂ cosθ₂
+export function interfaceAmplitudes(N1: Complex, N2: Complex, nSinTheta: number, q1: Complex = nCosTheta(N1, nSinTheta), q2: Complex = nCosTheta(N2, nSinTheta)): FresnelAmplitudes {
+  // q1 = N₁ cosθ₁, q2 = N₂ cosθ₂ (callers near grazing incidence pass them from nCosThetaAt)
   const cosTheta1 = cDiv(q1, N1), cosTheta2 = cDiv(q2, N2);
+  // No interface (N₁ = N₂): r = 0, t = 1 at every angle, also at grazing incidence where the
+  // quotients below are 0/0.
+  if (N1.re === N2.re && N1.im === N2.im) return { rs: { re: 0, im: 0 }, rp: { re: 0, im: 0 }, ts: { re: 1, im: 0 }, tp: { re: 1, im: 0 }, cosTheta1, cosTheta2 };
   const rs = cDiv(cSub(q1, q2), cAdd(q1, q2));
   const ts = cDiv(cScale(q1, 2), cAdd(q1, q2));
   const a = cMul(N1, cosTheta2), b = cMul(N2, cosTheta1); // N₁cosθ₂, N₂cosθ₁
@@ -124,6 +139,7 @@ export interface FresnelPower {
 export function fresnelPower(n1: IndexOrMaterial, n2: IndexOrMaterial, cosThetaI: number, lambdaNm?: number): FresnelPower {
   const [N1, N2] = resolvePair(n1, n2, lambdaNm);
   const f = fresnelAmplitudes(N1, N2, cosThetaI);
+  if (N1.re === N2.re && N1.im === N2.im) return { Rs: 0, Rp: 0, Ts: 1, Tp: 1, R: 0, T: 1 }; // no interface
   const Rs = cAbs2(f.rs), Rp = cAbs2(f.rp);
   const den = N1.re * cosThetaI; // Re(N₁ cosθ₁), N₁ real
   let Ts = 0, Tp = 0;

@@ -32,7 +32,7 @@ import {
   type DispersiveIndex, type IndexOrMaterial,
 } from './dispersion.js';
 import { checkInteger, checkNumber, ParameterError } from './errors.js';
-import { nCosTheta } from './fresnel.js';
+import { nCosThetaAt } from './fresnel.js';
 import { equalWavesSpectrum, MAX_WAVES } from './interference.js';
 import { SAMPLE_COUNT, WAVELENGTHS_NM } from './spectral-grid.js';
 import { checkIndex } from './thin-film.js';
@@ -131,12 +131,15 @@ function matMul(out: Float64Array, a: Float64Array, b: Float64Array): void {
  * Keeps a matrix product finite: in a stop band or through thick absorbers the entries grow
  * like e^{N·(decay per period)} and would overflow for thousands of periods. r is a ratio of
  * entries, so the matrix may be divided by any scalar; the log of the divisor is returned so
- * that t and T can be rescaled.
+ * that t and T can be rescaled. A product whose entries all fall below 1e-100 is scaled up the
+ * same way (a tiny-index evanescent layer, N = 1e-8, makes η_p ≈ 1e-17 and the rescaled powers
+ * of its period shrink until they would underflow to zero).
  */
 function renormalise(m: Float64Array): number {
   let max = 0;
   for (let i = 0; i < 8; i++) { const a = Math.abs(m[i]); if (a > max) max = a; }
-  if (max < 1e100) return 0;
+  if (max < 1e100 && max > 1e-100) return 0;
+  if (max === 0 || !Number.isFinite(max)) return 0; // nothing to rescale (the caller's quotient decides)
   for (let i = 0; i < 8; i++) m[i] /= max;
   return Math.log(max);
 }
@@ -210,12 +213,32 @@ function tmmPolarisation(qs: readonly Complex[], etas: readonly Complex[], ds: r
   const numR = eta0 * Br - Cr, numI = eta0 * Bi - Ci;
   const denR = eta0 * Br + Cr, denI = eta0 * Bi + Ci;
   const den2 = denR * denR + denI * denI;
-  const r = { re: (numR * denR + numI * denI) / den2, im: (numI * denR - numR * denI) / den2 };
+  const r = scaledQuotient(numR, numI, denR, denI);
   // M was stored divided by e^{logM} (thick absorbers, stop bands): t and T carry it back.
   const tScale = Math.exp(-logM);
   const tTangential = { re: ((2 * eta0 * denR) / den2) * tScale, im: ((-2 * eta0 * denI) / den2) * tScale };
   const T = ((4 * eta0 * etaS.re) / den2) * tScale * tScale;
   return { r, tTangential, T };
+}
+
+/**
+ * num/den for complex num, den whose parts may be near the overflow limit: the renormalised
+ * matrix entries reach 1e100 and their products with large admittances (η_p = N²/q for a
+ * tiny N) square past 1e308 in |den|²; dividing every part by the largest first keeps the
+ * quotient exact.
+ */
+function scaledQuotient(numR: number, numI: number, denR: number, denI: number): Complex {
+  const m = Math.max(Math.abs(numR), Math.abs(numI), Math.abs(denR), Math.abs(denI));
+  if (m > 1e150 || (m > 0 && m < 1e-150)) { numR /= m; numI /= m; denR /= m; denI /= m; }
+  const d2 = denR * denR + denI * denI;
+  return { re: (numR * denR + numI * denI) / d2, im: (numI * denR - numR * denI) / d2 };
+}
+
+/** |num|² / |den|², scaled as in scaledQuotient. */
+function scaledPowerRatio(numR: number, numI: number, denR: number, denI: number): number {
+  const m = Math.max(Math.abs(numR), Math.abs(numI), Math.abs(denR), Math.abs(denI));
+  if (m > 1e150 || (m > 0 && m < 1e-150)) { numR /= m; numI /= m; denR /= m; denI /= m; }
+  return (numR * numR + numI * numI) / (denR * denR + denI * denI);
 }
 
 function cdiv(a: Complex, b: Complex): Complex {
@@ -270,13 +293,11 @@ function angleAtWavelength(s: CheckedStack, a: StackAngle, lambdaNm: number): St
 }
 
 function constantStackAngle(s: CheckedStack, cosThetaI: number): StackAngle {
-  const sinThetaI = Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI));
-  const nSin = s.n0 * sinThetaI;
   // At a critical angle q = 0 and η_p = N²/q diverges: clampAdmittanceQ evaluates the limit
   // (thin-film-airy.ts; R is analytic in q², so within 1e-8 of it).
-  const qs = s.layers.map((l) => clampAdmittanceQ(nCosTheta(l.n, nSin)));
+  const qs = s.layers.map((l) => clampAdmittanceQ(nCosThetaAt(l.n, s.n0, cosThetaI)));
   const etaP = s.layers.map((l, j) => cdiv(csq(l.n), qs[j]));
-  const qSub = clampAdmittanceQ(nCosTheta(s.ns, nSin));
+  const qSub = clampAdmittanceQ(nCosThetaAt(s.ns, s.n0, cosThetaI));
   // At exactly grazing incidence η₀ₚ = n₀/cosθ₀ is infinite; use a tiny cosθ (R → 1 there anyway).
   const c0 = Math.max(cosThetaI, 1e-12);
   return { cosThetaI, qs, etaP, ds: s.layers.map((l) => l.d), eta0s: s.n0 * cosThetaI, eta0p: s.n0 / c0, qSub, etaSubP: cdiv(csq(s.ns), qSub), lossless: qs.every((q) => q.im === 0) };
@@ -340,7 +361,7 @@ export function tmmReflectanceFast(s: CheckedStack, a: StackAngle, lambdaNm: num
     const Br = M[0] + M[2] * etaS.re - M[3] * etaS.im, Bi = M[1] + M[2] * etaS.im + M[3] * etaS.re;
     const Cr = M[4] + M[6] * etaS.re - M[7] * etaS.im, Ci = M[5] + M[6] * etaS.im + M[7] * etaS.re;
     const numR = eta0 * Br - Cr, numI = eta0 * Bi - Ci, denR = eta0 * Br + Cr, denI = eta0 * Bi + Ci;
-    R += (numR * numR + numI * numI) / (denR * denR + denI * denI);
+    R += scaledPowerRatio(numR, numI, denR, denI);
   }
   return R / 2;
 }
@@ -379,14 +400,14 @@ function tmmReflectanceLossless(s: CheckedStack, a: StackAngle, lambdaNm: number
         const na = ma * ba - mb * bc, nb = ma * bb + mb * bd, nc = mc * ba + md * bc, nd = md * bd - mc * bb;
         ma = na; mb = nb; mc = nc; md = nd;
         const mx = Math.max(Math.abs(ma), Math.abs(mb), Math.abs(mc), Math.abs(md));
-        if (mx > 1e100) { ma /= mx; mb /= mx; mc /= mx; md /= mx; } // r is scale-invariant (see renormalise)
+        if (mx > 1e100 || (mx > 0 && mx < 1e-100)) { ma /= mx; mb /= mx; mc /= mx; md /= mx; } // r is scale-invariant (see renormalise)
       }
       n >>= 1;
       if (n > 0) {
         const na = ba * ba - bb * bc, nb = ba * bb + bb * bd, nc = bc * ba + bd * bc, nd = bd * bd - bc * bb;
         ba = na; bb = nb; bc = nc; bd = nd;
         const mx = Math.max(Math.abs(ba), Math.abs(bb), Math.abs(bc), Math.abs(bd));
-        if (mx > 1e100) { ba /= mx; bb /= mx; bc /= mx; bd /= mx; }
+        if (mx > 1e100 || (mx > 0 && mx < 1e-100)) { ba /= mx; bb /= mx; bc /= mx; bd /= mx; }
       }
     }
     const eta0 = pol === 0 ? a.eta0s : a.eta0p;
@@ -395,7 +416,7 @@ function tmmReflectanceLossless(s: CheckedStack, a: StackAngle, lambdaNm: number
     const Br = ma - mb * etaS.im, Bi = mb * etaS.re;
     const Cr = md * etaS.re, Ci = mc + md * etaS.im;
     const numR = eta0 * Br - Cr, numI = eta0 * Bi - Ci, denR = eta0 * Br + Cr, denI = eta0 * Bi + Ci;
-    R += (numR * numR + numI * numI) / (denR * denR + denI * denI);
+    R += scaledPowerRatio(numR, numI, denR, denI);
   }
   return R / 2;
 }

@@ -28,7 +28,7 @@ import {
 } from './dispersion.js';
 import { checkNumber, ParameterError } from './errors.js';
 import { checkGridPathDifference, GRID_PATH_DIFFERENCE_MAX_NM } from './grid-convergence.js';
-import { interfaceAmplitudes, nCosTheta } from './fresnel.js';
+import { interfaceAmplitudes, nCosTheta, nCosThetaAt } from './fresnel.js';
 import { SAMPLE_COUNT, WAVELENGTHS_NM } from './spectral-grid.js';
 import { checkIndex } from './thin-film.js';
 
@@ -141,6 +141,14 @@ const GRAZING: FilmAmplitudes = { rs: { re: -1, im: 0 }, rp: { re: 1, im: 0 }, t
 const AIRY_MATRIX_BELOW_Q = 1e-4;
 
 /**
+ * Below this |N_f| (an index far below any material's, accepted by the (0, 10] range) the p
+ * admittance N_f²/q_f is so small that r₁₂ ≈ −r₂₃ ≈ ±1 again and the Airy quotient cancels
+ * (a 0 nm film of N_f = 1e-8 on aluminium gave R = 263); the characteristic matrix is used
+ * while Im δ < 200 (beyond, e^{2iβ} < e^{−400} and the Airy sum is r₁₂ without cancellation).
+ */
+const AIRY_MATRIX_BELOW_N = 1e-2;
+
+/**
  * Smallest |N cosθ| used as an admittance: at exactly a critical angle q = 0 and η_p = N²/q is
  * infinite. R is an analytic function of q² (cos δ, sin δ / q and q sin δ are even in q), so
  * evaluating it at |q| = 1e-9 instead of 0 changes R by O(1e-18 (k d)²) and (through η_sub)
@@ -166,7 +174,7 @@ function cSquare(a: Complex): Complex {
  */
 function filmByMatrix(f: CheckedFilm, nSin: number, cosThetaI: number, lambdaNm: number): FilmAmplitudes {
   const q0 = f.n0.re * cosThetaI;
-  const qf = clampAdmittanceQ(nCosTheta(f.nf, nSin)), qs = clampAdmittanceQ(nCosTheta(f.ns, nSin));
+  const qf = clampAdmittanceQ(nCosThetaAt(f.nf, f.n0.re, cosThetaI)), qs = clampAdmittanceQ(nCosThetaAt(f.ns, f.n0.re, cosThetaI));
   const k = (2 * Math.PI * f.d) / lambdaNm;
   const delta = { re: qf.re * k, im: qf.im * k };
   const cosD = cCos(delta), sinD = cSin(delta);
@@ -188,10 +196,11 @@ function filmByMatrix(f: CheckedFilm, nSin: number, cosThetaI: number, lambdaNm:
 function airyAmplitudesRaw(f: CheckedFilm, cosThetaI: number, lambdaNm: number): FilmAmplitudes {
   if (cosThetaI === 0) return GRAZING;
   const nSin = f.n0.re * Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI));
-  if (cAbs(nCosTheta(f.nf, nSin)) < AIRY_MATRIX_BELOW_Q) return filmByMatrix(f, nSin, cosThetaI, lambdaNm);
-  const i12 = interfaceAmplitudes(f.n0, f.nf, nSin);
-  const i23 = interfaceAmplitudes(f.nf, f.ns, nSin);
-  const { e1, e2 } = phaseFactors(nCosTheta(f.nf, nSin), f.d, lambdaNm);
+  const q0 = { re: f.n0.re * cosThetaI, im: 0 }, qf = nCosThetaAt(f.nf, f.n0.re, cosThetaI), qs = nCosThetaAt(f.ns, f.n0.re, cosThetaI);
+  if (cAbs(qf) < AIRY_MATRIX_BELOW_Q || (cAbs(f.nf) < AIRY_MATRIX_BELOW_N && (2 * Math.PI * f.d * qf.im) / lambdaNm < 200)) return filmByMatrix(f, nSin, cosThetaI, lambdaNm);
+  const i12 = interfaceAmplitudes(f.n0, f.nf, nSin, q0, qf);
+  const i23 = interfaceAmplitudes(f.nf, f.ns, nSin, qf, qs);
+  const { e1, e2 } = phaseFactors(qf, f.d, lambdaNm);
   const s = airyCombine(i12.rs, i12.ts, i23.rs, i23.ts, e1, e2);
   const p = airyCombine(i12.rp, i12.tp, i23.rp, i23.tp, e1, e2);
   return { rs: s.r, rp: p.r, ts: s.t, tp: p.t };
@@ -200,8 +209,7 @@ function airyAmplitudesRaw(f: CheckedFilm, cosThetaI: number, lambdaNm: number):
 /** Power from amplitudes: R = |r|², T_s = Re(N_s cosθ_s)/(n₀cosθ₀)|t_s|², T_p with N_s* (fresnel.ts). */
 function powerRaw(a: FilmAmplitudes, n0: number, ns: Complex, cosThetaI: number): FilmPower {
   const Rs = cAbs2(a.rs), Rp = cAbs2(a.rp);
-  const nSin = n0 * Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI));
-  const qs = nCosTheta(ns, nSin); // N_s cosθ_s
+  const qs = nCosThetaAt(ns, n0, cosThetaI); // N_s cosθ_s
   const cosThetaS = cDiv(qs, ns);
   const den = n0 * cosThetaI;
   let Ts = 0, Tp = 0;
