@@ -1,18 +1,14 @@
 /**
  * The three scenes in headless Chromium: they render with no WebGL or shader error, show what
  * the paper's figures show (bubble hue varies with thickness, the backdrop shows through, the CD
- * has separated colour bands that move with the camera), match their golden images
- * (UPDATE_GOLDEN=1 rewrites test/golden/*.png), reject bad parameters with ParameterError,
+ * has separated colour bands that move with the camera), reject bad parameters with ParameterError,
  * survive a WebGL context loss, and do not grow GPU memory under slider moves.
  */
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
 import type { HarnessSession } from '../../src/node/browser.js';
-import { call, decodePng, encodePng, hsv, pixel, session, type Image } from './helpers.js';
+import { call, decodePng, hsv, pixel, session, type Image } from './helpers.js';
 
-const GOLDEN_DIR = fileURLToPath(new URL('../golden/', import.meta.url));
 let s: HarnessSession;
 before(async () => { s = await session(); });
 after(async () => { await s?.close(); });
@@ -129,35 +125,7 @@ test('compact disc: separated colour bands that move with the camera', async () 
   assert.ok(both / either < 0.5, 'bands move with the view');
 });
 
-for (const scene of ['soap-bubble', 'star-bubble', 'cd']) {
-  test(`golden image: ${scene} (128², bit-stable SwiftShader output)`, async () => {
-    const img = await render({ scene, width: 128, height: 128 });
-    const file = `${GOLDEN_DIR}${scene}.png`;
-    if (process.env.UPDATE_GOLDEN === '1' || !existsSync(file)) {
-      assert.ok(process.env.UPDATE_GOLDEN === '1', `golden ${file} missing: run with UPDATE_GOLDEN=1 to create it`);
-      mkdirSync(GOLDEN_DIR, { recursive: true });
-      writeFileSync(file, encodePng(img));
-      return;
-    }
-    const gold = decodePng(readFileSync(file).toString('base64'));
-    assert.equal(gold.width, img.width);
-    let maxDiff = 0, off = 0;
-    for (let i = 0; i < img.data.length; i++) {
-      const d = Math.abs(img.data[i] - gold.data[i]);
-      if (d > maxDiff) maxDiff = d;
-      if (d > 2) off++;
-    }
-    console.log(`# ${scene} vs golden: max channel diff ${maxDiff}, ${off} channels off by > 2`);
-    // bit-identical is expected on one machine; a few values of slack for another CPU's SwiftShader
-    assert.ok(off <= img.data.length * 0.001, `${off} channel values differ by more than 2`);
-  });
-}
-
-test('render is deterministic: the same request twice gives the same pixels', async () => {
-  const a = await render({ scene: 'cd', width: 64, height: 64, params: { shading: 'per-vertex' } });
-  const b = await render({ scene: 'cd', width: 64, height: 64, params: { shading: 'per-vertex' } });
-  assert.deepEqual(a.data, b.data);
-});
+// Golden images of every scene and the determinism check across two browser launches: golden.test.ts.
 
 test('bad material parameters throw ParameterError naming the parameter; valid extremes give no NaN', async () => {
   for (const [params, name] of [[{ nFilm: -1 }, 'nFilm'], [{ waves: 0 }, 'waves'], [{ waves: 2.5 }, 'waves'], [{ thicknessScale: Number.NaN }, 'thicknessScale'], [{ illuminant: 'D50' }, 'illuminant'], [{ shading: 'per-face' }, 'shading'], [{ opacity: 2 }, 'opacity']] as const) {

@@ -29,7 +29,18 @@ test('both stages assemble: every include resolved, each file once', () => {
     const src = assembleShaderFrom(stage, LIB);
     assert.doesNotMatch(src, /#include\s+"/, `${stage}: no unresolved include`);
     assert.equal(src.match(/^void componentTexels\(/gm)?.length ?? 0, 1, `${stage}: componentTexels defined once`);
-    assert.match(src, /#include <tonemapping_fragment>|void main/, 'three.js includes left alone');
+    // three.js chunk includes (#include <name>) pass through untouched: exactly those of the
+    // files the stage reaches, each as often as written there
+    const reach = (f: string, seen = new Set<string>()): Set<string> => {
+      if (seen.has(f)) return seen;
+      seen.add(f);
+      for (const m of LIB[f].matchAll(/#include\s+"([^"]+)"/g)) reach(m[1], seen);
+      return seen;
+    };
+    const chunks = (t: string) => [...t.matchAll(/#include\s+<(\w+)>/g)].map((m) => m[1]).sort();
+    const expected = [...reach(stage)].flatMap((f) => chunks(LIB[f])).sort();
+    assert.deepEqual(chunks(src), expected, `${stage}: three.js includes left alone`);
+    if (stage === 'structural.frag.glsl') assert.ok(expected.includes('tonemapping_fragment') && expected.includes('colorspace_fragment'), 'the fragment stage has its three.js chunks');
   }
   const frag = assembleShaderFrom('structural.frag.glsl', LIB);
   assert.match(frag, /#include <colorspace_fragment>/);

@@ -60,11 +60,21 @@ test('viewer: physical amplitudes, the exact light path, the D65 | F11 split vie
   await page.waitForFunction(() => /^soap-bubble/.test(document.getElementById('status')?.textContent ?? ''));
   await select('amplitudes (films, multilayers)', 'fresnel');
   await select('light path', 'exact');
+  // the status reports both choices only once they are applied (it read "paper path, amplitudes paper" before)
+  await page.waitForFunction(() => /^soap-bubble.*\(exact path\), amplitudes fresnel/.test(document.getElementById('status')?.textContent ?? ''));
   const split = await idOf('split: D65 | F11');
   assert.ok(split, 'panel has the split-view toggle');
+  // the split view changes the picture (left half D65, right half F11, instead of light A everywhere);
+  // the scene does not animate, so two shots before the click agree
+  await page.waitForTimeout(1000);
+  const before1 = await page.locator('canvas').first().screenshot();
+  await page.waitForTimeout(500);
+  const before2 = await page.locator('canvas').first().screenshot();
+  assert.ok(before1.equals(before2), 'the picture is still before the click');
   await page.check(`input[aria-labelledby="${split}"]`);
   await page.waitForTimeout(1500);
-  await page.waitForFunction(() => /exact|fresnel|soap-bubble/.test(document.getElementById('status')?.textContent ?? ''));
+  const afterSplit = await page.locator('canvas').first().screenshot();
+  assert.ok(!afterSplit.equals(before2), 'the split view changes the picture');
   for (const scene of ['morpho-wing', 'holographic-foil', 'oil-slick', 'dvd']) {
     await select('scene', scene);
     await page.waitForFunction((n) => (document.getElementById('status')?.textContent ?? '').startsWith(n), scene);
