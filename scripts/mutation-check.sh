@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# Mutation check: breaks one thing at a time in the physics core, runs the Node test suite
-# (unit and CLI tests: test/*.test.ts, test/unit/*.test.ts, test/cli/*.test.ts; the CLI ones
-# run the compiled dist/, rebuilt with tsc after each mutation), records which tests fail, and
+# Mutation check: breaks one thing at a time in the physics core, runs the Node unit tests of
+# the core (TESTS below; override with MUTATION_TESTS="…"), records which tests fail, and
 # restores the file. A mutation no test catches is reported as SURVIVED.
-# Run: bash scripts/mutation-check.sh            (about 2–4 minutes per mutation on 2 cores)
-# Browser tests are not run (too slow for four rounds); the mutated files are core files the
-# browser tests also build their textures from.
+# Run: bash scripts/mutation-check.sh            (a minute or two per mutation on 2 free cores)
+# Not run: the CLI tests (they spawn the compiled dist/, which would need a rebuild per
+# mutation) and the browser tests (too slow for four rounds); the mutated files are core files
+# the browser tests also build their textures and CPU references from.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 OUT=${OUT:-/tmp/mutation-check}
@@ -18,20 +18,21 @@ MUTATIONS=(
   "grating-sign|src/core/grating.ts|s/return pitchNm \* (Math.sin(thetaIRad) + Math.sin(thetaORad));/return pitchNm * (Math.sin(thetaIRad) - Math.sin(thetaORad));/"
 )
 shopt -s nullglob
-TESTS=(test/*.test.ts test/unit/*.test.ts test/cli/*.test.ts)
+if [ -n "${MUTATION_TESTS:-}" ]; then read -r -a TESTS <<<"$MUTATION_TESTS"; else
+  TESTS=(test/physics.test.ts test/colorimetry.test.ts test/colour-difference.test.ts test/fresnel.test.ts test/multilayer.test.ts
+    test/combined.test.ts test/dispersion.test.ts test/textures.test.ts test/reflectance-prefilter.test.ts test/fresnel-texture.test.ts
+    test/light-spectrum-error.test.ts test/unit/edge-cases.test.ts test/unit/metal-data.test.ts); fi
 status=0
 for m in "${MUTATIONS[@]}"; do
   IFS='|' read -r name file expr <<<"$m"
   cp "$file" "$OUT/$name.orig"
   sed -i "$expr" "$file"
   if cmp -s "$file" "$OUT/$name.orig"; then echo "$name: the sed expression did not apply to $file"; status=1; continue; fi
-  npx tsc -p tsconfig.json >/dev/null 2>&1
   node --import tsx --test --test-concurrency=1 --test-reporter=tap "${TESTS[@]}" >"$OUT/$name.tap" 2>&1
   cp "$OUT/$name.orig" "$file"
   failed=$(grep -E '^\s*not ok' "$OUT/$name.tap" | grep -v ' - /' | sed -E 's/^\s*not ok [0-9]+ - //' | sort -u)
   n=$(printf '%s\n' "$failed" | grep -c . || true)
-  if [ "$n" -eq 0 ]; then echo "$name: SURVIVED (no test failed)"; status=1; else echo "$name: caught by $n tests:"; printf '  - %s\n' "$failed"; fi
+  if [ "$n" -eq 0 ]; then echo "$name: SURVIVED (no test failed)"; status=1; else echo "$name: caught by $n tests:"; printf '%s\n' "$failed" | sed 's/^/  - /'; fi
 done
-npx tsc -p tsconfig.json >/dev/null 2>&1   # dist/ back to the unmutated sources
-git diff --quiet -- src || { echo "warning: src differs from git after the run"; status=1; }
+git diff --quiet -- src/core || { echo "warning: src differs from git after the run"; status=1; }
 exit $status

@@ -6,6 +6,7 @@ import * as harness from '../render/harness.js';
 import { runAliasing, runBench, runStructureBench } from '../render/bench.js';
 import * as pageExtras from '../render/three-iridescence-readback.js';
 import * as gltfPage from '../render/gltf-harness.js';
+import * as leaks from '../render/leak-harness.js';
 
-const api = { ...harness, ...pageExtras, ...gltfPage, runBench, runStructureBench, runAliasing, ready: true };
+const api = { ...harness, ...pageExtras, ...gltfPage, ...leaks, runBench, runStructureBench, runAliasing, ready: true };
 (window as unknown as { structuralColor: typeof api }).structuralColor = api;
