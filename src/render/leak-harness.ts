@@ -6,7 +6,7 @@
  * GPU objects are really created (three.js uploads lazily) and must really be released.
  */
 import * as THREE from 'three';
-import { memoryInfo, render, renderContext, type RenderRequest, type RenderResult } from './harness.js';
+import { getScene, memoryInfo, render, renderContext, type RenderRequest, type RenderResult } from './harness.js';
 import { SCENES, SCENE_NAMES, placeCamera, type SceneName, type SceneParams, type StructuralScene } from './scenes/index.js';
 import { createThinFilmMaterial } from './structures.js';
 import { checkGlError } from './environment.js';
@@ -46,7 +46,7 @@ export function materialChurn(count: number): ChurnResult {
   const mesh = new THREE.Mesh<THREE.BufferGeometry, THREE.Material>(geometry, placeholder);
   scene.add(mesh);
   const step = (i: number) => {
-    const m = createThinFilmMaterial({ thicknessMap: null, envMap: null, nFilm: 1.2 + (i % 10) * 0.05, waves: 1 + (i % 4) });
+    const m = createThinFilmMaterial({ thicknessMap: null, envMap: null, nFilm: 1.2 + (i % 10) * 0.02, waves: 1 + (i % 4) });
     mesh.material = m;
     c.renderer.render(scene, camera);
     mesh.material = placeholder;
@@ -129,10 +129,9 @@ export function sliderChurn(count: number, sceneName: SceneName = 'soap-bubble')
 }
 
 /**
- * Loses the WebGL context, changes parameters that rebuild textures while it is lost (the
- * builds and their uploads happen against a lost context; three.js skips the frames), changes
- * them back, restores the context, and renders `req` again: the frame must match the one
- * rendered before the loss.
+ * Loses the WebGL context, changes parameters that rebuild textures while it is lost (new
+ * textures are built while no upload is possible), changes them back, restores the context,
+ * and renders `req` again: the frame must match the one rendered before the loss.
  */
 export async function loseDuringTextureBuild(req: RenderRequest, changed: Partial<SceneParams>): Promise<{ before: RenderResult; after: RenderResult }> {
   const before = render(req);
@@ -142,12 +141,19 @@ export async function loseDuringTextureBuild(req: RenderRequest, changed: Partia
   const canvas = c.renderer.domElement;
   const lost = new Promise<void>((res) => canvas.addEventListener('webglcontextlost', () => res(), { once: true }));
   ext.loseContext();
-  await lost;
-  render({ ...req, params: { ...(req.params ?? {}), ...changed } });
-  render(req);
+  await within(lost, 'webglcontextlost');
+  // the scene's own setParams: the frame functions would poll gl.getError, which a lost context answers forever
+  const scene = getScene(req.scene);
+  scene.setParams({ ...scene.defaults, ...(req.params ?? {}), ...changed });
+  scene.setParams({ ...scene.defaults, ...(req.params ?? {}) });
   await new Promise((res) => setTimeout(res, 50));
   const restored = new Promise<void>((res) => canvas.addEventListener('webglcontextrestored', () => setTimeout(res, 0), { once: true }));
   ext.restoreContext();
-  await restored;
+  await within(restored, 'webglcontextrestored');
   return { before, after: render(req) };
+}
+
+/** p, or an error naming the event after 15 s (a test must fail, not hang). */
+function within<T>(p: Promise<T>, what: string): Promise<T> {
+  return Promise.race([p, new Promise<T>((_r, reject) => setTimeout(() => reject(new Error(`${what} did not arrive within 15 s`)), 15000))]);
 }
