@@ -28,7 +28,7 @@ function worst(name: string, list: number[]): number {
   return max;
 }
 
-test('flat patch, lookup path: matches the CPU model within ΔE2000 1 over thickness × angle (E light)', async () => {
+test('flat patch, lookup path: matches the CPU model within ΔE2000 0.02 over thickness × angle (E light; measured 0.007)', async () => {
   const cases = sweep({ mode: 'lookup', nFilm: 1.33, waves: 2, illuminant: 'E' });
   const res = await call<{ rgb: number[][]; errors: string[] }>(s, 'renderPatch', cases);
   assert.deepEqual(res.errors, []);
@@ -38,20 +38,20 @@ test('flat patch, lookup path: matches the CPU model within ΔE2000 1 over thick
     assert.ok(gpu.every(Number.isFinite), `finite pixels at ${JSON.stringify(c)}`);
     return deltaE(gpu, cpuFilmRGB(c.thicknessNm, c.thetaDeg, 1.33, 2, 'E'));
   });
-  assert.ok(worst('lookup vs CPU', des) < 1);
+  assert.ok(worst('lookup vs CPU', des) < 0.02);
 });
 
-test('flat patch, more waves and another index: lookup path still within ΔE2000 1', async () => {
+test('flat patch, more waves and another index: lookup path still within ΔE2000 0.02 (measured 0.007)', async () => {
   const cases = sweep({ mode: 'lookup', nFilm: 1.5, waves: 5, illuminant: 'E' }).filter((_c, i) => i % 2 === 0);
   const res = await call<{ rgb: number[][]; errors: string[] }>(s, 'renderPatch', cases);
   const des = cases.map((c, i) => {
     const cos = Math.cos((c.thetaDeg * Math.PI) / 180);
     return deltaE(res.rgb[i].map((v) => v / cos), cpuFilmRGB(c.thicknessNm, c.thetaDeg, 1.5, 5, 'E'));
   });
-  assert.ok(worst('lookup vs CPU (n 1.5, m 5)', des) < 1);
+  assert.ok(worst('lookup vs CPU (n 1.5, m 5)', des) < 0.02);
 });
 
-test('spectral reference mode on the 1 nm grid reproduces the CPU model under D65 (ΔE2000 < 1)', async () => {
+test('spectral reference mode on the 1 nm grid reproduces the CPU model under D65 (ΔE2000 < 0.04; measured 0.013)', async () => {
   const cases = sweep({ mode: 'spectral', spectralSamples: 471, nFilm: 1.33, waves: 2, illuminant: 'D65' });
   const res = await call<{ rgb: number[][]; errors: string[] }>(s, 'renderPatch', cases);
   assert.deepEqual(res.errors, []);
@@ -59,16 +59,16 @@ test('spectral reference mode on the 1 nm grid reproduces the CPU model under D6
     const cos = Math.cos((c.thetaDeg * Math.PI) / 180);
     return deltaE(res.rgb[i].map((v) => v / cos), cpuFilmRGB(c.thicknessNm, c.thetaDeg, 1.33, 2, 'D65'), 'D65');
   });
-  assert.ok(worst('spectral-471 vs CPU (D65)', des) < 1);
+  assert.ok(worst('spectral-471 vs CPU (D65)', des) < 0.04);
 });
 
-test('lookup path matches the 81-wavelength spectral reference mode within ΔE2000 1', async () => {
+test('lookup path matches the 81-wavelength spectral reference mode within ΔE2000 0.1 (measured 0.042)', async () => {
   const a = sweep({ mode: 'lookup', nFilm: 1.33, waves: 2, illuminant: 'E' });
   const b = sweep({ mode: 'spectral', spectralSamples: 81, nFilm: 1.33, waves: 2, illuminant: 'E' });
   const ra = await call<{ rgb: number[][] }>(s, 'renderPatch', a);
   const rb = await call<{ rgb: number[][] }>(s, 'renderPatch', b);
   const des = a.map((_c, i) => deltaE(ra.rgb[i], rb.rgb[i]));
-  assert.ok(worst('lookup vs spectral-81', des) < 1);
+  assert.ok(worst('lookup vs spectral-81', des) < 0.1);
 });
 
 test('the light spectrum changes the colour (D65 vs A differ by more than ΔE2000 5 on white-ish films)', async () => {
@@ -93,10 +93,12 @@ test('per-vertex OPD agrees with per-pixel on the finely tessellated bubble', as
   }
   console.log(`# per-vertex vs per-pixel: ΔE2000 mean ${(des.reduce((x, y) => x + y, 0) / des.length).toFixed(3)}, p99 ${percentile(des, 99).toFixed(3)}, max ${Math.max(...des).toFixed(3)}; ${differ} pixels differ`);
   assert.ok(differ > 0, 'the two modes are different code paths');
-  assert.ok(percentile(des, 99) < 1);
+  // measured: p99 0.179, mean 0.015 (the max, ~10, is at silhouette pixels where the two interpolations see different geometry)
+  assert.ok(percentile(des, 99) < 0.5);
+  assert.ok(des.reduce((x, y) => x + y, 0) / des.length < 0.04);
 });
 
-test('flat patch, compact disc (two gratings × sinc²): lookup path matches the CPU model within ΔE2000 1', async () => {
+test('flat patch, compact disc (two gratings × sinc²): lookup path matches the CPU model within ΔE2000 0.15 (measured 0.049)', async () => {
   // directions around the first diffraction orders of the 1600 nm tracks (along ±y) and the
   // pits (along x), at several azimuths; CPU: the paper's RGB product of the two gratings'
   // colours (m = 12 and 3) times eq. 12 at 550 nm, slit 3000 nm, times N·L.
@@ -123,5 +125,5 @@ test('flat patch, compact disc (two gratings × sinc²): lookup path matches the
   });
   console.log(`# CD patch: ${bright} of ${cases.length} cases bright (G > 0.05)`);
   assert.ok(bright >= 10, `the sweep hits diffraction colours (${bright} bright cases)`);
-  assert.ok(worst('CD lookup vs CPU', des) < 1);
+  assert.ok(worst('CD lookup vs CPU', des) < 0.15);
 });
