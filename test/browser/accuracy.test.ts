@@ -93,7 +93,7 @@ test('per-vertex OPD agrees with per-pixel on the finely tessellated bubble', as
   }
   console.log(`# per-vertex vs per-pixel: ΔE2000 mean ${(des.reduce((x, y) => x + y, 0) / des.length).toFixed(3)}, p99 ${percentile(des, 99).toFixed(3)}, max ${Math.max(...des).toFixed(3)}; ${differ} pixels differ`);
   assert.ok(differ > 0, 'the two modes are different code paths');
-  // measured: p99 0.179, mean 0.015 (the max, ~10, is at silhouette pixels where the two interpolations see different geometry)
+  // measured: p99 0.179, mean 0.015, max 9.96 at a few pixels (bounded here by p99 and the mean)
   assert.ok(percentile(des, 99) < 0.5);
   assert.ok(des.reduce((x, y) => x + y, 0) / des.length < 0.04);
 });
