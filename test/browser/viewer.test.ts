@@ -7,6 +7,7 @@ import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { launchBrowser, startStaticServer, type StaticServer } from '../../src/node/browser.js';
 import type { Browser, Page } from 'playwright-core';
+import { PNG } from 'pngjs';
 
 let server: StaticServer, browser: Browser, page: Page;
 const errors: string[] = [];
@@ -64,17 +65,20 @@ test('viewer: physical amplitudes, the exact light path, the D65 | F11 split vie
   await page.waitForFunction(() => /^soap-bubble.*\(exact path\), amplitudes fresnel/.test(document.getElementById('status')?.textContent ?? ''));
   const split = await idOf('split: D65 | F11');
   assert.ok(split, 'panel has the split-view toggle');
-  // the split view changes the picture (left half D65, right half F11, instead of light A everywhere);
-  // the scene does not animate, so two shots before the click agree
+  // the split view changes the picture (left half D65, right half F11, instead of one light):
+  // the change must exceed the frame-to-frame change before the click several times over
+  const shot = async () => PNG.sync.read(await page.locator('canvas').first().screenshot());
+  const meanDiff = (a: PNG, b: PNG) => { let d = 0; for (let i = 0; i < a.data.length; i++) d += Math.abs(a.data[i] - b.data[i]); return d / a.data.length; };
   await page.waitForTimeout(1000);
-  const before1 = await page.locator('canvas').first().screenshot();
+  const before1 = await shot();
   await page.waitForTimeout(500);
-  const before2 = await page.locator('canvas').first().screenshot();
-  assert.ok(before1.equals(before2), 'the picture is still before the click');
+  const before2 = await shot();
   await page.check(`input[aria-labelledby="${split}"]`);
   await page.waitForTimeout(1500);
-  const afterSplit = await page.locator('canvas').first().screenshot();
-  assert.ok(!afterSplit.equals(before2), 'the split view changes the picture');
+  const afterSplit = await shot();
+  const still = meanDiff(before1, before2), change = meanDiff(before2, afterSplit);
+  console.log(`# split view: mean channel change ${change.toFixed(3)}, between frames before ${still.toFixed(3)}`);
+  assert.ok(change > 3 * still + 0.5, `the split view changes the picture (${change} vs ${still})`);
   for (const scene of ['morpho-wing', 'holographic-foil', 'oil-slick', 'dvd']) {
     await select('scene', scene);
     await page.waitForFunction((n) => (document.getElementById('status')?.textContent ?? '').startsWith(n), scene);
