@@ -1,5 +1,5 @@
 /**
- * Golden images of all eleven scenes (128², test/golden/<scene>.png) and determinism across
+ * Golden images of every scene (SCENE_NAMES) (128², test/golden/<scene>.png) and determinism across
  * two browser launches. SwiftShader's output is bit-identical from run to run on one machine;
  * the comparison allows 0.1 % of channel values to differ by more than 2 (another CPU's
  * SwiftShader). To regenerate after an intended change of the pictures:
@@ -13,8 +13,7 @@ import { fileURLToPath } from 'node:url';
 import type { HarnessSession } from '../../src/apps/node/browser.js';
 import { call, decodePng, encodePng, session, type Image } from './helpers.js';
 
-/** src/render/scenes/common.ts SCENE_NAMES (that module needs the bundler, so the list is repeated; the first test checks it against the source). */
-const SCENE_NAMES = ['soap-bubble', 'star-bubble', 'cd', 'dvd', 'bluray', 'morpho-wing', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodised-titanium', 'holographic-foil'] as const;
+import { SCENE_NAMES } from '../../src/apps/harness/protocol.js';
 const GOLDEN_DIR = fileURLToPath(new URL('../golden/', import.meta.url));
 let s: HarnessSession;
 before(async () => { s = await session(); });
@@ -26,12 +25,6 @@ async function render(on: HarnessSession, req: Record<string, unknown>): Promise
   assert.deepEqual(on.pageErrors, [], 'no page error');
   return decodePng(r.pngBase64);
 }
-
-test('the golden set covers every scene', () => {
-  const src = readFileSync(new URL('../../src/render/scenes/common.ts', import.meta.url), 'utf8');
-  const listed = /export const SCENE_NAMES = \[([^\]]+)\]/.exec(src)![1].match(/'([\w-]+)'/g)!.map((q) => q.slice(1, -1));
-  assert.deepEqual(listed, [...SCENE_NAMES]);
-});
 
 for (const scene of SCENE_NAMES) {
   test(`golden image: ${scene} (128²)`, async () => {

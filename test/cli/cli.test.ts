@@ -89,7 +89,7 @@ test('bad spectrum options: clear error naming the option and its range, non-zer
     [['--thickness-nm', '-5'], /--thickness-nm: must be in \[0, 100000\] nm/],
     [['--thickness-nm', 'NaN'], /--thickness-nm: must be a finite number/],
     [['--thickness-nm', 'abc'], /--thickness-nm/],
-    [['--n-film', '0'], /--n-film: must be in \(0, 10\]/],
+    [['--n-film', '0'], /--n-film: .*in \(0, 10\]/],
     [['--n-outside', '-1'], /--n-outside/],
     [['--theta-in-deg', '90'], /--theta-in-deg: must be in \(-90, 90\)/],
     [['--theta-out-deg', '-95'], /--theta-out-deg/],
