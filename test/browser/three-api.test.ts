@@ -1,0 +1,45 @@
+/**
+ * three.js conventions of StructuralColorMaterial, rendered: a THREE.Texture works as the
+ * global map (float and 8-bit DataTextures against the same values as TextureData), and
+ * clone() / copy() give the source's picture, stay independent of it, and dispose() frees what
+ * they allocated.
+ */
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import type { HarnessSession } from '../../src/apps/node/browser.js';
+import { call, session } from './helpers.js';
+
+let s: HarnessSession;
+before(async () => { s = await session(); });
+after(async () => { await s?.close(); });
+
+const maxDiff = (a: number[], b: number[]) => a.reduce((m, v, i) => Math.max(m, Math.abs(v - b[i])), 0);
+const meanDiff = (a: number[], b: number[]) => a.reduce((m, v, i) => m + Math.abs(v - b[i]), 0) / a.length;
+
+test('a THREE.Texture as the global map gives the picture of the same values as TextureData', async () => {
+  const r = await call(s, 'compareTextureMaps');
+  assert.deepEqual(r.errors, []);
+  assert.deepEqual(s.pageErrors, []);
+  const byMap = meanDiff(r.asData, r.uniform);
+  const float = maxDiff(r.asData, r.asFloatTexture);
+  const bytes = meanDiff(r.asData, r.asByteTexture);
+  console.log(`# map vs no map: mean |Δ| ${byMap.toFixed(4)}; float texture: max |Δ| ${float}; 8-bit texture: mean |Δ| ${bytes.toFixed(5)}`);
+  assert.ok(byMap > 0.01, `the map changes the picture (mean |Δ| ${byMap})`);
+  assert.equal(float, 0, 'a float DataTexture of the same texels renders the same');
+  // 8-bit quantisation of thickness (1/255 of 840 nm ≈ 3 nm): small against what the map itself does
+  assert.ok(bytes < byMap / 20, `8-bit texture: mean |Δ| ${bytes} against the map's ${byMap}`);
+});
+
+test('clone() and copy() reproduce the source, stay independent of it, and dispose() frees their textures', async () => {
+  const r = await call(s, 'compareClones');
+  assert.deepEqual(r.errors, []);
+  assert.equal(r.isStructural, true, 'the clone is a StructuralColorMaterial with the source\'s light path and light');
+  assert.equal(maxDiff(r.source, r.clone), 0, 'clone() draws the source');
+  assert.equal(maxDiff(r.source, r.copied), 0, 'copy() draws the source');
+  const vsFresh = meanDiff(r.source, r.fresh);
+  assert.ok(vsFresh > 0.01, `the source differs from a default material (mean |Δ| ${vsFresh}), so the equalities above could fail`);
+  assert.equal(maxDiff(r.clone, r.cloneAfterSourceChange), 0, 'changing the source after clone() leaves the clone as it was');
+  console.log(`# textures: ${r.texturesBefore} before the clone, ${r.texturesWithClone} with it, ${r.texturesAfterDispose} after dispose()`);
+  assert.ok(r.texturesWithClone > r.texturesBefore, 'the clone uploads its own textures');
+  assert.equal(r.texturesAfterDispose, r.texturesBefore, 'dispose() frees what the clones allocated');
+});
