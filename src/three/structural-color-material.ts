@@ -80,66 +80,72 @@ export interface StructuralColorMaterialOptions {
    * image; read once on the CPU for the OPD range check). @default null (factor 1)
    */
   globalMap?: TextureData | THREE.Texture | null;
-  /** A fixed reflectance texture (then lightPath must be 'paper'); default: reflectanceSource. */
+  /** A fixed reflectance texture (then lightPath must be 'paper'). @default undefined (reflectanceSource is used) */
   reflectance?: TextureData;
-  /** Reflectance textures per light spectrum (default: the paper's R(Δ, m), cached per light). */
+  /** Reflectance textures per light spectrum. @default the paper's R(Δ, m), cached per light */
   reflectanceSource?: ReflectanceSource;
   /** The amplitude model the reflectance texture holds: 'paper' (rows m) or 'physical' (rows cosθi ∈ [0, 1]). @default 'paper' */
   amplitudes?: AmplitudeModel;
-  /** 'paper' (default) or 'exact', see LightPath. */
+  /** How the light's spectrum enters: 'paper' (texture under E × light RGB) or 'exact' (a texture per light). @default 'paper' */
   lightPath?: LightPath;
-  /**
-   * Footprint filtering of the reflectance lookup along Δ (anti-aliasing;
-   * default true): the mean of R over the pixel's Δ range from the running-integral texture.
-   */
+  /** Anti-aliasing: the mean of R over the pixel's Δ footprint, from the running-integral texture. @default true */
   filterOpd?: boolean;
   /**
-   * Transmission pass (default false): the material outputs the colour of the light passing
-   * straight through (its reflectance texture then holds 1 − R) and multiplies what is behind
-   * by it (custom blending dst × src); see createTransmissionPass.
+   * Transmission pass: the material outputs the colour of the light passing straight through
+   * (its reflectance texture then holds 1 − R) and multiplies what is behind by it (custom
+   * blending dst × src); see createPhysicalFilmTransmissionMaterial. @default false
    */
   transmissionPass?: boolean;
+  /** The single-slit highlight (paper eq. 12), or null. @default null */
   intensity?: IntensitySpec | null;
-  /** Light spectrum: E | D65 | A | F11 | blackbody:<K> (default E). */
+  /** Light spectrum: E | D65 | A | F11 | blackbody:<K>, K in [500, 100000]. @default 'E' */
   illuminant?: string;
+  /** 'per-pixel' OPD, or 'per-vertex' with the OPD interpolated (the paper's). @default 'per-pixel' */
   shading?: ShadingMode;
+  /** 'lookup' (the reflectance texture) or 'spectral' (R(λ) integrated per pixel; paper amplitudes only). @default 'lookup' */
   mode?: ColourMode;
-  /** Wavelengths of the spectral reference, 2 … 471 (default 81 = 380–780 nm every 5 nm). */
+  /** Wavelengths of the spectral reference, integer [2, 471]. @default 81 (380–780 nm every 5 nm) */
   spectralSamples?: number;
+  /** The environment (a PMREM cube texture), not owned by the material. @default null */
   envMap?: THREE.Texture | null;
+  /** Scale of the environment reflection, [0, 100]. @default 1 */
   envIntensity?: number;
+  /** Scale of the lights' reflection, [0, 100]. @default 1 */
   strength?: number;
-  /** Light lobe exponent (0 = N·L). */
+  /** Light lobe: 0 = N·L, n > 0 = normalised Blinn-Phong exponent, [0, 10000]. @default 0 */
   shininess?: number;
+  /** Opacity, [0, 1] (premultiplied: what is behind shows through scaled by 1 − opacity). @default 1 */
   opacity?: number;
+  /** three.js's transparent flag. @default false */
   transparent?: boolean;
+  /** three.js's side. @default THREE.FrontSide */
   side?: THREE.Side;
   /**
    * Lights use the mirror direction's OPD (one lookup per pixel instead of one per light): an
-   * approximation for mirror-like structures with a narrow light lobe (films). Default false.
+   * approximation for mirror-like structures with a narrow light lobe (films). @default false
    */
   mirrorLights?: boolean;
-  /** Skip the gamut step and output raw linear sRGB (for float read-back tests). */
+  /** Skip the gamut step and output raw linear sRGB (float read-back). @default false */
   unclipped?: boolean;
   /**
-   * Crystal domains (default false): the global texture's G and B channels are the components
-   * along the surface frame (T, B) of a tilted structure normal (e.g. an opal domain's lattice
-   * planes, core opal.ts), which replaces the surface normal for every lookup, light lobe and
-   * mirror direction. Needs a globalMap and per-pixel shading (a define: DOMAIN_TILT).
+   * Crystal domains: the global texture's G and B channels are the components along the surface
+   * frame (T, B) of a tilted structure normal (e.g. an opal domain's lattice planes, core
+   * opal.ts), which replaces the surface normal for every lookup, light lobe and mirror
+   * direction. Needs a globalMap and per-pixel shading (a define: DOMAIN_TILT). @default false
    */
   domainTilt?: boolean;
   /**
-   * Where the structure's direction U (the tangent) comes from: 'tangent' (default: the geometry's
+   * Where the structure's direction U (the tangent) comes from: 'tangent' (the geometry's
    * tangent attribute), 'circular' (around structureCentre about structureAxis, object space: a
    * disc on a plain CircleGeometry or RingGeometry) or 'uv' (the uv frame rotated by
-   * structureRotation; per-pixel shading only).
+   * structureRotation; per-pixel shading only). @default 'tangent'
    */
   structureDirection?: 'tangent' | 'circular' | 'uv';
-  /** 'circular': the centre, object space (default the origin). */
+  /** 'circular': the centre, object space. @default (0, 0, 0) */
   structureCentre?: THREE.Vector3;
-  /** 'circular': the axis, object space (default +z, the axis of CircleGeometry and RingGeometry). */
+  /** 'circular': the axis, object space (the axis of CircleGeometry and RingGeometry). @default (0, 0, 1) */
   structureAxis?: THREE.Vector3;
-  /** 'uv': rotation of U from the uv tangent, rad, counter-clockwise, [−2π, 2π] (default 0). */
+  /** 'uv': rotation of U from the uv tangent, rad, counter-clockwise, [−2π, 2π]. @default 0 */
   structureRotation?: number;
 }
 
