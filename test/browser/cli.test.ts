@@ -151,7 +151,7 @@ test('render --gltf draws an asset\'s KHR_materials_iridescence film with our ma
     [['--gltf', file, '--scene', 'cd'], '--scene'],
     [['--gltf', file, '--thickness-map', 'swirl'], '--thickness-map'],
     [['--gltf', file, '--amplitudes', 'paper'], '--amplitudes'],
-    [['--gltf', junk], '--gltf: is not a glTF asset'],
+    [['--gltf', junk], '--gltf: "[^"]*junk.glb": file is not a glTF asset'],
     [['--gltf', join(dir, 'missing.glb')], '--gltf'],
     [['--gltf', join(dir, 'model.obj')], '--gltf'],
   ] as const) {
