@@ -38,3 +38,4 @@ test('a field the structure or model does not use is refused, naming the field',
   refuses({ structure: 'opal', amplitudes: 'physical' }, 'amplitudes');
   refuses({ structure: 'thin-film', thicknessNm: -1 }, 'thicknessNm');
 });
+

@@ -10,7 +10,7 @@ import { ParameterError } from '../../core/index.js';
 import { decodeGreyscalePng, type GreyscaleImage } from '../../core/index.js';
 import { thicknessMapFromGrey, type ThicknessMapOptions } from '../../core/index.js';
 import type { TextureData } from '../../core/index.js';
-import { UsageError } from '../cli/errors.js';
+import { UsageError } from './usage-error.js';
 
 /** Largest PNG file read, bytes (a 4096² 16-bit RGBA image stored uncompressed is 134 MB). */
 export const PNG_FILE_MAX_BYTES = 256 * 1024 * 1024;
