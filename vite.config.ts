@@ -19,6 +19,10 @@ export default defineConfig({
     emptyOutDir: true,
     target: 'es2022',
     chunkSizeWarningLimit: 4000,
-    rollupOptions: { input: { viewer: resolve(root, 'viewer/index.html'), harness: resolve(root, 'harness/index.html') } },
+    rollupOptions: {
+      input: { viewer: resolve(root, 'viewer/index.html'), harness: resolve(root, 'harness/index.html') },
+      // named so that the package ships the harness and what it shares, not the viewer
+      output: { entryFileNames: 'assets/[name]-[hash].js', chunkFileNames: 'assets/shared-[hash].js' },
+    },
   },
 });

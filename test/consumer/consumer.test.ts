@@ -65,7 +65,7 @@ test('the tarball ships dist/, bin/, README, LICENSE and types, and no sources, 
   }
   for (const f of list) assert.ok(!/^package\/(src|test|examples|scripts|docs)\//.test(f), `no ${f}`);
   const kib = statSync(tarball).size / 1024;
-  assert.ok(kib < 1500, `tarball ${kib.toFixed(0)} KiB`);
+  assert.ok(kib < 1100, `tarball ${kib.toFixed(0)} KiB (measured 527)`);
   const pkg = JSON.parse(readFileSync(join(app, 'node_modules', 'structural-color', 'package.json'), 'utf8'));
   assert.ok(pkg.peerDependencies.three, 'three is a peer dependency');
   assert.equal(pkg.dependencies.three, undefined);
