@@ -3,7 +3,7 @@
 // grid (checked against the converged integral at the largest accepted thickness).
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { airyFilmAmplitudes, airyFilmPower, airyFilmSpectra } from '../../src/core/optics/thin-film-airy.js';
+import { airyFilmAmplitudes, airyFilmPower, airyFilmSpectra, rouardStackAmplitudes, rouardStackPower } from '../../src/core/optics/thin-film-airy.js';
 import { multilayerAmplitudes, multilayerPower, multilayerSpectra } from '../../src/core/optics/multilayer.js';
 import { ParameterError } from '../../src/core/errors.js';
 import { spectrumToXYZ } from '../../src/core/colour/colorimetry.js';
@@ -55,6 +55,27 @@ test('transfer matrices at the exact critical angle of a layer or of the substra
       assert.ok(Number.isFinite(at[k]) && Math.abs(at[k] - (lo[k] + hi[k]) / 2) < 2e-6, `${k}: ${at[k]} vs ${lo[k]}, ${hi[k]}`);
     }
   }
+});
+
+test("Rouard's method at the exact critical angle of a layer: finite, the limit of its neighbours, the transfer matrices' value", () => {
+  const c = cosDeg(THETA_C_DEG);
+  const stacks = [[{ n: 1.0, thicknessNm: 100 }], [{ n: 1.0, thicknessNm: 100 }, { n: 1.3, thicknessNm: 80 }, { n: 1.0, thicknessNm: 60 }]];
+  for (const layers of stacks) {
+    for (const lambda of [400, 550, 700]) {
+      const at = rouardStackPower(1.5, layers, 1.5, c, lambda);
+      const lo = rouardStackPower(1.5, layers, 1.5, cosDeg(THETA_C_DEG - 6e-6), lambda), hi = rouardStackPower(1.5, layers, 1.5, cosDeg(THETA_C_DEG + 6e-6), lambda);
+      for (const k of ['Rs', 'Rp', 'Ts', 'Tp'] as const) {
+        assert.ok(Number.isFinite(at[k]) && Math.abs(at[k] - (lo[k] + hi[k]) / 2) < 2e-6, `${k} at ${lambda}: ${at[k]} vs ${lo[k]}, ${hi[k]}`);
+      }
+      const a = rouardStackAmplitudes(1.5, layers, 1.5, c, lambda), m = multilayerAmplitudes({ nOutside: 1.5, layers, nSubstrate: 1.5 }, c, lambda);
+      for (const k of ['rs', 'rp', 'ts', 'tp'] as const) {
+        assert.ok(Math.hypot(a[k].re - m[k].re, a[k].im - m[k].im) < 1e-6, `${k}: ${JSON.stringify(a[k])} vs ${JSON.stringify(m[k])}`);
+      }
+    }
+  }
+  // at the substrate's critical angle under a lossless layer: total reflection
+  const sub = rouardStackPower(1.5, [{ n: 1.2, thicknessNm: 50 }], 1.0, c, 550);
+  assert.ok(Math.abs(sub.R - 1) < 1e-8 && sub.T < 1e-7, JSON.stringify(sub));
 });
 
 test('total internal reflection is found at every interface, the exact critical angle included', () => {

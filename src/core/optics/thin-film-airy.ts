@@ -317,7 +317,8 @@ export interface RouardLayer {
  * each layer's Airy sum replaces the interface below it by one effective interface. Layers are
  * listed from the outside medium down. This is a code path independent of the transfer-matrix
  * method of multilayer.ts (same physics, different algebra), used to cross-check it. Inputs are
- * validated: n0 real (0, 10], indices n + iκ, thicknesses [0, FILM_THICKNESS_MAX_NM] nm.
+ * validated: n0 real (0, 10], indices n + iκ, thicknesses [0, FILM_THICKNESS_MAX_NM] nm. At a
+ * medium's exact critical angle the result is the limit (q clamped by clampAdmittanceQ).
  */
 export function rouardStackAmplitudes(nOutside: number, layers: readonly RouardLayer[], nSubstrate: IndexOrMaterial, cosThetaI: number, lambdaNm: number): FilmAmplitudes {
   const n0 = checkIndex('nOutside', nOutside);
@@ -334,13 +335,18 @@ export function rouardStackAmplitudes(nOutside: number, layers: readonly RouardL
   const nSin = n0 * Math.sqrt(Math.max(0, 1 - c * c));
   // Effective coefficients of everything below medium j, starting with the substrate interface.
   const media: Complex[] = [{ re: n0, im: 0 }, ...checked.map((x) => x.n), ns];
+  // q = N cosθ of each medium, without cancellation (nCosThetaAt) and clamped to
+  // ADMITTANCE_Q_MIN: at a medium's exact critical angle q = 0, the p coefficients divide by
+  // zero and a layer's Airy quotient is 0/0; R is analytic in q², so the clamped q gives the
+  // limit there (to about 1e-7: the quotient's terms cancel to the clamped size, 1e-9).
+  const q = media.map((n) => clampAdmittanceQ(nCosThetaAt(n, n0, c)));
   const last = media.length - 1;
-  const bottom = interfaceAmplitudes(media[last - 1], media[last], nSin);
+  const bottom = interfaceAmplitudes(media[last - 1], media[last], nSin, q[last - 1], q[last]);
   let rs = bottom.rs, rp = bottom.rp, ts = bottom.ts, tp = bottom.tp;
   for (let j = checked.length - 1; j >= 0; j--) {
     // Layer j sits between media[j] (above) and the effective interface below it.
-    const top = interfaceAmplitudes(media[j], media[j + 1], nSin);
-    const { e1, e2 } = phaseFactors(nCosTheta(checked[j].n, nSin), checked[j].d, l);
+    const top = interfaceAmplitudes(media[j], media[j + 1], nSin, q[j], q[j + 1]);
+    const { e1, e2 } = phaseFactors(q[j + 1], checked[j].d, l);
     const s = airyCombine(top.rs, top.ts, rs, ts, e1, e2);
     const p = airyCombine(top.rp, top.tp, rp, tp, e1, e2);
     rs = s.r; ts = s.t; rp = p.r; tp = p.t;
