@@ -30,17 +30,9 @@ import { gratingOpd } from '../src/core/optics/grating.js';
 import { spectrumToXYZ } from '../src/core/colour/colorimetry.js';
 import { computeSpectrum } from '../src/apps/cli/spectrum.js';
 
-/** mulberry32: a 32-bit seeded PRNG, uniform in [0, 1). */
-export function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+import { mulberry32 } from '../src/apps/mulberry32.js';
+/** mulberry32: a 32-bit seeded PRNG, uniform in [0, 1) (src/apps/mulberry32.ts, shared with the page's material fuzzer). */
+export { mulberry32 };
 
 type Rng = () => number;
 interface Drawn { value: unknown; valid: boolean }

@@ -15,8 +15,8 @@
  * The geometry's tangent is the structure's direction U (gratings: U runs across the grooves).
  */
 import {
-  buildCombinedTexture, buildGratingOpdTables, buildThinFilmOpdTables, checkChoice, checkNumber, equalWavePeriod, indexAtReference, material,
-  AMPLITUDE_MODELS, MAX_REPEAT, type AmplitudeModel, type CombinedTextureOptions, type DispersiveIndex, type IndexOrMaterial, type MultilayerStack, type TextureData,
+  buildCombinedTexture, buildGratingOpdTables, buildThinFilmOpdTables, checkChoice, checkInteger, checkNumber, equalWavePeriod, indexAtReference, material,
+  AMPLITUDE_MODELS, COLOUR_MODES, DEFAULT_MAX_WAVES, MAX_REPEAT, type AmplitudeModel, type CombinedTextureOptions, type DispersiveIndex, type IndexOrMaterial, type MultilayerStack, type TextureData,
 } from '../core/index.js';
 import { StructuralColorMaterial, type StructuralColorMaterialOptions } from './structural-color-material.js';
 import { createPhysicalFilmMaterial, createPhysicalMultilayerMaterial, MULTILAYER_SCALE_MAX, physicalThicknessMap } from './physical-structures.js';
@@ -157,7 +157,7 @@ export const BRAGG_STACK: MultilayerStack = {
 export interface MultilayerPresetOptions extends PresetMaterialOptions {
   /** 'physical' (transfer-matrix table R(s, cosθi)) or 'paper' (m = periods equal waves of one period's OPD). @default 'physical' */
   amplitudes?: AmplitudeModel;
-  /** Periods of the stack, integer [1, MAX_REPEAT]; the preset's own count by default. */
+  /** Periods of the stack, integer [1, MAX_REPEAT] in the physical model, [1, 32] in the paper's (its m); the preset's own count by default. */
   periods?: number;
   /** Multiplier of every layer thickness, (0, MULTILAYER_SCALE_MAX] in the physical model, (0, 50] in the paper's. @default 1 */
   thicknessScale?: number;
@@ -172,14 +172,15 @@ export interface MultilayerPresetOptions extends PresetMaterialOptions {
  */
 export function createMultilayerPresetMaterial(stack: MultilayerStack, o: MultilayerPresetOptions = {}): StructuralColorMaterial {
   const amplitudes = checkChoice('amplitudes', o.amplitudes ?? 'physical', AMPLITUDE_MODELS);
-  const periods = o.periods ?? stack.repeat;
+  const periods = checkInteger('periods', o.periods ?? stack.repeat, 1, MAX_REPEAT);
   const scale = o.thicknessScale ?? 1;
+  // checked in both models: an option of the other model is ignored, but never a bad value
+  if (o.mode !== undefined) checkChoice('mode', o.mode, COLOUR_MODES);
   if (amplitudes === 'physical') {
-    checkNumber('periods', periods, { min: 1, max: MAX_REPEAT });
     return createPhysicalMultilayerMaterial({ ...passThrough(o), stack: { ...stack, repeat: periods }, thicknessScale: checkNumber('thicknessScale', scale, { min: 0, max: MULTILAYER_SCALE_MAX, minExclusive: true }) });
   }
   const per = equalWavePeriod(stack.layers as readonly { n: number; thicknessNm: number }[]);
-  checkNumber('periods', periods, { min: 1, max: MAX_REPEAT });
+  checkInteger('periods', periods, 1, DEFAULT_MAX_WAVES); // m = periods rows of the paper reflectance texture
   return new StructuralColorMaterial({
     ...passThrough(o), mode: o.mode,
     components: [{ tables: buildThinFilmOpdTables(per.nEffective), scaleNm: per.periodNm * checkNumber('thicknessScale', scale, { min: 0, max: 50, minExclusive: true }), axis: 'tangent', waves: periods as number, useGlobalMap: false }],
@@ -226,7 +227,7 @@ export interface SubstrateFilmPresetOptions extends PresetMaterialOptions {
   thicknessMap?: TextureData | null;
   /** Multiplier of the thickness range, (0, 50]. @default 1 */
   thicknessScale?: number;
-  /** Paper model only: interfering waves m, integer [1, 64]. @default 2 */
+  /** Paper model only: interfering waves m, integer [1, 32] (the paper reflectance texture's rows). @default 2 */
   waves?: number;
   /** Paper model only: 'lookup' or 'spectral'. */
   mode?: StructuralColorMaterialOptions['mode'];
@@ -236,6 +237,9 @@ export interface SubstrateFilmPresetOptions extends PresetMaterialOptions {
 export function createSubstrateFilmMaterial(f: SubstrateFilm, o: SubstrateFilmPresetOptions = {}): StructuralColorMaterial {
   const amplitudes = checkChoice('amplitudes', o.amplitudes ?? 'physical', AMPLITUDE_MODELS);
   const scale = checkNumber('thicknessScale', o.thicknessScale ?? 1, { min: 0, max: 50, minExclusive: true });
+  // checked in both models: an option of the other model is ignored, but never a bad value
+  if (o.waves !== undefined) checkInteger('waves', o.waves, 1, DEFAULT_MAX_WAVES);
+  if (o.mode !== undefined) checkChoice('mode', o.mode, COLOUR_MODES);
   const map = o.thicknessMap ?? null;
   if (amplitudes === 'physical') {
     return createPhysicalFilmMaterial({

@@ -112,7 +112,9 @@ export interface StructuralColorMaterialOptions {
   /** Light lobe exponent (0 = N·L). */
   shininess?: number;
   opacity?: number;
+  /** Blended with what is behind (three.js's Material.transparent), true or false. @default false */
   transparent?: boolean;
+  /** THREE.FrontSide, BackSide or DoubleSide. @default THREE.FrontSide */
   side?: THREE.Side;
   /**
    * Lights use the mirror direction's OPD (one lookup per pixel instead of one per light): an
@@ -147,6 +149,12 @@ export interface StructuralColorMaterialOptions {
 export const COLOR_MATERIAL_DIRECTIONS = ['tangent', 'circular', 'uv'] as const;
 
 const MAX_SCALE_NM = 100000;
+/** three.js's sides a material accepts (option `side`). */
+const MATERIAL_SIDES: readonly THREE.Side[] = [THREE.FrontSide, THREE.BackSide, THREE.DoubleSide];
+function checkSide(v: unknown): THREE.Side {
+  if (!MATERIAL_SIDES.includes(v as THREE.Side)) throw new ParameterError('side', `must be THREE.FrontSide (0), BackSide (1) or DoubleSide (2), got ${String(v)}`);
+  return v as THREE.Side;
+}
 
 /** A component with its tables as the core's TextureData; ParameterError on bad values. */
 interface CheckedComponent extends StructureComponent { tables: MicroOpdTables }
@@ -297,7 +305,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     this.defines = { NUM_COMPONENTS: this._components.length, SPECTRAL_SAMPLES: this._spectralSamples };
     this._unclipped = o.unclipped === true;
     if (this._unclipped) this.defines.UNCLIPPED_OUTPUT = '';
-    this.transparent = o.transparent ?? false;
+    this.transparent = o.transparent === undefined ? false : checkBoolean('transparent', o.transparent);
     this.premultipliedAlpha = true;
     if (this._transmission) {
       // what is behind × the transmitted colour (src factor 0, dst factor src colour); alpha kept
@@ -310,7 +318,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
       this.blendDstAlpha = THREE.OneFactor;
       this.depthWrite = false;
     }
-    this.side = o.side ?? THREE.FrontSide;
+    this.side = checkSide(o.side ?? THREE.FrontSide);
     this.strength = o.strength ?? 1;
     this.envIntensity = o.envIntensity ?? 1;
     this.shininess = o.shininess ?? 0;

@@ -14,7 +14,8 @@ import * as opalPage from './opal-harness.js';
 import * as texturePage from './texture-harness.js';
 import * as livingPage from './living-harness.js';
 import * as leaks from './leak-harness.js';
+import { materialFuzz } from './material-fuzz.js';
 import { runPbrBench } from './bench-pbr.js';
 
-const api = { ...harness, ...pageExtras, ...gltfPage, ...pbrPage, ...opalPage, ...texturePage, ...livingPage, ...leaks, runBench, runPbrBench, runStructureBench, runAliasing, runClientBench, runSliderBench, profileLightChange, profileFilmChange, startupProfile, ready: true };
+const api = { ...harness, ...pageExtras, ...gltfPage, ...pbrPage, ...opalPage, ...texturePage, ...livingPage, ...leaks, materialFuzz, runBench, runPbrBench, runStructureBench, runAliasing, runClientBench, runSliderBench, profileLightChange, profileFilmChange, startupProfile, ready: true };
 (window as unknown as { structuralColor: typeof api }).structuralColor = api;
