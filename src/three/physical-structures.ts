@@ -146,7 +146,7 @@ export function setPhysicalFilmThickness(materials: StructuralColorMaterial[], m
 
 /** The material's own options a physical multilayer passes through unchanged (see StructuralColorMaterialOptions). */
 type PhysicalMultilayerMaterialOptions = Pick<StructuralColorMaterialOptions,
-  'envMap' | 'envIntensity' | 'strength' | 'shininess' | 'side' | 'shading' | 'mirrorLights' | 'unclipped'>;
+  'envMap' | 'envIntensity' | 'strength' | 'shininess' | 'opacity' | 'transparent' | 'side' | 'shading' | 'mirrorLights' | 'unclipped'>;
 
 export interface PhysicalMultilayerOptions extends PhysicalMultilayerMaterialOptions {
   /** The stack: one period of layers, repeat, substrate, outside medium (see core multilayer.ts). */
@@ -196,6 +196,6 @@ export function createPhysicalMultilayerMaterial(o: PhysicalMultilayerOptions): 
     lightPath: o.lightPath ?? 'exact',
     illuminant: o.illuminant ?? 'D65',
     shading: o.shading, envMap: o.envMap, envIntensity: o.envIntensity, strength: o.strength, shininess: o.shininess,
-    side: o.side, mirrorLights: o.mirrorLights, unclipped: o.unclipped,
+    opacity: o.opacity, transparent: o.transparent, side: o.side, mirrorLights: o.mirrorLights, unclipped: o.unclipped,
   });
 }

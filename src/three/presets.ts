@@ -80,8 +80,11 @@ export interface CombinedMaterialOptions extends PresetMaterialOptions {
  * R(Δg, cosθe) built per light (~1 s each; cached when cacheKey is given). The tangent runs
  * across the grooves.
  */
+/** Largest coherent groove count of the combined presets (their documented range). */
+export const COMBINED_WAVES_MAX = 64;
+
 export function createCombinedMaterial(o: CombinedMaterialOptions): StructuralColorMaterial {
-  const waves = o.waves ?? 1;
+  const waves = checkInteger('waves', o.waves ?? 1, 1, COMBINED_WAVES_MAX);
   const build = (illuminant: string) => buildCombinedTexture({ waves, element: o.element, illuminant });
   return new StructuralColorMaterial({
     ...passThrough(o),
@@ -108,7 +111,7 @@ export interface MorphoWingOptions extends PresetMaterialOptions {
  * The tangent runs across the ridges.
  */
 export function createMorphoWingMaterial(o: MorphoWingOptions = {}): StructuralColorMaterial {
-  return createCombinedMaterial({ ...o, element: { kind: 'multilayer', stack: MORPHO_STACK }, waves: o.ridgeWaves ?? 1, pitchNm: o.ridgePitchNm ?? MORPHO_RIDGE_PITCH_NM, cacheKey: 'morpho' });
+  return createCombinedMaterial({ ...o, element: { kind: 'multilayer', stack: MORPHO_STACK }, waves: checkInteger('ridgeWaves', o.ridgeWaves ?? 1, 1, COMBINED_WAVES_MAX), pitchNm: o.ridgePitchNm ?? MORPHO_RIDGE_PITCH_NM, cacheKey: 'morpho' });
 }
 
 // ── Holographic foil ────────────────────────────────────────────────────────────────────────
@@ -136,7 +139,7 @@ export function createHolographicFoilMaterial(o: HolographicFoilOptions = {}): S
   const lacquerNm = checkNumber('lacquerThicknessNm', o.lacquerThicknessNm ?? FOIL_LACQUER.thicknessNm, { min: 0, max: 100000, unit: 'nm' });
   return createCombinedMaterial({
     ...o, element: { kind: 'film', film: { nFilm: FOIL_LACQUER.nFilm, nSubstrate: material('aluminium'), thicknessNm: lacquerNm } },
-    waves: o.grooveWaves ?? FOIL_GRATING_WAVES, pitchNm: o.pitchNm ?? FOIL_PITCH_NM, cacheKey: `foil|${lacquerNm}`,
+    waves: checkInteger('grooveWaves', o.grooveWaves ?? FOIL_GRATING_WAVES, 1, COMBINED_WAVES_MAX), pitchNm: o.pitchNm ?? FOIL_PITCH_NM, cacheKey: `foil|${lacquerNm}`,
   });
 }
 

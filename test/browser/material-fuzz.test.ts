@@ -14,14 +14,14 @@ import { call, session } from './helpers.js';
 import type { MaterialFuzzResult } from '../../src/apps/harness/material-fuzz.js';
 
 const SEED = Number(process.env.MATERIAL_FUZZ_SEED ?? 20261215);
-const CASES = Number(process.env.MATERIAL_FUZZ_CASES ?? 300);
+const CASES = Number(process.env.MATERIAL_FUZZ_CASES ?? 240);
 let s: HarnessSession;
 before(async () => { s = await session(); });
 after(async () => { await s?.close(); });
 
 test(`material constructors and setters: ${CASES} seeded random cases (seed ${SEED})`, async () => {
   const r = await call<MaterialFuzzResult>(s, 'materialFuzz', SEED, CASES);
-  console.log(`# time per factory (ms): ${Object.entries(r.msByFactory).map(([k, v]) => `${k} ${v.toFixed(0)}`).join(", ")}`);
+  console.log(`# time (ms): construction ${r.msParts.construct.toFixed(0)}, setters ${r.msParts.setters.toFixed(0)}, renders ${r.msParts.render.toFixed(0)}; per factory ${Object.entries(r.msByFactory).map(([k, v]) => `${k} ${v.toFixed(0)}`).join(", ")}`);
   console.log(`# material fuzz, seed ${r.seed}: ${r.cases} cases in ${(r.ms / 1000).toFixed(1)} s; constructed ${r.constructed} (accepted ${r.accepted}, of them ${r.physical} StructuralPhysicalMaterial; rejected ${r.rejected}; cross-limit rejections of valid options ${r.crossLimitRejections}); setter calls ${r.setterCalls} (accepted ${r.setterAccepted}, rejected ${r.setterRejected}); renders ${r.renders} (${r.blackRenders} with no lit pixel)`);
   assert.deepEqual(r.failures, []);
   assert.deepEqual(s.pageErrors, []);

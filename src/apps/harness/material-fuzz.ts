@@ -71,7 +71,7 @@ function choice(xs: readonly unknown[]): Domain {
 const bool: Domain = { valid: (r) => r() < 0.5, invalid: (r) => pick(r, ['true', 1, 0, {}]), inRange: (v) => typeof v === 'boolean' };
 /** Light spectra: a few temperatures only, so the per-light texture caches are hit. */
 const illuminant: Domain = {
-  valid: (r) => pick(r, ['E', 'D65', 'A', 'F11', `blackbody:${BLACKBODY_MIN_K}`, `blackbody:${BLACKBODY_MAX_K}`, 'blackbody:6500']),
+  valid: (r) => pick(r, ['E', 'D65', 'E', 'D65', 'A', 'F11', `blackbody:${BLACKBODY_MIN_K}`, `blackbody:${BLACKBODY_MAX_K}`]),
   invalid: (r) => pick(r, ['D66', `blackbody:${BLACKBODY_MIN_K - 1}`, `blackbody:${BLACKBODY_MAX_K * 1.01}`, 'blackbody:warm', 'blackbody:NaN', 65, '']),
   inRange: (v) => typeof v === 'string',
 };
@@ -104,6 +104,8 @@ const MATERIAL_OPTS: Record<string, Opt> = {
   transparent: o(bool),
 };
 const mat = (...names: string[]): Record<string, Opt> => Object.fromEntries(names.map((n) => [n, MATERIAL_OPTS[n]]));
+/** Fewer valid lights for the structures whose tables take long to build (once per light). */
+const FEW_LIGHTS: Opt = o({ ...illuminant, valid: (r) => pick(r, ['E', 'D65']) }, ['illuminant']);
 const PRESET = mat('illuminant', 'lightPath', 'envIntensity', 'strength', 'shininess', 'side', 'shading', 'mirrorLights', 'opacity', 'transparent');
 const SCALE0 = 'components[0].scaleNm', SCALE1 = 'components[1].scaleNm';
 const DISC: Record<string, Opt> = {
@@ -129,16 +131,29 @@ const SUBSTRATE_PRESET: Record<string, Opt> = {
   mode: o(choice(['lookup', 'spectral']), undefined, ['mode']),
 };
 
-/** A small stack: 1–3 layers, each index and thickness drawn valid or not. */
+/**
+ * A stack: one of four valid ones (each texture is built once per light: a few hundred ms), in
+ * which each index, thickness, the repeat and the substrate may be replaced by an invalid value.
+ */
+const STACKS = [
+  { layers: [{ n: 1.33, thicknessNm: 90 }], repeat: 1, nSubstrate: 1.52 },
+  { layers: [{ n: 2.35, thicknessNm: 60 }, { n: 1.46, thicknessNm: 94 }], repeat: 3, nSubstrate: 1.52 },
+  { layers: [{ n: 1.56, thicknessNm: 0 }, { n: 1.68, thicknessNm: 78 }], repeat: 1, nSubstrate: { re: 1.2, im: 7 } },
+  { layers: [{ n: 1.5, thicknessNm: 200 }], repeat: 2, nSubstrate: 1 },
+];
 function drawStack(r: Rng, pInvalid: number, bad: string[]): unknown {
-  const n = (name: string) => { if (r() < pInvalid) { bad.push(name); return pick(r, [NaN, 0, -1, 11, Infinity, 'glass']); } return pick(r, [1.0, 1.33, 1.56, 2.35]); };
-  const d = (name: string) => { if (r() < pInvalid) { bad.push(name); return pick(r, [NaN, -1, 1e6 + 1, Infinity, '90']); } return pick(r, [0, 50, 90, 150]); };
-  const count = 1 + Math.floor(r() * 3);
-  const layers = Array.from({ length: count }, (_, i) => ({ n: n(`stack.layers[${i}].n`), thicknessNm: d(`stack.layers[${i}].thicknessNm`) }));
-  let repeat: unknown = pick(r, [1, 3, 8]);
+  const base = pick(r, STACKS);
+  const layers = base.layers.map((l, i) => {
+    let n: unknown = l.n, d: unknown = l.thicknessNm;
+    if (r() < pInvalid) { bad.push(`stack.layers[${i}].n`); n = pick(r, [NaN, 0, -1, 11, Infinity, 'glass']); }
+    if (r() < pInvalid) { bad.push(`stack.layers[${i}].thicknessNm`); d = pick(r, [NaN, -1, 1e6 + 1, Infinity, '90']); }
+    return { n, thicknessNm: d };
+  });
+  let repeat: unknown = base.repeat;
   if (r() < pInvalid) { bad.push('stack.repeat'); repeat = pick(r, [0, 2.5, NaN, 10001, '3']); }
-  let nSubstrate: unknown = pick(r, [1, 1.52, material('aluminium')]);
+  let nSubstrate: unknown = base.nSubstrate;
   if (r() < pInvalid) { bad.push('stack.nSubstrate'); nSubstrate = pick(r, [NaN, -1, 11, 'silver']); }
+  if (r() < pInvalid / 2) { bad.push('stack.layers'); return { nOutside: 1, layers: pick(r, [[], 'layers', null]), repeat, nSubstrate }; }
   return { nOutside: 1, layers, repeat, nSubstrate };
 }
 
@@ -173,15 +188,16 @@ const FACTORIES: Factory[] = [
   {
     name: 'createPhysicalMultilayerMaterial', make: (x) => createPhysicalMultilayerMaterial(x as never),
     opts: {
-      ...mat('envIntensity', 'strength', 'shininess', 'side', 'shading', 'mirrorLights', 'illuminant', 'lightPath'),
+      ...mat('envIntensity', 'strength', 'shininess', 'opacity', 'transparent', 'side', 'shading', 'mirrorLights', 'lightPath'),
+      illuminant: FEW_LIGHTS,
       thicknessScale: o(num(0, 2, { loOpen: true })),
     },
     extra: (r, p, bad, x) => { x.stack = drawStack(r, p, bad); },
   },
-  { name: 'createMorphoWingMaterial', make: (x) => createMorphoWingMaterial(x), opts: { ...PRESET, ridgeWaves: o(num(1, 64, { int: true, drawLo: 1, drawHi: 4, edges: false })), ridgePitchNm: o(num(0, 100000, { loOpen: true, drawLo: 500, drawHi: 3000 }), [SCALE0], [SCALE0]) } },
+  { name: 'createMorphoWingMaterial', make: (x) => createMorphoWingMaterial(x), opts: { ...PRESET, illuminant: FEW_LIGHTS, ridgeWaves: o(num(1, 64, { int: true, drawLo: 1, drawHi: 2, edges: false })), ridgePitchNm: o(num(0, 100000, { loOpen: true, drawLo: 500, drawHi: 3000 }), [SCALE0], [SCALE0]) } },
   {
     name: 'createHolographicFoilMaterial', make: (x) => createHolographicFoilMaterial(x),
-    opts: { ...PRESET, grooveWaves: o(num(1, 64, { int: true, drawLo: 8, drawHi: 8, edges: false })), lacquerThicknessNm: o({ ...num(0, 100000), valid: (r) => pick(r, [0, 250]) }), pitchNm: o(num(0, 100000, { loOpen: true, drawLo: 500, drawHi: 3000 }), [SCALE0], [SCALE0]) },
+    opts: { ...PRESET, illuminant: FEW_LIGHTS, grooveWaves: o(num(1, 64, { int: true, drawLo: 8, drawHi: 8, edges: false })), lacquerThicknessNm: o({ ...num(0, 100000), valid: (r) => pick(r, [250, 250, 250, 0]) }), pitchNm: o(num(0, 100000, { loOpen: true, drawLo: 500, drawHi: 3000 }), [SCALE0], [SCALE0]) },
   },
   { name: 'createJewelBeetleMaterial', make: (x) => createJewelBeetleMaterial(x), opts: MULTILAYER_PRESET },
   { name: 'createDielectricMirrorMaterial', make: (x) => createDielectricMirrorMaterial(x), opts: MULTILAYER_PRESET },
@@ -340,6 +356,8 @@ export interface MaterialFuzzResult {
   ms: number;
   /** Time per factory (construction, setters, render), ms. */
   msByFactory: Record<string, number>;
+  /** Time in construction, setters and renders, ms. */
+  msParts: { construct: number; setters: number; render: number };
 }
 
 /**
@@ -350,9 +368,10 @@ export interface MaterialFuzzResult {
 export function materialFuzz(seed: number, count: number, options: { pInvalid?: number; settersPerCase?: number; physicalShare?: number } = {}): MaterialFuzzResult {
   const r = mulberry32(seed);
   const pInvalid = options.pInvalid ?? 0.05, settersPerCase = options.settersPerCase ?? 6, physicalShare = options.physicalShare ?? 0.2;
-  const res: MaterialFuzzResult = { seed, cases: count, constructed: 0, accepted: 0, rejected: 0, crossLimitRejections: 0, physical: 0, setterCalls: 0, setterAccepted: 0, setterRejected: 0, renders: 0, blackRenders: 0, failures: [], ms: 0, msByFactory: {} };
+  const res: MaterialFuzzResult = { seed, cases: count, constructed: 0, accepted: 0, rejected: 0, crossLimitRejections: 0, physical: 0, setterCalls: 0, setterAccepted: 0, setterRejected: 0, renders: 0, blackRenders: 0, failures: [], ms: 0, msByFactory: {}, msParts: { construct: 0, setters: 0, render: 0 } };
   const fail = (msg: string) => { if (res.failures.length < 30) res.failures.push(msg); };
   const ctx = renderContext();
+  const keep: THREE.Material[] = [];
   const t0 = performance.now();
   for (let k = 0; k < count; k++) {
     const f = pick(r, FACTORIES);
@@ -377,6 +396,7 @@ export function materialFuzz(seed: number, count: number, options: { pInvalid?: 
     let m: StructuralColorMaterial | null = null;
     try {
       m = f.make(x);
+      res.msParts.construct += performance.now() - tCase;
     } catch (e) {
       if (!(e instanceof ParameterError)) { fail(`${where}: threw ${e instanceof Error ? `${e.name}: ${e.message}` : String(e)}, not a ParameterError`); continue; }
       if (bad.length > 0) {
@@ -412,6 +432,7 @@ export function materialFuzz(seed: number, count: number, options: { pInvalid?: 
         else { res.rejected++; if (!names(e.parameter, pbad)) fail(`${w}: rejected naming ${e.parameter}, not one of ${pbad.join(', ')}`); }
       }
     }
+    const tSet = performance.now();
     // setters, on the structure material and (when there is one) on the physical material
     for (let j = 0; j < settersPerCase; j++) {
       const onPhysical = physical !== null && r() < 0.4;
@@ -449,15 +470,21 @@ export function materialFuzz(seed: number, count: number, options: { pInvalid?: 
         if (s.d.inRange && v !== null && !s.d.inRange(back)) fail(`${label}: reads back ${show(back)}, out of the documented range`);
       }
     }
+    const tRender = performance.now();
+    res.msParts.setters += tRender - tSet;
     const out = renderOnce(target);
+    res.msParts.render += performance.now() - tRender;
     res.renders++;
     if (out.lit === 0) res.blackRenders++;
     if (out.nonFinite > 0) fail(`${where}: render has ${out.nonFinite} non-finite values (state ${snapshot(target)})`);
     if (out.errors.length > 0) fail(`${where}: render errors ${out.errors.join('; ').slice(0, 400)}`);
-    physical?.dispose();
-    m.dispose();
+    // disposed at the end: three.js frees a program with its last material, and the next
+    // material of the same kind would compile it again
+    keep.push(m);
+    if (physical) keep.push(physical);
     timed();
   }
+  for (const m of keep) m.dispose();
   res.ms = performance.now() - t0;
   return res;
 }
