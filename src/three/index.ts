@@ -64,6 +64,11 @@ export {
   type GltfIridescenceOptions, type GltfIridescenceResult, type IridescentReplacement,
 } from './gltf-iridescence.js';
 
+// ── glTF pre-check: the asset's bytes before GLTFLoader (no URI outside it, sizes, ranges) ──
+export {
+  checkGltfAsset, imageHeaderSize, GLTF_MAX_ACCESSOR_COUNT, GLTF_MAX_TEXTURE_SIDE, GLTF_MAX_TEXTURE_PIXELS, GLTF_MAX_ARRAY, GLTF_SUPPORTED_REQUIRED,
+} from './gltf-check.js';
+
 // ── Rendering helpers ───────────────────────────────────────────────────────────────────────
 export { buildEnvironment, createRenderContext, checkGlError, type RenderContext } from './environment.js';
 

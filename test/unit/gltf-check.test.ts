@@ -3,7 +3,7 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { checkGltfAsset } from '../../src/apps/node/gltf-check.js';
+import { checkGltfAsset } from '../../src/three/gltf-check.js';
 import { ParameterError } from '../../src/core/errors.js';
 import { hostileGltf, okGlbOf, triangleGltf } from './gltf-fixtures.js';
 

@@ -8,7 +8,7 @@
 import type { Command } from 'commander';
 import { readFileSync, writeFileSync, existsSync, statSync } from 'node:fs';
 import { readGreyscalePngFile } from '../node/png.js';
-import { checkGltfAsset } from '../node/gltf-check.js';
+import { checkGltfAsset } from '../../three/index.js';
 import { checkChoice, checkInteger, checkNumber, ParameterError } from '../../core/index.js';
 import { parseIlluminant } from '../../core/index.js';
 import { THICKNESS_MAP_NAMES } from '../../core/index.js';

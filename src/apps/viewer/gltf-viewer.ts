@@ -8,7 +8,7 @@
  */
 import * as THREE from 'three';
 import type { RenderContext } from '../../three/index.js';
-import { loadStructuralGltf, structuresUnder } from '../../three/index.js';
+import { checkGltfAsset, loadStructuralGltf, structuresUnder } from '../../three/index.js';
 import { DEFAULT_PARAMS, type SceneName, type SceneParams, type StructuralScene } from '../scenes/index.js';
 import type { StructuralColorMaterial } from '../../three/index.js';
 
@@ -50,9 +50,15 @@ export function gltfScene(ctx: RenderContext, r: { scene: THREE.Object3D; notes:
   };
 }
 
-/** Reads a File and loads it (errors: GltfIridescenceError / ParameterError naming the problem). */
+/**
+ * Reads a File, checks it (checkGltfAsset: a URI to another file or the network, a truncated
+ * .glb, absurd counts, huge textures or out-of-range extension values are refused before
+ * GLTFLoader sees the bytes, with a ParameterError naming the file and the field) and loads it
+ * (errors: GltfIridescenceError / ParameterError naming the problem).
+ */
 export async function loadGltfFile(ctx: RenderContext, file: File, illuminant?: string): Promise<StructuralScene & { notes: string[] }> {
   const bytes = await file.arrayBuffer();
+  checkGltfAsset(new Uint8Array(bytes), file.name, 'file');
   const r = await loadStructuralGltf(bytes, { illuminant });
   return gltfScene(ctx, r, file.name);
 }

@@ -205,7 +205,8 @@ async function openGltf(file: File): Promise<void> {
     resize();
     status(`${file.name}: ${next.notes.join('; ')}`);
   } catch (e) {
-    status(`${file.name}: ${e instanceof Error ? e.message : String(e)}`, true);
+    const message = e instanceof Error ? e.message : String(e);
+    status(message.includes(file.name) ? message : `${file.name}: ${message}`, true);
   }
 }
 const chooseGltf = installGltfOpener((f) => { void openGltf(f); });

@@ -1,6 +1,7 @@
 /**
- * Node-side check of a glTF 2.0 asset (.glb or self-contained .gltf) before the browser's
- * GLTFLoader sees it (glTF 2.0 specification, Khronos, §4 binary format, §5 properties;
+ * Check of a glTF 2.0 asset (.glb or self-contained .gltf) before three.js's GLTFLoader sees
+ * it, in Node (the CLI's `render --gltf`) and in the browser (the viewer's .glb opener): plain
+ * TypeScript on the bytes, no three.js, no Node API (glTF 2.0 specification, Khronos, §4 binary format, §5 properties;
  * KHR_materials_iridescence). It refuses, with a ParameterError naming the option, the file and
  * the JSON field:
  *  - anything that is not glTF 2.0, a truncated or inconsistent .glb (header length, chunk
@@ -15,11 +16,13 @@
  *    per side or GLTF_MAX_TEXTURE_PIXELS (read from the PNG IHDR / JPEG SOF, before any decode);
  *  - non-finite numbers anywhere (JSON's 1e999 parses to Infinity), extension values outside
  *    their ranges (KHR_materials_iridescence: factor [0, 1], IOR [1, 5], thicknesses
- *    [0, 100000] nm, the ranges src/render/gltf-iridescence.ts applies in the page;
+ *    [0, 100000] nm: GLTF_FILM_IOR_RANGE and GLTF_THICKNESS_MAX_NM of gltf-iridescence.ts, the
+ *    ranges its loader applies;
  *    KHR_materials_ior: 0 or [1, 10]; strengths and factors ≥ 0), and required extensions the
  *    renderer does not support.
  */
-import { ParameterError } from '../../core/index.js';
+import { ParameterError } from '../core/index.js';
+import { GLTF_FILM_IOR_RANGE, GLTF_THICKNESS_MAX_NM } from './gltf-iridescence.js';
 
 /** Largest accessor element count (2^24: 16.8 M vertices or indices per accessor). */
 export const GLTF_MAX_ACCESSOR_COUNT = 1 << 24;
@@ -48,9 +51,18 @@ function dataUriBytes(uri: string, field: string, fail: Fail): Uint8Array | null
   const meta = uri.slice(5, comma), payload = uri.slice(comma + 1);
   if (/;base64$/i.test(meta)) {
     if (!/^[A-Za-z0-9+/]*={0,2}$/.test(payload)) fail(field, 'is a data: URI with invalid base64');
-    return Uint8Array.from(Buffer.from(payload, 'base64'));
+    let binary: string;
+    try { binary = atob(payload); } catch { return fail(field, 'is a data: URI with invalid base64'); }
+    return latin1Bytes(binary);
   }
-  try { return Uint8Array.from(Buffer.from(decodeURIComponent(payload), 'latin1')); } catch { return fail(field, 'is a data: URI with invalid percent-encoding'); }
+  try { return latin1Bytes(decodeURIComponent(payload)); } catch { return fail(field, 'is a data: URI with invalid percent-encoding'); }
+}
+
+/** The low byte of each UTF-16 code unit (what atob returns; latin1 for a percent-decoded payload). */
+function latin1Bytes(text: string): Uint8Array {
+  const b = new Uint8Array(text.length);
+  for (let i = 0; i < text.length; i++) b[i] = text.charCodeAt(i) & 0xff;
+  return b;
 }
 
 /** Width and height from a PNG IHDR or a JPEG SOF marker; null when the bytes are neither. */
@@ -251,9 +263,9 @@ export function checkGltfAsset(bytes: Uint8Array, source: string, parameter = '-
     const ir = ext.KHR_materials_iridescence, irPath = `${at}.extensions.KHR_materials_iridescence`;
     if (ir) {
       range(ir, 'iridescenceFactor', 0, 1, irPath);
-      range(ir, 'iridescenceIor', 1, 5, irPath);
-      range(ir, 'iridescenceThicknessMinimum', 0, 100000, irPath, ' nm');
-      range(ir, 'iridescenceThicknessMaximum', 0, 100000, irPath, ' nm');
+      range(ir, 'iridescenceIor', GLTF_FILM_IOR_RANGE[0], GLTF_FILM_IOR_RANGE[1], irPath);
+      range(ir, 'iridescenceThicknessMinimum', 0, GLTF_THICKNESS_MAX_NM, irPath, ' nm');
+      range(ir, 'iridescenceThicknessMaximum', 0, GLTF_THICKNESS_MAX_NM, irPath, ' nm');
     }
     const ior = ext.KHR_materials_ior?.ior;
     if (ior !== undefined && !(ior === 0 || (typeof ior === 'number' && ior >= 1 && ior <= 10))) fail(`${at}.extensions.KHR_materials_ior.ior`, `must be 0 or in [1, 10], got ${JSON.stringify(ior)}`);
