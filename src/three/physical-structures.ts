@@ -186,7 +186,8 @@ export function physicalMultilayerTexture(stack: MultilayerStack, illuminant: st
  * Throws ParameterError on a bad stack or scale.
  */
 export function createPhysicalMultilayerMaterial(o: PhysicalMultilayerOptions): StructuralColorMaterial {
-  if (!o || !o.stack || !Array.isArray(o.stack.layers)) throw new ParameterError('stack', 'must be a multilayer stack {layers: [{n, thicknessNm}, …], repeat, nSubstrate, nOutside}');
+  if (!o || !o.stack || typeof o.stack !== 'object') throw new ParameterError('stack', 'must be a multilayer stack {layers: [{n, thicknessNm}, …], repeat, nSubstrate, nOutside}');
+  if (!Array.isArray(o.stack.layers)) throw new ParameterError('stack.layers', `must be an array of layers {n, thicknessNm}, got ${String(o.stack.layers)}`);
   const s = checkNumber('thicknessScale', o.thicknessScale ?? 1, { min: 0, max: MULTILAYER_SCALE_MAX, minExclusive: true });
   checkStack(o.stack, 'stack.'); // validates the stack before a material exists (its table is built for the chosen light only)
   return new StructuralColorMaterial({

@@ -42,3 +42,9 @@ test("the presets' whole-number options are refused under their own names", () =
   refuses(() => createOilSlickMaterial({ mode: 'bogus' as never }), 'mode');
   refuses(() => createJewelBeetleMaterial({ mode: 'bogus' as never }), 'mode');
 });
+
+test('a multilayer without a layer array is refused naming stack.layers', () => {
+  refuses(() => createPhysicalMultilayerMaterial({ stack: { layers: null, repeat: 1, nSubstrate: 1.52 } as never }), 'stack.layers');
+  refuses(() => createPhysicalMultilayerMaterial({ stack: { layers: [], repeat: 1, nSubstrate: 1.52 } }), 'stack.layers');
+  refuses(() => createPhysicalMultilayerMaterial({ stack: 'bragg' as never }), 'stack');
+});
