@@ -177,7 +177,7 @@ const FACTORIES: Factory[] = [
     name: 'createPhysicalFilmMaterial', make: (x) => createPhysicalFilmMaterial(x),
     opts: {
       ...mat('envIntensity', 'strength', 'shininess', 'opacity', 'transparent', 'side', 'shading', 'mirrorLights', 'filterOpd', 'illuminant', 'lightPath'),
-      nOutside: o(choice([1, 1.33])),
+      nOutside: o({ ...num(0, 10, { loOpen: true }), valid: (r) => pick(r, [1, 1.33]) }, undefined, ['nFilm']),
       nFilm: o({ ...num(0, 10, { loOpen: true }), valid: (r) => pick(r, [1.33, 1.5, 2.4, 10]) }, undefined, ['nFilm']),
       nSubstrate: o({ valid: (r) => pick(r, [1, 1.52, material('aluminium'), { re: 0.2, im: 3 }]), invalid: (r) => pick(r, [NaN, 0, -1, 11, 'water', { re: 1, im: -1 }]) }),
       thicknessMinNm: o(num(0, 100000, { drawLo: 0, drawHi: 200, edges: false }), undefined, ['thicknessMinNm']),
