@@ -129,7 +129,7 @@ test('viewer: a .glb chosen through the file input is shown and reported; a non-
     if (process.env.SC_GLTF_SHOT) await page.screenshot({ path: process.env.SC_GLTF_SHOT });
     await page.setInputFiles('input[type=file]', { name: 'notes.glb', mimeType: 'model/gltf-binary', buffer: Buffer.from('hello') });
     await page.waitForFunction(() => document.getElementById('status')?.className === 'error', undefined, { timeout: 60_000 });
-    assert.match(await page.textContent('#status') ?? '', /notes\.glb: file: is not a glTF asset/);
+    assert.match(await page.textContent('#status') ?? '', /^file: "notes\.glb": file is not a glTF asset/);
     assert.deepEqual(errors, []);
   } finally {
     await page.close();
