@@ -146,7 +146,7 @@ export function setPhysicalFilmThickness(materials: StructuralColorMaterial[], m
 
 /** The material's own options a physical multilayer passes through unchanged (see StructuralColorMaterialOptions). */
 type PhysicalMultilayerMaterialOptions = Pick<StructuralColorMaterialOptions,
-  'envMap' | 'envIntensity' | 'strength' | 'shininess' | 'side' | 'shading' | 'mirrorLights' | 'unclipped'>;
+  'envMap' | 'envIntensity' | 'strength' | 'shininess' | 'opacity' | 'transparent' | 'side' | 'shading' | 'mirrorLights' | 'unclipped'>;
 
 export interface PhysicalMultilayerOptions extends PhysicalMultilayerMaterialOptions {
   /** The stack: one period of layers, repeat, substrate, outside medium (see core multilayer.ts). */
@@ -186,7 +186,8 @@ export function physicalMultilayerTexture(stack: MultilayerStack, illuminant: st
  * Throws ParameterError on a bad stack or scale.
  */
 export function createPhysicalMultilayerMaterial(o: PhysicalMultilayerOptions): StructuralColorMaterial {
-  if (!o || !o.stack || !Array.isArray(o.stack.layers)) throw new ParameterError('stack', 'must be a multilayer stack {layers: [{n, thicknessNm}, …], repeat, nSubstrate, nOutside}');
+  if (!o || !o.stack || typeof o.stack !== 'object') throw new ParameterError('stack', 'must be a multilayer stack {layers: [{n, thicknessNm}, …], repeat, nSubstrate, nOutside}');
+  if (!Array.isArray(o.stack.layers)) throw new ParameterError('stack.layers', `must be an array of layers {n, thicknessNm}, got ${String(o.stack.layers)}`);
   const s = checkNumber('thicknessScale', o.thicknessScale ?? 1, { min: 0, max: MULTILAYER_SCALE_MAX, minExclusive: true });
   checkStack(o.stack, 'stack.'); // validates the stack before a material exists (its table is built for the chosen light only)
   return new StructuralColorMaterial({
@@ -196,6 +197,6 @@ export function createPhysicalMultilayerMaterial(o: PhysicalMultilayerOptions): 
     lightPath: o.lightPath ?? 'exact',
     illuminant: o.illuminant ?? 'D65',
     shading: o.shading, envMap: o.envMap, envIntensity: o.envIntensity, strength: o.strength, shininess: o.shininess,
-    side: o.side, mirrorLights: o.mirrorLights, unclipped: o.unclipped,
+    opacity: o.opacity, transparent: o.transparent, side: o.side, mirrorLights: o.mirrorLights, unclipped: o.unclipped,
   });
 }

@@ -15,8 +15,8 @@
  * The geometry's tangent is the structure's direction U (gratings: U runs across the grooves).
  */
 import {
-  buildCombinedTexture, buildGratingOpdTables, buildThinFilmOpdTables, checkChoice, checkNumber, equalWavePeriod, indexAtReference, material,
-  AMPLITUDE_MODELS, MAX_REPEAT, type AmplitudeModel, type CombinedTextureOptions, type DispersiveIndex, type IndexOrMaterial, type MultilayerStack, type TextureData,
+  buildCombinedTexture, buildGratingOpdTables, buildThinFilmOpdTables, checkChoice, checkInteger, checkNumber, equalWavePeriod, indexAtReference, material,
+  AMPLITUDE_MODELS, COLOUR_MODES, DEFAULT_MAX_WAVES, MAX_REPEAT, type AmplitudeModel, type CombinedTextureOptions, type DispersiveIndex, type IndexOrMaterial, type MultilayerStack, type TextureData,
 } from '../core/index.js';
 import { StructuralColorMaterial, type StructuralColorMaterialOptions } from './structural-color-material.js';
 import { createPhysicalFilmMaterial, createPhysicalMultilayerMaterial, MULTILAYER_SCALE_MAX, physicalThicknessMap } from './physical-structures.js';
@@ -80,8 +80,11 @@ export interface CombinedMaterialOptions extends PresetMaterialOptions {
  * R(Δg, cosθe) built per light (~1 s each; cached when cacheKey is given). The tangent runs
  * across the grooves.
  */
+/** Largest coherent groove count of the combined presets (their documented range). */
+export const COMBINED_WAVES_MAX = 64;
+
 export function createCombinedMaterial(o: CombinedMaterialOptions): StructuralColorMaterial {
-  const waves = o.waves ?? 1;
+  const waves = checkInteger('waves', o.waves ?? 1, 1, COMBINED_WAVES_MAX);
   const build = (illuminant: string) => buildCombinedTexture({ waves, element: o.element, illuminant });
   return new StructuralColorMaterial({
     ...passThrough(o),
@@ -108,7 +111,7 @@ export interface MorphoWingOptions extends PresetMaterialOptions {
  * The tangent runs across the ridges.
  */
 export function createMorphoWingMaterial(o: MorphoWingOptions = {}): StructuralColorMaterial {
-  return createCombinedMaterial({ ...o, element: { kind: 'multilayer', stack: MORPHO_STACK }, waves: o.ridgeWaves ?? 1, pitchNm: o.ridgePitchNm ?? MORPHO_RIDGE_PITCH_NM, cacheKey: 'morpho' });
+  return createCombinedMaterial({ ...o, element: { kind: 'multilayer', stack: MORPHO_STACK }, waves: checkInteger('ridgeWaves', o.ridgeWaves ?? 1, 1, COMBINED_WAVES_MAX), pitchNm: o.ridgePitchNm ?? MORPHO_RIDGE_PITCH_NM, cacheKey: 'morpho' });
 }
 
 // ── Holographic foil ────────────────────────────────────────────────────────────────────────
@@ -136,7 +139,7 @@ export function createHolographicFoilMaterial(o: HolographicFoilOptions = {}): S
   const lacquerNm = checkNumber('lacquerThicknessNm', o.lacquerThicknessNm ?? FOIL_LACQUER.thicknessNm, { min: 0, max: 100000, unit: 'nm' });
   return createCombinedMaterial({
     ...o, element: { kind: 'film', film: { nFilm: FOIL_LACQUER.nFilm, nSubstrate: material('aluminium'), thicknessNm: lacquerNm } },
-    waves: o.grooveWaves ?? FOIL_GRATING_WAVES, pitchNm: o.pitchNm ?? FOIL_PITCH_NM, cacheKey: `foil|${lacquerNm}`,
+    waves: checkInteger('grooveWaves', o.grooveWaves ?? FOIL_GRATING_WAVES, 1, COMBINED_WAVES_MAX), pitchNm: o.pitchNm ?? FOIL_PITCH_NM, cacheKey: `foil|${lacquerNm}`,
   });
 }
 
@@ -157,7 +160,7 @@ export const BRAGG_STACK: MultilayerStack = {
 export interface MultilayerPresetOptions extends PresetMaterialOptions {
   /** 'physical' (transfer-matrix table R(s, cosθi)) or 'paper' (m = periods equal waves of one period's OPD). @default 'physical' */
   amplitudes?: AmplitudeModel;
-  /** Periods of the stack, integer [1, MAX_REPEAT]; the preset's own count by default. */
+  /** Periods of the stack, integer [1, MAX_REPEAT] in the physical model, [1, 32] in the paper's (its m); the preset's own count by default. */
   periods?: number;
   /** Multiplier of every layer thickness, (0, MULTILAYER_SCALE_MAX] in the physical model, (0, 50] in the paper's. @default 1 */
   thicknessScale?: number;
@@ -172,14 +175,15 @@ export interface MultilayerPresetOptions extends PresetMaterialOptions {
  */
 export function createMultilayerPresetMaterial(stack: MultilayerStack, o: MultilayerPresetOptions = {}): StructuralColorMaterial {
   const amplitudes = checkChoice('amplitudes', o.amplitudes ?? 'physical', AMPLITUDE_MODELS);
-  const periods = o.periods ?? stack.repeat;
+  const periods = checkInteger('periods', o.periods ?? stack.repeat, 1, MAX_REPEAT);
   const scale = o.thicknessScale ?? 1;
+  // checked in both models: an option of the other model is ignored, but never a bad value
+  if (o.mode !== undefined) checkChoice('mode', o.mode, COLOUR_MODES);
   if (amplitudes === 'physical') {
-    checkNumber('periods', periods, { min: 1, max: MAX_REPEAT });
     return createPhysicalMultilayerMaterial({ ...passThrough(o), stack: { ...stack, repeat: periods }, thicknessScale: checkNumber('thicknessScale', scale, { min: 0, max: MULTILAYER_SCALE_MAX, minExclusive: true }) });
   }
   const per = equalWavePeriod(stack.layers as readonly { n: number; thicknessNm: number }[]);
-  checkNumber('periods', periods, { min: 1, max: MAX_REPEAT });
+  checkInteger('periods', periods, 1, DEFAULT_MAX_WAVES); // m = periods rows of the paper reflectance texture
   return new StructuralColorMaterial({
     ...passThrough(o), mode: o.mode,
     components: [{ tables: buildThinFilmOpdTables(per.nEffective), scaleNm: per.periodNm * checkNumber('thicknessScale', scale, { min: 0, max: 50, minExclusive: true }), axis: 'tangent', waves: periods as number, useGlobalMap: false }],
@@ -226,7 +230,7 @@ export interface SubstrateFilmPresetOptions extends PresetMaterialOptions {
   thicknessMap?: TextureData | null;
   /** Multiplier of the thickness range, (0, 50]. @default 1 */
   thicknessScale?: number;
-  /** Paper model only: interfering waves m, integer [1, 64]. @default 2 */
+  /** Paper model only: interfering waves m, integer [1, 32] (the paper reflectance texture's rows). @default 2 */
   waves?: number;
   /** Paper model only: 'lookup' or 'spectral'. */
   mode?: StructuralColorMaterialOptions['mode'];
@@ -236,6 +240,9 @@ export interface SubstrateFilmPresetOptions extends PresetMaterialOptions {
 export function createSubstrateFilmMaterial(f: SubstrateFilm, o: SubstrateFilmPresetOptions = {}): StructuralColorMaterial {
   const amplitudes = checkChoice('amplitudes', o.amplitudes ?? 'physical', AMPLITUDE_MODELS);
   const scale = checkNumber('thicknessScale', o.thicknessScale ?? 1, { min: 0, max: 50, minExclusive: true });
+  // checked in both models: an option of the other model is ignored, but never a bad value
+  if (o.waves !== undefined) checkInteger('waves', o.waves, 1, DEFAULT_MAX_WAVES);
+  if (o.mode !== undefined) checkChoice('mode', o.mode, COLOUR_MODES);
   const map = o.thicknessMap ?? null;
   if (amplitudes === 'physical') {
     return createPhysicalFilmMaterial({
