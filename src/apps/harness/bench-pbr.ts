@@ -11,7 +11,7 @@
  */
 import * as THREE from 'three';
 import { checkInteger } from '../../core/index.js';
-import { getScene, renderContext } from './harness.js';
+import { getScene, renderContext, frameSync } from './harness.js';
 import { createPhysicalFilmMaterial } from '../../three/index.js';
 import type { SceneName } from '../scenes/index.js';
 import type { StructuralColorMaterial } from '../../three/index.js';
@@ -48,9 +48,7 @@ export async function runPbrBench(options: { sizes?: number[]; frames?: number; 
   const warmup = checkInteger('warmup', options.warmup ?? 2, 0, 100);
   const c = renderContext();
   const r = c.renderer;
-  const gl = r.getContext();
-  const px = new Uint8Array(4);
-  const sync = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  const sync = frameSync(r);
 
   const scene = new THREE.Scene();
   scene.environment = c.envMap;

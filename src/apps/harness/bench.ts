@@ -15,7 +15,7 @@ import { buildReflectanceTexture, checkInteger, deltaE2000, linearSRGBToXYZ, xyz
 import { createPhysicalFilmMaterial } from '../../three/index.js';
 import { StructuralColorMaterial } from '../../three/index.js';
 import { buildThinFilmOpdTables } from '../../core/index.js';
-import { getScene, renderContext } from './harness.js';
+import { getScene, renderContext, frameSync } from './harness.js';
 import { placeCamera, type SceneName, type StructuralScene } from '../scenes/index.js';
 import { createThinFilmMaterial } from '../../three/index.js';
 import { thicknessMapData } from '../scenes/common.js';
@@ -43,9 +43,7 @@ const round3 = (v: number) => Math.round(v * 1000) / 1000;
  */
 async function timeInterleaved(s: StructuralScene, size: number, setups: Record<string, () => void>, frames: number, warmup: number): Promise<Record<string, number[]>> {
   const r = renderContext().renderer;
-  const gl = r.getContext();
-  const px = new Uint8Array(4);
-  const sync = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  const sync = frameSync(r);
   const names = Object.keys(setups);
   checkInteger('size', size, 16, 4096);
   r.setSize(size, size, false);

@@ -371,4 +371,14 @@ export function memoryInfo(): { textures: number; geometries: number; programs: 
 }
 
 export function renderContext(): RenderContext { return context(); }
+
+/**
+ * Waits for the GPU: a 1-pixel readPixels (gl.finish() returns at once in Chromium), so a
+ * frame's time is taken when it is drawn.
+ */
+export function frameSync(renderer: THREE.WebGLRenderer): () => void {
+  const gl = renderer.getContext();
+  const px = new Uint8Array(4);
+  return () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+}
 export function getScene(name: SceneName): StructuralScene { return sceneFor(name); }

@@ -6,7 +6,7 @@
 import { LIVING_FILM_MAX_NM, type LivingFilmParams } from '../../core/index.js';
 import { checkGlError } from '../../three/index.js';
 import { LivingFilmSimulation } from '../../three/index.js';
-import { prepare, renderContext } from './harness.js';
+import { prepare, renderContext, frameSync } from './harness.js';
 
 export interface LivingFilmStats {
   timeS: number;
@@ -64,9 +64,7 @@ export function livingFilmCost(req: { frames?: number; width?: number; height?: 
   const c = renderContext();
   const r = c.renderer;
   const sim = new LivingFilmSimulation(r);
-  const gl = r.getContext();
-  const px = new Uint8Array(4);
-  const sync = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  const sync = frameSync(r);
   const frameT: number[] = [], stepT: number[] = [];
   try {
     sim.advanceTo(0);

@@ -5,7 +5,7 @@
 import * as harness from './harness.js';
 import { runAliasing, runBench, runStructureBench } from './bench.js';
 import { runClientBench } from './client-bench.js';
-import { profileFilmChange, profileLightChange, runSliderBench } from './slider-bench.js';
+import { runSliderBench } from './slider-bench.js';
 import { startupProfile } from './startup-bench.js';
 import * as pageExtras from './three-iridescence-readback.js';
 import * as gltfPage from './gltf-harness.js';
@@ -18,5 +18,5 @@ import * as threeApi from './three-api-harness.js';
 import { materialFuzz } from './material-fuzz.js';
 import { runPbrBench } from './bench-pbr.js';
 
-const api = { ...harness, ...pageExtras, ...gltfPage, ...pbrPage, ...opalPage, ...texturePage, ...livingPage, ...leaks, ...threeApi, materialFuzz, runBench, runPbrBench, runStructureBench, runAliasing, runClientBench, runSliderBench, profileLightChange, profileFilmChange, startupProfile, ready: true };
+const api = { ...harness, ...pageExtras, ...gltfPage, ...pbrPage, ...opalPage, ...texturePage, ...livingPage, ...leaks, ...threeApi, materialFuzz, runBench, runPbrBench, runStructureBench, runAliasing, runClientBench, runSliderBench, startupProfile, ready: true };
 (window as unknown as { structuralColor: typeof api }).structuralColor = api;

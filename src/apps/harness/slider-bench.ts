@@ -11,12 +11,11 @@
 import * as THREE from 'three';
 import { checkInteger, type MultilayerStack } from '../../core/index.js';
 import { clientBenchScene } from './client-bench.js';
-import { renderContext } from './harness.js';
+import { renderContext, frameSync } from './harness.js';
 import { createPhysicalFilmMaterial, createPhysicalMultilayerMaterial } from '../../three/index.js';
 import { thicknessMapData } from '../scenes/index.js';
 import type { StructuralColorMaterial } from '../../three/index.js';
 import { createThinFilmMaterial } from '../../three/index.js';
-import { sharedReflectanceFor } from '../../three/index.js';
 
 export interface SliderBenchResult {
   case: string;
@@ -55,9 +54,7 @@ export async function runSliderBench(options: { size?: number; steps?: number } 
   const steps = checkInteger('steps', options.steps ?? 12, 2, 1000);
   const ctx = renderContext();
   const r = ctx.renderer;
-  const gl = r.getContext();
-  const px = new Uint8Array(4);
-  const sync = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  const sync = frameSync(r);
   const { scene, camera, mesh } = clientBenchScene(ctx);
   const map = thicknessMapData('drainage');
   const physical = (nFilm: number, nSubstrate: number) => createPhysicalFilmMaterial({ nFilm, nSubstrate, thicknessMap: map, thicknessMaxNm: 1400, opdMaxNm: 5000, illuminant: 'D65', envMap: ctx.envMap });
@@ -116,70 +113,3 @@ export async function runSliderBench(options: { size?: number; steps?: number } 
   return results;
 }
 
-/** Splits one light change on the exact path into its parts (ms): texture build, material update, first draw, next draw. */
-export function profileLightChange(options: { size?: number; temperatureK?: number } = {}): Record<string, number> {
-  const size = checkInteger('size', options.size ?? 256, 16, 4096);
-  const ctx = renderContext();
-  const r = ctx.renderer;
-  const gl = r.getContext();
-  const px = new Uint8Array(4);
-  const sync = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
-  const { scene, camera, mesh } = clientBenchScene(ctx);
-  r.setSize(size, size, false);
-  const m = createThinFilmMaterial({ thicknessMap: thicknessMapData('drainage'), envMap: ctx.envMap, illuminant: 'D65' });
-  m.lightPath = 'exact';
-  const keep = mesh.material;
-  mesh.material = m;
-  r.render(scene, camera); sync();
-  r.render(scene, camera); sync();
-  const light = `blackbody:${options.temperatureK ?? 3210}`;
-  let t = performance.now();
-  sharedReflectanceFor(light);
-  const build = performance.now() - t;
-  t = performance.now();
-  m.illuminant = light;
-  const update = performance.now() - t;
-  t = performance.now();
-  r.render(scene, camera); sync();
-  const first = performance.now() - t;
-  t = performance.now();
-  r.render(scene, camera); sync();
-  const next = performance.now() - t;
-  mesh.material = keep;
-  m.dispose();
-  return { build_ms: build, material_update_ms: update, first_draw_ms: first, next_draw_ms: next };
-}
-
-/** Splits one n_film change of a physical film (a new material) into its parts (ms). */
-export function profileFilmChange(options: { size?: number; nFilm?: number } = {}): Record<string, number> {
-  const size = checkInteger('size', options.size ?? 256, 16, 4096);
-  const ctx = renderContext();
-  const r = ctx.renderer;
-  const gl = r.getContext();
-  const px = new Uint8Array(4);
-  const sync = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
-  const { scene, camera, mesh } = clientBenchScene(ctx);
-  r.setSize(size, size, false);
-  const map = thicknessMapData('drainage');
-  const make = (nFilm: number) => createPhysicalFilmMaterial({ nFilm, nSubstrate: 1.5, thicknessMap: map, thicknessMaxNm: 1400, opdMaxNm: 5000, illuminant: 'D65', envMap: ctx.envMap });
-  const a = make(1.33);
-  const keep = mesh.material;
-  mesh.material = a;
-  r.render(scene, camera); sync();
-  r.render(scene, camera); sync();
-  const programs = r.info.programs?.length ?? 0;
-  let t = performance.now();
-  const b = make(options.nFilm ?? 1.377);
-  const create = performance.now() - t;
-  mesh.material = b;
-  t = performance.now();
-  r.render(scene, camera); sync();
-  const first = performance.now() - t;
-  t = performance.now();
-  r.render(scene, camera); sync();
-  const next = performance.now() - t;
-  const newPrograms = (r.info.programs?.length ?? 0) - programs;
-  mesh.material = keep;
-  a.dispose(); b.dispose();
-  return { create_ms: create, first_draw_ms: first, next_draw_ms: next, new_programs: newPrograms };
-}

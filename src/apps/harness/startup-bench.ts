@@ -5,7 +5,7 @@
  * first call in a fresh page (the context and scenes are created once per page).
  */
 import { checkInteger } from '../../core/index.js';
-import { getScene, renderContext } from './harness.js';
+import { getScene, renderContext, frameSync } from './harness.js';
 import { placeCamera, type SceneName } from '../scenes/index.js';
 
 export function startupProfile(options: { scene?: SceneName; size?: number } = {}): Record<string, number> {
@@ -14,9 +14,7 @@ export function startupProfile(options: { scene?: SceneName; size?: number } = {
   const ctx = renderContext();
   const context_pmrem_ms = performance.now() - t;
   const r = ctx.renderer;
-  const gl = r.getContext();
-  const px = new Uint8Array(4);
-  const sync = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  const sync = frameSync(r);
   t = performance.now();
   const s = getScene(options.scene ?? 'soap-bubble');
   s.setParams(s.defaults);
