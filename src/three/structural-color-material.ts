@@ -34,6 +34,7 @@ import {
 } from '../core/index.js';
 import { assembleShader } from './shader-assembly.js';
 import { globalMapFrom, microOpdTablesFrom, type MicroOpdTablesInput } from './texture-input.js';
+import { cropReflectanceRows } from './reflectance-rows.js';
 import { constantTexture, illuminantRatio, opdTableMeta, packedOpdTexture, isIsotropic, sharedReflectanceFor, spectralWeightsTexture, toDataTexture } from './gpu-textures.js';
 
 export type { AmplitudeModel, ColourMode, LightPath, ShadingMode };
@@ -428,6 +429,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   /** Binds the current reflectance texture and its integral (GPU copies cached per texture). */
   private bindReflectance(): void {
     const t = this._reflectance, u = this.uniforms;
+    if (t.vAxis.quantity === 'waves' && t.uAxis.quantity === 'opd_nm' && t.uAxis.min === 0) { this.bindReflectanceRows(); return; }
     let g = this._reflectanceGpu.get(t);
     const hasIntegral = t.uAxis.quantity === 'opd_nm' && t.uAxis.min === 0;
     if (!g && this._reflectanceGpu.size >= REFLECTANCE_GPU_CACHE) {
@@ -454,6 +456,28 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     u.uReflectance.value = g.r;
     u.uReflectanceIntegral.value = g.i;
     u.uReflectanceMeta.value.set(t.uAxis.max, t.width, t.height, 0);
+  }
+
+  /**
+   * Paper amplitudes: binds only the components' rows m of R(Δ, m) (row k + 1 = component k,
+   * see cropReflectanceRows) and their running integral, re-uploaded in place (same GPU
+   * textures) when the waves or the light change: two rows take well under a millisecond.
+   */
+  private bindReflectanceRows(): void {
+    const t = this._reflectance, u = this.uniforms;
+    const rows = cropReflectanceRows(t, this._components.map((c) => c.waves));
+    const integral = buildReflectanceIntegralTexture(rows);
+    const r = this._owned.get('rowsR') as THREE.DataTexture | undefined, i = this._owned.get('rowsI') as THREE.DataTexture | undefined;
+    if (r && i && r.image.width === rows.width && r.image.height === rows.height) {
+      r.image.data = rows.data; r.needsUpdate = true;
+      i.image.data = integral.data; i.needsUpdate = true;
+    } else {
+      this.own('rowsR', toDataTexture(rows));
+      this.own('rowsI', toDataTexture(integral));
+    }
+    u.uReflectance.value = this._owned.get('rowsR');
+    u.uReflectanceIntegral.value = this._owned.get('rowsI');
+    u.uReflectanceMeta.value.set(t.uAxis.max, rows.width, rows.height, 0);
   }
 
   /**
@@ -585,8 +609,10 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   setWaves(i: number, m: number): void {
     checkInteger('component', i, 0, this._components.length - 1);
     checkInteger(`components[${i}].waves`, m, 1, this._axis === 'paper' ? this._reflectance.height : 256);
+    if (this._components[i].waves === m) return;
     this._components[i].waves = m;
     this.uniforms[`uWaves${i}`].value = m;
+    if (this._axis === 'paper') this.bindReflectance();
   }
 
   /** Replaces component i's micro OPD tables (e.g. after an n_film change; TextureData or THREE.Textures); disposes the old textures. */

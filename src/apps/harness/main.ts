@@ -5,6 +5,7 @@
 import * as harness from './harness.js';
 import { runAliasing, runBench, runStructureBench } from './bench.js';
 import { runClientBench } from './client-bench.js';
+import './client-bench-physical.js';
 import { profileFilmChange, profileLightChange, runSliderBench } from './slider-bench.js';
 import { startupProfile } from './startup-bench.js';
 import * as pageExtras from './three-iridescence-readback.js';

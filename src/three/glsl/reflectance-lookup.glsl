@@ -1,7 +1,9 @@
 // reflectanceLookup — R(|Δ|, v) from the reflectance texture (paper §3.2, Fig. 7): the linear
-// sRGB colour of the structure at OPD Δ (nm). v is the row: m equal waves (whole number: the
-// centre of row m, never interpolated), or with PHYSICAL_AMPLITUDES cosθi ∈ [0, 1] (physical
-// amplitudes, rows interpolated). The material validates at set time that Δ stays within the
+// sRGB colour of the structure at OPD Δ (nm). v is the row: with the paper's equal waves the
+// bound texture holds only the material's rows (one per component, the material crops them),
+// v = k + 1 for component k (whole number: the centre of the row, never interpolated) and
+// waves = that component's m; with PHYSICAL_AMPLITUDES v = cosθi ∈ [0, 1] (rows interpolated),
+// waves unused. The material validates at set time that Δ stays within the
 // texture's Δmax, so the clamp below only guards rounding.
 // FILTER_OPD (anti-aliasing): with the pixel's Δ footprint w above a threshold, the box mean
 // (I(|Δ| + w/2) − I(|Δ| − w/2)) / w from the running integral; below it the plain lookup.
@@ -11,7 +13,7 @@
 // but would cost a second fetch (the paper's 6144-texel table has 0.8 nm texels).
 #ifndef SPECTRAL_REFERENCE
 #include "reflectance-integral.glsl"
-vec3 reflectanceLookup( float opdNm, float v, float footprintNm ) {
+vec3 reflectanceLookup( float opdNm, float v, float waves, float footprintNm ) {
 	float n = uReflectanceMeta.y;
 #ifdef PHYSICAL_AMPLITUDES
 	float y = ( clamp( v, 0.0, 1.0 ) * ( uReflectanceMeta.z - 1.0 ) + 0.5 ) / uReflectanceMeta.z;
@@ -23,7 +25,7 @@ vec3 reflectanceLookup( float opdNm, float v, float footprintNm ) {
 #ifdef PHYSICAL_AMPLITUDES
 	float minFootprint = 2.0 * uReflectanceMeta.x / ( n - 1.0 );
 #else
-	float minFootprint = max( 2.0 * uReflectanceMeta.x / ( n - 1.0 ), 47.5 / v );
+	float minFootprint = max( 2.0 * uReflectanceMeta.x / ( n - 1.0 ), 47.5 / waves );
 #endif
 	if ( footprintNm > minFootprint ) {
 		return ( reflectanceIntegral( a + 0.5 * footprintNm, y ) - reflectanceIntegral( a - 0.5 * footprintNm, y ) ) / footprintNm;

@@ -104,7 +104,11 @@ void main() {
 		if ( nl <= 0.0 ) continue;
 		lightSum += directionalLights[ i ].color * lightLobe( N, L, E, nl );
 #else
-		// the OPD and its footprint before any per-pixel branch (derivatives need uniform control flow)
+		// the OPD and its footprint before any per-pixel branch (derivatives need uniform control
+		// flow); without FILTER_OPD no derivative is taken: an unlit pixel skips the OPD's fetches
+#ifndef FILTER_OPD
+		if ( nl <= 0.0 ) continue;
+#endif
 #ifdef PER_VERTEX_OPD
 		opd = vOpdDir[ i ];
 #else
@@ -127,6 +131,9 @@ void main() {
 		if ( nl <= 0.0 ) continue;
 		lightSum += pointLights[ i ].color * lightLobe( N, L, E, nl ) * pointAttenuation( dist, pointLights[ i ].distance, pointLights[ i ].decay );
 #else
+#ifndef FILTER_OPD
+		if ( nl <= 0.0 ) continue;
+#endif
 #ifdef PER_VERTEX_OPD
 		opd = vOpdPoint[ i ];
 #else

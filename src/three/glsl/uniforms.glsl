@@ -29,7 +29,7 @@ uniform float uIntensityComponent; // which component's D·U the slit lies along
 #ifdef SPECTRAL_REFERENCE
 uniform sampler2D uSpectralWeights; // SPECTRAL_SAMPLES × 1: (w_x, w_y, w_z, π / λ in 1/nm)
 #else
-uniform sampler2D uReflectance; // R(Δ, m), linear sRGB under illuminant E
+uniform sampler2D uReflectance; // R(Δ, m) (paper amplitudes: only the components' rows m, in component order) or R(Δ, cosθi), linear sRGB under illuminant E
 uniform vec4 uReflectanceMeta;  // (opdMax nm, opd samples, rows (m or cosθi), unused)
 #ifdef FILTER_OPD
 uniform sampler2D uReflectanceIntegral; // I(Δ, row) = ∫_0^Δ R dΔ' (colour·nm), same layout

@@ -1,0 +1,42 @@
+/**
+ * Rows of the client bench (client-bench.ts) for structural colour through three.js's physical
+ * shading: StructuralPhysicalMaterial (a MeshPhysicalMaterial, white, roughness 0.25 like the
+ * baseline) with a structure as its specular reflectance, on the same knot (its UV tangents give
+ * the groove direction). Importing this module appends them to CLIENT_BENCH_EXTRA_ROWS.
+ */
+import * as THREE from 'three';
+import { createCompactDiscMaterial, createPhysicalFilmMaterial, createThinFilmMaterial, StructuralPhysicalMaterial, type StructuralColorMaterial } from '../../three/index.js';
+import { getScene } from './harness.js';
+import { CLIENT_BENCH_EXTRA_ROWS, type ClientBenchInputs, type ClientBenchRow } from './client-bench.js';
+
+const FILM_N = 1.33, FILM_SUBSTRATE_N = 1.5, FILM_MAX_NM = 1400;
+
+/** A StructuralPhysicalMaterial over `structure`; `ownStructure`: disposing the row's material disposes the structure too. */
+function physical(structure: StructuralColorMaterial, ownStructure: boolean, extra: ConstructorParameters<typeof StructuralPhysicalMaterial>[0] = {}): { material: THREE.Material; owned: boolean } {
+  const material = new StructuralPhysicalMaterial({ color: 0xffffff, metalness: 0, roughness: 0.25, structure, ...extra });
+  if (ownStructure) material.addEventListener('dispose', () => structure.dispose());
+  return { material, owned: true };
+}
+
+export const CLIENT_BENCH_PHYSICAL_ROWS: ClientBenchRow[] = [
+  {
+    name: 'physical shading: film physical, per light', family: 'film', create: (i: ClientBenchInputs) => physical(createPhysicalFilmMaterial({
+      nFilm: FILM_N, nSubstrate: FILM_SUBSTRATE_N, thicknessMap: i.thicknessMap, thicknessMaxNm: FILM_MAX_NM, opdMaxNm: 5000, illuminant: 'D65', envMap: i.ctx.envMap,
+    }), true, { perLightOpd: true }),
+  },
+  {
+    name: 'physical shading: film paper, per light', family: 'film', create: (i: ClientBenchInputs) => physical(createThinFilmMaterial({
+      thicknessMap: i.thicknessMap, nFilm: FILM_N, envMap: i.ctx.envMap, illuminant: 'D65',
+    }), true, { perLightOpd: true }),
+  },
+  {
+    name: 'physical shading: jewel-beetle (fresnel)', family: 'multilayer', create: () => {
+      const s = getScene('jewel-beetle');
+      s.setParams({ ...s.defaults, amplitudes: 'physical' });
+      return physical(s.materials[0] as StructuralColorMaterial, false);
+    },
+  },
+  { name: 'physical shading: cd', family: 'disc', create: () => physical(createCompactDiscMaterial(), true, { metalness: 1 }) },
+];
+
+CLIENT_BENCH_EXTRA_ROWS.push(...CLIENT_BENCH_PHYSICAL_ROWS);
