@@ -122,6 +122,8 @@ test('bench --json --only textures,startup,client,sliders: texture builds, start
   assert.ok(j.startup.every((s) => s.ms >= 0));
   for (const family of ['baseline', 'three-iridescence', 'film', 'film-mirror-lights', 'multilayer', 'disc', 'grating', 'reference']) assert.ok(j.client.some((c) => c.family === family), family);
   assert.equal(j.client.find((c) => c.row === 'three-physical')!.ratio_to_three_physical, 1);
+  // structural colour through three.js's physical shading (client-bench-physical.ts): film, multilayer, disc
+  for (const family of ['film', 'multilayer', 'disc']) assert.ok(j.client.some((c) => c.row.startsWith('physical shading:') && c.family === family), `physical shading ${family}`);
   assert.ok(j.client.every((c) => c.size === 64 && c.median_ms > 0 && Number.isFinite(c.ratio_to_three_physical)));
   assert.deepEqual(j.sliders.map((s) => s.case.split(',')[0]), ['blackbody temperature', 'n_film', 'n_substrate', 'layer thickness']);
   assert.ok(j.sliders.every((s) => s.max_ratio_to_previous > 0 && s.change_median_ms >= 0));

@@ -2,12 +2,12 @@
  * Rows of the client bench (client-bench.ts) for structural colour through three.js's physical
  * shading: StructuralPhysicalMaterial (a MeshPhysicalMaterial, white, roughness 0.25 like the
  * baseline) with a structure as its specular reflectance, on the same knot (its UV tangents give
- * the groove direction). Importing this module appends them to CLIENT_BENCH_EXTRA_ROWS.
+ * the groove direction). The harness page appends them to CLIENT_BENCH_EXTRA_ROWS.
  */
 import * as THREE from 'three';
 import { createCompactDiscMaterial, createPhysicalFilmMaterial, createThinFilmMaterial, StructuralPhysicalMaterial, type StructuralColorMaterial } from '../../three/index.js';
 import { getScene } from './harness.js';
-import { CLIENT_BENCH_EXTRA_ROWS, type ClientBenchInputs, type ClientBenchRow } from './client-bench.js';
+import type { ClientBenchInputs, ClientBenchRow } from './client-bench.js';
 
 const FILM_N = 1.33, FILM_SUBSTRATE_N = 1.5, FILM_MAX_NM = 1400;
 
@@ -38,5 +38,3 @@ export const CLIENT_BENCH_PHYSICAL_ROWS: ClientBenchRow[] = [
   },
   { name: 'physical shading: cd', family: 'disc', create: () => physical(createCompactDiscMaterial(), true, { metalness: 1 }) },
 ];
-
-CLIENT_BENCH_EXTRA_ROWS.push(...CLIENT_BENCH_PHYSICAL_ROWS);

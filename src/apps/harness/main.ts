@@ -4,8 +4,8 @@
  */
 import * as harness from './harness.js';
 import { runAliasing, runBench, runStructureBench } from './bench.js';
-import { runClientBench } from './client-bench.js';
-import './client-bench-physical.js';
+import { CLIENT_BENCH_EXTRA_ROWS, runClientBench } from './client-bench.js';
+import { CLIENT_BENCH_PHYSICAL_ROWS } from './client-bench-physical.js';
 import { profileFilmChange, profileLightChange, runSliderBench } from './slider-bench.js';
 import { startupProfile } from './startup-bench.js';
 import * as pageExtras from './three-iridescence-readback.js';
@@ -16,5 +16,6 @@ import * as texturePage from './texture-harness.js';
 import * as livingPage from './living-harness.js';
 import { runPbrBench } from './bench-pbr.js';
 
+CLIENT_BENCH_EXTRA_ROWS.push(...CLIENT_BENCH_PHYSICAL_ROWS);
 const api = { ...harness, ...pageExtras, ...gltfPage, ...pbrPage, ...opalPage, ...texturePage, ...livingPage, runBench, runPbrBench, runStructureBench, runAliasing, runClientBench, runSliderBench, profileLightChange, profileFilmChange, startupProfile, ready: true };
 (window as unknown as { structuralColor: typeof api }).structuralColor = api;
