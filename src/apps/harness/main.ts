@@ -4,7 +4,8 @@
  */
 import * as harness from './harness.js';
 import { runAliasing, runBench, runStructureBench } from './bench.js';
-import { runClientBench } from './client-bench.js';
+import { CLIENT_BENCH_EXTRA_ROWS, runClientBench } from './client-bench.js';
+import { CLIENT_BENCH_PHYSICAL_ROWS } from './client-bench-physical.js';
 import { runSliderBench } from './slider-bench.js';
 import { startupProfile } from './startup-bench.js';
 import * as pageExtras from './three-iridescence-readback.js';
@@ -18,5 +19,6 @@ import * as threeApi from './three-api-harness.js';
 import { materialFuzz } from './material-fuzz.js';
 import { runPbrBench } from './bench-pbr.js';
 
+CLIENT_BENCH_EXTRA_ROWS.push(...CLIENT_BENCH_PHYSICAL_ROWS);
 const api = { ...harness, ...pageExtras, ...gltfPage, ...pbrPage, ...opalPage, ...texturePage, ...livingPage, ...leaks, ...threeApi, materialFuzz, runBench, runPbrBench, runStructureBench, runAliasing, runClientBench, runSliderBench, startupProfile, ready: true };
 (window as unknown as { structuralColor: typeof api }).structuralColor = api;
