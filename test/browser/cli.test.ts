@@ -105,14 +105,15 @@ test('bench --json prints every bubble mode and every structure scene with media
   assert.equal(j.results.find((x) => x.mode === 'three-physical')!.ratio_to_three_physical, 1);
 });
 
-test('bench --json --only textures,startup,client,sliders: texture builds, start-up shares, the client scene rows as ratios, the slider drags', async () => {
-  const r = await run(['bench', '--json', '--frames', '3', '--sizes', '64', '--only', 'textures,startup,client,sliders']);
+test('bench --json --only textures,startup,client,sliders,living: texture builds, start-up shares, the client scene rows as ratios, the slider drags, the living film\'s share of a frame', async () => {
+  const r = await run(['bench', '--json', '--frames', '3', '--sizes', '64', '--only', 'textures,startup,client,sliders,living']);
   assert.equal(r.code, 0, r.stderr);
   const j = JSON.parse(r.stdout) as {
     textures: { texture: string; median_ms: number; target_ms: number | null }[];
     startup: { what: string; ms: number }[];
     client: { row: string; family: string; size: number; median_ms: number; ratio_to_three_physical: number }[];
     sliders: { case: string; max_ratio_to_previous: number; change_median_ms: number }[];
+    living: { size: number; frame_ms: number; step_ms: number; share_of_frame: number }[];
     results: unknown[];
   };
   assert.deepEqual(j.results, []); // the bubble section was not asked for
@@ -127,6 +128,8 @@ test('bench --json --only textures,startup,client,sliders: texture builds, start
   assert.ok(j.client.every((c) => c.size === 64 && c.median_ms > 0 && Number.isFinite(c.ratio_to_three_physical)));
   assert.deepEqual(j.sliders.map((s) => s.case.split(',')[0]), ['blackbody temperature', 'n_film', 'n_substrate', 'layer thickness']);
   assert.ok(j.sliders.every((s) => s.max_ratio_to_previous > 0 && s.change_median_ms >= 0));
+  assert.equal(j.living.length, 1);
+  assert.ok(j.living[0].step_ms > 0 && j.living[0].frame_ms > 0 && Number.isFinite(j.living[0].share_of_frame), JSON.stringify(j.living));
 });
 
 test('render --gltf draws an asset\'s KHR_materials_iridescence film with our material: a PNG of the asked size, the film coloured', async () => {

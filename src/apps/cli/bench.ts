@@ -14,10 +14,13 @@ import { benchStartup, type StartupRow } from './bench-startup.js';
 import { ParameterError } from '../../core/index.js';
 
 /** Sections of `bench`, in the order they run (--only picks some). */
-export const BENCH_SECTIONS = ['textures', 'startup', 'client', 'sliders', 'bubble', 'structures', 'aliasing'] as const;
+export const BENCH_SECTIONS = ['textures', 'startup', 'client', 'sliders', 'living', 'bubble', 'structures', 'aliasing'] as const;
 type BenchSection = (typeof BENCH_SECTIONS)[number];
 interface SliderRow { case: string; size: number; steps: number; median_ms: number; max_ms: number; max_ratio_to_previous: number; change_median_ms: number; change_max_ms: number; still_median_ms: number }
 interface ClientRow { row: string; family: string; size: number; median_ms: number; ratio_to_three_physical: number; frames: number }
+
+/** One step of the living soap film (GPU simulation) against a frame of the soap bubble. */
+interface LivingRow { size: number; frame_ms: number; step_ms: number; share_of_frame: number }
 
 interface BenchOptions { json?: boolean; frames?: string; sizes?: string; only?: string }
 interface Row { mode: string; size: number; median_ms: number; ratio_to_three_physical: number; frames: number }
@@ -44,6 +47,7 @@ export function registerBench(program: Command): void {
       let structures: StructureRow[] = [];
       let client: ClientRow[] = [];
       let sliders: SliderRow[] = [];
+      let living: LivingRow[] = [];
       // start-up needs fresh pages of its own: before the shared session
       const startup: StartupRow[] = want('startup') ? await benchStartup('soap-bubble', sizes[0]) : [];
       const browser = only.some((x) => x !== 'textures' && x !== 'startup');
@@ -51,6 +55,11 @@ export function registerBench(program: Command): void {
       try {
         if (session && want('client')) client = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runClientBench(o: unknown): Promise<ClientRow[]> } }).structuralColor.runClientBench(o), { sizes, frames });
         if (session && want('sliders')) sliders = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runSliderBench(o: unknown): Promise<SliderRow[]> } }).structuralColor.runSliderBench(o), { size: sizes[0], steps: 12 });
+        if (session && want('living')) {
+          const l = await session.page.evaluate((o) => (window as unknown as { structuralColor: { livingFilmCost(o: unknown): { frameMs: number; stepMs: number; ratio: number; errors: string[] } } }).structuralColor.livingFilmCost(o), { frames, width: sizes[0], height: sizes[0] });
+          if (l.errors.length) throw new Error(l.errors.join('; '));
+          living = [{ size: sizes[0], frame_ms: l.frameMs, step_ms: l.stepMs, share_of_frame: l.ratio }];
+        }
         if (session && want('bubble')) rows = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runBench(o: unknown): Promise<Row[]> } }).structuralColor.runBench(o), { sizes, frames });
         if (session && want('structures')) structures = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runStructureBench(o: unknown): Promise<StructureRow[]> } }).structuralColor.runStructureBench(o), { sizes, frames });
         // anti-aliasing error against a 16-spp (4×4 supersampled) reference, 96² (see src/render/bench.ts runAliasing)
@@ -60,7 +69,7 @@ export function registerBench(program: Command): void {
         await session?.close();
       }
       if (opts.json) {
-        process.stdout.write(`${JSON.stringify({ textures, startup, sliders, client: client.map(({ frames: _f, ...r }) => r), results: rows.map(({ mode, size, median_ms, ratio_to_three_physical }) => ({ mode, size, median_ms, ratio_to_three_physical })), structures: structures.map(({ frames: _f, ...r }) => r), aliasing })}\n`);
+        process.stdout.write(`${JSON.stringify({ textures, startup, sliders, living, client: client.map(({ frames: _f, ...r }) => r), results: rows.map(({ mode, size, median_ms, ratio_to_three_physical }) => ({ mode, size, median_ms, ratio_to_three_physical })), structures: structures.map(({ frames: _f, ...r }) => r), aliasing })}\n`);
         return;
       }
       if (textures.length) {
@@ -72,6 +81,9 @@ export function registerBench(program: Command): void {
         process.stdout.write(`start-up (soap bubble, ${sizes[0]}²; each in a fresh page)${' '.repeat(24)}ms\n`);
         for (const t of startup) process.stdout.write(`${t.what.padEnd(64)} ${t.ms.toFixed(1).padStart(9)}\n`);
         process.stdout.write('\n');
+      }
+      for (const l of living) {
+        process.stdout.write(`living soap film (GPU simulation, soap bubble ${l.size}²): one step ${l.step_ms.toFixed(1)} ms against a frame of ${l.frame_ms.toFixed(1)} ms: ${(100 * l.share_of_frame).toFixed(1)} % of the frame (target ≤ 20 %)\n\n`);
       }
       if (client.length) {
         process.stdout.write('client scene (opaque torus knot, 1 directional + 2 point lights, RoomEnvironment, ACES): row   size   median ms   × three-physical\n');
