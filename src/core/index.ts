@@ -94,7 +94,7 @@ export {
   DEFAULT_OPD_MAX_NM, DEFAULT_MAX_WAVES, DEFAULT_OPD_SAMPLES, buildReflectanceTexture, buildReflectanceTextureExact, type ReflectanceTextureOptions,
 } from './textures/reflectance-texture.js';
 export {
-  buildThinFilmOpdTables, buildGratingOpdTables, buildConstantOpdTables, microOpdPerNm, type MicroOpdTables, type MicroTableSize,
+  buildThinFilmOpdTables, buildGratingOpdTables, buildConstantOpdTables, microOpdPerNm, microOpdFormula, type MicroOpdFormula, type MicroOpdTables, type MicroTableSize,
 } from './textures/micro-opd-texture.js';
 export { buildIntensityTexture, type IntensityTextureOptions } from './textures/intensity-texture.js';
 export {

@@ -71,6 +71,7 @@ export {
 
 // ── Rendering helpers ───────────────────────────────────────────────────────────────────────
 export { buildEnvironment, createRenderContext, checkGlError, type RenderContext } from './environment.js';
+export { mirrorEnvironment } from './mirror-environment.js';
 
 // ── GLSL (strings) ──────────────────────────────────────────────────────────────────────────
 export { GLSL_CHUNKS, assembleShader } from './shader-assembly.js';

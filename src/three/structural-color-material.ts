@@ -18,7 +18,10 @@
  * PHYSICAL_AMPLITUDES (the texture's rows are cosθi: physical amplitudes),
  * FILTER_OPD (footprint filtering along Δ; on by default) and TRANSMISSION_PASS (the
  * 1 − R tint of what is behind a film); DOMAIN_TILT (crystal domains: the global
- * texture's G, B tilt the normal, opal).
+ * texture's G, B tilt the normal, opal); OPD_FORMULA0 / OPD_FORMULA1 (set from the data: a
+ * component's micro tables are the core's own thin-film, grating or constant tables, unchanged
+ * (core microOpdFormula), so the shader evaluates their formula instead of fetching them — the
+ * same values without the fetch and the table's bilinear error; any other tables are read).
  *
  * The light path — 'paper' (texture under E × light RGB) or
  * 'exact' (a texture built under the light, from `reflectanceSource`, cached per light);
@@ -28,13 +31,14 @@
  */
 import * as THREE from 'three';
 import {
-  buildReflectanceIntegralTexture, buildThinFilmOpdTables, checkChoice, checkInteger, checkNumber, illuminantToLinearSRGB, parseIlluminant, ParameterError,
+  buildReflectanceIntegralTexture, buildThinFilmOpdTables, microOpdFormula, type MicroOpdFormula, checkChoice, checkInteger, checkNumber, illuminantToLinearSRGB, parseIlluminant, ParameterError,
   AMPLITUDE_MODELS, COLOUR_MODES, LIGHT_PATHS, SHADING_MODES,
   type AmplitudeModel, type ColourMode, type LightPath, type MicroOpdTables, type ShadingMode, type TextureData,
 } from '../core/index.js';
 import { assembleShader } from './shader-assembly.js';
 import { globalMapFrom, microOpdTablesFrom, type MicroOpdTablesInput } from './texture-input.js';
 import { cropReflectanceRows } from './reflectance-rows.js';
+import { mirrorEnvironment } from './mirror-environment.js';
 import { constantTexture, illuminantRatio, opdTableMeta, packedOpdTexture, isIsotropic, sharedReflectanceFor, spectralWeightsTexture, toDataTexture } from './gpu-textures.js';
 
 export type { AmplitudeModel, ColourMode, LightPath, ShadingMode };
@@ -161,6 +165,12 @@ function checkSide(v: unknown): THREE.Side {
   return v as THREE.Side;
 }
 
+/**
+ * The OPD_FORMULA define of each formula (componentTexel in glsl/component-texel.glsl): tables
+ * the core built and nobody changed are evaluated in the shader instead of fetched.
+ */
+const OPD_FORMULA_DEFINE: Record<MicroOpdFormula['kind'], number> = { 'thin-film': 1, grating: 2, constant: 3 };
+
 /** A component with its tables as the core's TextureData; ParameterError on bad values. */
 interface CheckedComponent extends StructureComponent { tables: MicroOpdTables }
 
@@ -217,6 +227,10 @@ function integralOf(t: TextureData): TextureData {
 export class StructuralColorMaterial extends THREE.ShaderMaterial {
   readonly isStructuralColorMaterial = true;
   private _components!: CheckedComponent[];
+  /** Per component: the OPD_FORMULA define (0: read the micro table; see microOpdFormula). */
+  private _formulas!: number[];
+  /** The environment as given (the uniform may hold its level-0 copy, see onBeforeRender). */
+  private _envMap!: THREE.Texture | null;
   private _globalMap!: TextureData | null;
   private _reflectance!: TextureData;
   private _intensity!: IntensitySpec | null;
@@ -302,12 +316,12 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     };
     for (let i = 0; i < 2; i++) {
       Object.assign(this.uniforms, {
-        [`uOpd${i}`]: { value: null },
+        [`uOpd${i}`]: { value: null }, [`uOpdFormula${i}`]: { value: new THREE.Vector2() },
         [`uOpdInMeta${i}`]: { value: new THREE.Vector4() }, [`uOpdOutMeta${i}`]: { value: new THREE.Vector4() },
         [`uScale${i}`]: { value: 1 }, [`uAxis${i}`]: { value: 0 }, [`uWaves${i}`]: { value: 1 }, [`uGlobal${i}`]: { value: 0 },
       });
     }
-    this.defines = { NUM_COMPONENTS: this._components.length, SPECTRAL_SAMPLES: this._spectralSamples };
+    this.defines = { NUM_COMPONENTS: this._components.length, SPECTRAL_SAMPLES: this._spectralSamples, OPD_FORMULA0: 0, OPD_FORMULA1: 0 };
     this._unclipped = o.unclipped === true;
     if (this._unclipped) this.defines.UNCLIPPED_OUTPUT = '';
     this.transparent = o.transparent === undefined ? false : checkBoolean('transparent', o.transparent);
@@ -419,6 +433,12 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     u[`uOpd${i}`].value = this.own(`opd${i}`, packedOpdTexture(c.tables));
     u[`uOpdInMeta${i}`].value = opdTableMeta(c.tables.opdIn);
     u[`uOpdOutMeta${i}`].value = opdTableMeta(c.tables.opdOut);
+    const f = microOpdFormula(c.tables);
+    this._formulas ??= [0, 0];
+    this._formulas[i] = f ? OPD_FORMULA_DEFINE[f.kind] : 0;
+    if (f?.kind === 'thin-film') u[`uOpdFormula${i}`].value.set(f.nFilm, f.nOutside);
+    else if (f?.kind === 'constant') u[`uOpdFormula${i}`].value.set(f.opdPerNmIn, f.opdPerNmOut);
+    if (this.defines) this.applyDefines();
     u[`uScale${i}`].value = c.scaleNm;
     u[`uAxis${i}`].value = c.axis === 'bitangent' ? 1 : 0;
     u[`uWaves${i}`].value = c.waves;
@@ -583,14 +603,22 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     }
     if (d.NUM_COMPONENTS !== this._components.length) { d.NUM_COMPONENTS = this._components.length; changed = true; }
     if (d.SPECTRAL_SAMPLES !== this._spectralSamples) { d.SPECTRAL_SAMPLES = this._spectralSamples; changed = true; }
+    for (let i = 0; i < 2; i++) {
+      const f = i < this._components.length ? this._formulas?.[i] ?? 0 : 0;
+      if (d[`OPD_FORMULA${i}`] !== f) { d[`OPD_FORMULA${i}`] = f; changed = true; }
+    }
     if (changed) this.needsUpdate = true;
   }
 
   /**
-   * The transmission pass multiplies the framebuffer; on the sRGB canvas that holds encoded
-   * values, so the factor is encoded too (T^(1/2.2), an approximation of the sRGB curve).
+   * The environment is bound as its single-level float copy where it is a PMREM cube
+   * (mirror-environment.ts). The transmission pass multiplies the framebuffer; on the sRGB
+   * canvas that holds encoded values, so the factor is encoded too (T^(1/2.2), an
+   * approximation of the sRGB curve).
    */
   override onBeforeRender(renderer: THREE.WebGLRenderer): void {
+    // the shader reads the environment's level 0 only: bind a single-level float copy of a PMREM cube (mirror-environment.ts)
+    if (this._envMap) this.uniforms.uEnvMap.value = mirrorEnvironment(renderer, this._envMap);
     if (this._transmission) this.uniforms.uEncodeTint.value = renderer.getRenderTarget() === null && renderer.outputColorSpace === THREE.SRGBColorSpace ? 1 : 0;
   }
 
@@ -818,9 +846,10 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   set envIntensity(v: number) { this.uniforms.uEnvIntensity.value = checkNumber('envIntensity', v, { min: 0, max: 100 }); }
 
   /** The environment (a PMREM cube texture from PMREMGenerator) or null. Not owned: not disposed here. */
-  get envMap(): THREE.Texture | null { return this.uniforms?.uEnvMap?.value ?? null; }
+  get envMap(): THREE.Texture | null { return this._envMap ?? null; }
   set envMap(t: THREE.Texture | null) {
     if (t !== null && !(t && (t as THREE.Texture).isTexture)) throw new ParameterError('envMap', 'must be a three.js texture (PMREM cube) or null');
+    this._envMap = t;
     this.uniforms.uEnvMap.value = t;
     this.applyDefines();
   }

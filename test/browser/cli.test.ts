@@ -105,8 +105,8 @@ test('bench --json prints every bubble mode and every structure scene with media
   assert.equal(j.results.find((x) => x.mode === 'three-physical')!.ratio_to_three_physical, 1);
 });
 
-test('bench --json --only textures,startup,client,sliders,living: texture builds, start-up shares, the client scene rows as ratios, the slider drags, the living film\'s share of a frame', async () => {
-  const r = await run(['bench', '--json', '--frames', '3', '--sizes', '64', '--only', 'textures,startup,client,sliders,living']);
+test('bench --json --only textures,startup,client,breakdown,sliders,living: texture builds, start-up shares, the client scene rows as ratios, the cost breakdown, the slider drags, the living film\'s share of a frame', async () => {
+  const r = await run(['bench', '--json', '--frames', '3', '--sizes', '64', '--only', 'textures,startup,client,breakdown,sliders,living']);
   assert.equal(r.code, 0, r.stderr);
   const j = JSON.parse(r.stdout) as {
     textures: { texture: string; median_ms: number; target_ms: number | null }[];
@@ -114,6 +114,7 @@ test('bench --json --only textures,startup,client,sliders,living: texture builds
     client: { row: string; family: string; size: number; median_ms: number; ratio_to_three_physical: number }[];
     sliders: { case: string; max_ratio_to_previous: number; change_median_ms: number }[];
     living: { size: number; frame_ms: number; step_ms: number; share_of_frame: number }[];
+    breakdown: { case: string; variant: string; size: number; ratio_to_three_physical: number; replaced_lines: number }[];
     results: unknown[];
   };
   assert.deepEqual(j.results, []); // the bubble section was not asked for
@@ -128,6 +129,11 @@ test('bench --json --only textures,startup,client,sliders,living: texture builds
   assert.ok(j.client.every((c) => c.size === 64 && c.median_ms > 0 && Number.isFinite(c.ratio_to_three_physical)));
   assert.deepEqual(j.sliders.map((s) => s.case.split(',')[0]), ['blackbody temperature', 'n_film', 'n_substrate', 'layer thickness']);
   assert.ok(j.sliders.every((s) => s.max_ratio_to_previous > 0 && s.change_median_ms >= 0));
+  // every variant of the breakdown still finds the shader lines it replaces (a GLSL edit would leave it timing the shipped shader)
+  const variants = j.breakdown.filter((b) => b.variant !== 'as shipped');
+  assert.ok(variants.length >= 12, `breakdown variants: ${variants.length}`);
+  for (const b of variants) assert.ok(b.replaced_lines > 0, `${b.case}: ${b.variant} replaced no line`);
+  assert.ok(j.breakdown.every((b) => b.size === 64 && Number.isFinite(b.ratio_to_three_physical) && b.ratio_to_three_physical > 0));
   assert.equal(j.living.length, 1);
   assert.ok(j.living[0].step_ms > 0 && j.living[0].frame_ms > 0 && Number.isFinite(j.living[0].share_of_frame), JSON.stringify(j.living));
 });

@@ -43,3 +43,29 @@ test('clone() and copy() reproduce the source, stay independent of it, and dispo
   assert.ok(r.texturesWithClone > r.texturesBefore, 'the clone uploads its own textures');
   assert.equal(r.texturesAfterDispose, r.texturesBefore, 'dispose() frees what the clones allocated');
 });
+
+test('the core\'s own micro tables are evaluated as their formula; any other tables are read, and agree', async () => {
+  const r = await call(s, 'compareOpdFormulas');
+  assert.deepEqual(r.errors, []);
+  // OPD_FORMULA0: 1 thin film, 2 grating, 0 read the table
+  assert.deepEqual(r.defines, { built: 1, copied: 0, textures: 0, edited: 0, disc: 2, discCopied: 0 });
+  const film = maxDiff(r.film.formula, r.film.table), filmMean = meanDiff(r.film.formula, r.film.table);
+  const disc = maxDiff(r.disc.formula, r.disc.table);
+  console.log(`# formula vs table: film max |Δ| ${film.toExponential(2)} (mean ${filmMean.toExponential(2)}), CD max |Δ| ${disc.toExponential(2)}`);
+  // the film's table is bilinear in D·N over 128 samples (measured max 2.0e-4, mean 9.4e-6 in linear RGB);
+  // a grating's is linear in D·U, so only rounding differs (measured 3.2e-6)
+  assert.ok(film < 6e-4 && filmMean < 3e-5, `film: formula vs table max ${film}, mean ${filmMean}`);
+  assert.ok(disc < 1e-5, `CD: formula vs table max ${disc}`);
+  assert.equal(maxDiff(r.film.table, r.film.textures), 0, 'tables given as THREE.DataTextures render as the same TextureData');
+});
+
+test('a PMREM environment is read from a float copy of its level 0: the same texels, made inside a render, freed with it', async () => {
+  const r = await call(s, 'checkMirrorEnvironment');
+  assert.deepEqual(r.errors, []);
+  assert.equal(r.copyIsFloat, true);
+  assert.equal(r.maxTexelDiff, 0, `copy vs level 0 over ${r.texels} texels`);
+  assert.equal(r.firstVsSecondFrame, 0, 'the frame that makes the copy draws into its own target like the next');
+  const [, withCopy, afterMaterial, afterSource] = r.textures;
+  assert.ok(withCopy > afterMaterial, `the material's textures are freed (${withCopy} → ${afterMaterial})`);
+  assert.equal(afterMaterial - afterSource, 2, `disposing the PMREM target frees it and its copy (${afterMaterial} → ${afterSource})`);
+});

@@ -4,8 +4,8 @@ import assert from 'node:assert/strict';
 import {
   DEFAULT_MAX_WAVES, DEFAULT_OPD_MAX_NM, ParameterError, buildGratingOpdTables, buildIntensityTexture, buildReflectanceTexture,
   buildThicknessMap, buildThinFilmOpdTables, deltaE2000, equalWavesSpectrum, illuminantToLinearSRGB, linearSRGBToXYZ,
-  microOpdPerNm, parseIlluminant, sampleBilinear, singleSlitIntensity, spectrumToXYZ, thicknessMapFromGrey,
-  thinFilmOpdInPerNm, thinFilmOpdOutPerNm, xyzToLab, SAMPLE_COUNT,
+  buildConstantOpdTables, microOpdFormula, microOpdPerNm, parseIlluminant, sampleBilinear, singleSlitIntensity, spectrumToXYZ, thicknessMapFromGrey,
+  thinFilmOpdInPerNm, thinFilmOpdOutPerNm, xyzToLab, SAMPLE_COUNT, type TextureData,
 } from '../../src/core/index.js';
 
 const reflectance = buildReflectanceTexture();
@@ -130,4 +130,20 @@ test('constant micro tables: Δ/scale is the same for every direction', async ()
     assert.ok(Math.abs(microOpdPerNm(opdOut, sampleBilinear(opdOut, dn, du)[0]) - 0.25) < 1e-7);
   }
   assert.throws(() => buildConstantOpdTables(NaN, 0), /opdPerNmIn/);
+});
+
+test('microOpdFormula names the formula of the core\'s own tables, and nothing once they are copied or edited', () => {
+  const film = buildThinFilmOpdTables(1.45, 1.1);
+  assert.deepEqual(microOpdFormula(film), { kind: 'thin-film', nFilm: 1.45, nOutside: 1.1 });
+  assert.deepEqual(microOpdFormula(buildGratingOpdTables()), { kind: 'grating' });
+  assert.deepEqual(microOpdFormula(buildConstantOpdTables(0.5, 0.25)), { kind: 'constant', opdPerNmIn: 0.5, opdPerNmOut: 0.25 });
+  const copy = (t: TextureData): TextureData => ({ ...t, data: new Float32Array(t.data) });
+  assert.equal(microOpdFormula({ opdIn: copy(film.opdIn), opdOut: copy(film.opdOut) }), null, 'fresh copies of the texels');
+  assert.equal(microOpdFormula({ opdIn: film.opdIn, opdOut: buildThinFilmOpdTables(1.45, 1.1).opdOut }), null, 'halves of two builds');
+  const edited = buildThinFilmOpdTables(1.33);
+  edited.opdIn.data[4 * 77] *= 1.001;
+  assert.equal(microOpdFormula(edited), null, 'one texel edited in place');
+  const meta = buildThinFilmOpdTables(1.33);
+  (meta.opdOut.meta as Record<string, unknown>).opdPerNmRange = 2 * Number(meta.opdOut.meta.opdPerNmRange);
+  assert.equal(microOpdFormula(meta), null, 'the meta range edited in place');
 });

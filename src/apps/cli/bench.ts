@@ -14,10 +14,11 @@ import { benchStartup, type StartupRow } from './bench-startup.js';
 import { ParameterError } from '../../core/index.js';
 
 /** Sections of `bench`, in the order they run (--only picks some). */
-export const BENCH_SECTIONS = ['textures', 'startup', 'client', 'sliders', 'living', 'bubble', 'structures', 'aliasing'] as const;
+export const BENCH_SECTIONS = ['textures', 'startup', 'client', 'breakdown', 'sliders', 'living', 'bubble', 'structures', 'aliasing'] as const;
 type BenchSection = (typeof BENCH_SECTIONS)[number];
 interface SliderRow { case: string; size: number; steps: number; median_ms: number; max_ms: number; max_ratio_to_previous: number; change_median_ms: number; change_max_ms: number; still_median_ms: number }
 interface ClientRow { row: string; family: string; size: number; median_ms: number; ratio_to_three_physical: number; frames: number }
+interface BreakdownRow { case: string; variant: string; size: number; median_ms: number; ratio_to_three_physical: number; replaced_lines: number }
 
 /** One step of the living soap film (GPU simulation) against a frame of the soap bubble. */
 interface LivingRow { size: number; frame_ms: number; step_ms: number; share_of_frame: number }
@@ -31,7 +32,7 @@ export function registerBench(program: Command): void {
   program
     .command('bench')
     .description('Benchmark the soap bubble (structural-color: paper, exact light, unfiltered, physical, physical with transmission; spectral reference; three.js iridescence / physical), every structure scene vs three.js physical, and the anti-aliasing error vs a 16-spp reference')
-    .option('--json', 'print {"results":[{mode,size,median_ms,ratio_to_three_physical}],"structures":[{scene,amplitudes,size,median_ms,three_physical_ms,ratio_to_three_physical}],"aliasing":[{case,size,mean_de_unfiltered,mean_de_filtered,pixels}]}')
+    .option('--json', 'print {"results":[{mode,size,median_ms,ratio_to_three_physical}],"structures":[{scene,amplitudes,size,median_ms,three_physical_ms,ratio_to_three_physical}],"aliasing":[{case,size,mean_de_unfiltered,mean_de_filtered,pixels}],"client":[{row,family,size,median_ms,ratio_to_three_physical}],"breakdown":[{case,variant,size,median_ms,ratio_to_three_physical,replaced_lines}],"textures","startup","sliders","living"}')
     .option('--frames <n>', 'timed frames per mode and size, 3 … 1000 (default 15)')
     .option('--sizes <list>', 'comma-separated square sizes in px (default 512,1024)')
     .option('--only <sections>', `comma-separated sections to run, of ${BENCH_SECTIONS.join(', ')} (default all)`)
@@ -46,6 +47,7 @@ export function registerBench(program: Command): void {
       let aliasing: AliasingRow[] = [];
       let structures: StructureRow[] = [];
       let client: ClientRow[] = [];
+      let breakdown: BreakdownRow[] = [];
       let sliders: SliderRow[] = [];
       let living: LivingRow[] = [];
       // start-up needs fresh pages of its own: before the shared session
@@ -54,6 +56,7 @@ export function registerBench(program: Command): void {
       const session = browser ? await openHarnessForCli() : null;
       try {
         if (session && want('client')) client = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runClientBench(o: unknown): Promise<ClientRow[]> } }).structuralColor.runClientBench(o), { sizes, frames });
+        if (session && want('breakdown')) breakdown = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runClientBreakdown(o: unknown): Promise<BreakdownRow[]> } }).structuralColor.runClientBreakdown(o), { size: sizes[0], frames });
         if (session && want('sliders')) sliders = await session.page.evaluate((o) => (window as unknown as { structuralColor: { runSliderBench(o: unknown): Promise<SliderRow[]> } }).structuralColor.runSliderBench(o), { size: sizes[0], steps: 12 });
         if (session && want('living')) {
           const l = await session.page.evaluate((o) => (window as unknown as { structuralColor: { livingFilmCost(o: unknown): { frameMs: number; stepMs: number; ratio: number; errors: string[] } } }).structuralColor.livingFilmCost(o), { frames, width: sizes[0], height: sizes[0] });
@@ -69,7 +72,7 @@ export function registerBench(program: Command): void {
         await session?.close();
       }
       if (opts.json) {
-        process.stdout.write(`${JSON.stringify({ textures, startup, sliders, living, client: client.map(({ frames: _f, ...r }) => r), results: rows.map(({ mode, size, median_ms, ratio_to_three_physical }) => ({ mode, size, median_ms, ratio_to_three_physical })), structures: structures.map(({ frames: _f, ...r }) => r), aliasing })}\n`);
+        process.stdout.write(`${JSON.stringify({ textures, startup, sliders, living, client: client.map(({ frames: _f, ...r }) => r), breakdown, results: rows.map(({ mode, size, median_ms, ratio_to_three_physical }) => ({ mode, size, median_ms, ratio_to_three_physical })), structures: structures.map(({ frames: _f, ...r }) => r), aliasing })}\n`);
         return;
       }
       if (textures.length) {
@@ -89,6 +92,11 @@ export function registerBench(program: Command): void {
         process.stdout.write('client scene (opaque torus knot, 1 directional + 2 point lights, RoomEnvironment, ACES): row   size   median ms   × three-physical\n');
         for (const r of client) process.stdout.write(`${r.row.padEnd(40)} ${String(r.size).padStart(5)} ${r.median_ms.toFixed(2).padStart(11)} ${r.ratio_to_three_physical.toFixed(2).padStart(18)}\n`);
         process.stdout.write(`(${frames} frames per row and size, interleaved; ratio to plain MeshPhysicalMaterial in the same rounds)\n\n`);
+      }
+      if (breakdown.length) {
+        process.stdout.write(`where the time goes (client scene ${sizes[0]}²; each variant takes one kind of work out of the shipped shader): case: variant   × three-physical\n`);
+        for (const r of breakdown) process.stdout.write(`${`${r.case}: ${r.variant}`.padEnd(78)} ${r.ratio_to_three_physical.toFixed(2).padStart(6)}\n`);
+        process.stdout.write(`(${frames} frames per row, interleaved with plain MeshPhysicalMaterial; a removed fetch returns a placeholder, not the colour)\n\n`);
       }
       if (sliders.length) {
         process.stdout.write(`live sliders (client scene ${sizes[0]}², one step per frame): case   steps   frame median ms   max ms   max × previous   change median / max ms   still frame ms\n`);

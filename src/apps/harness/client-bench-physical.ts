@@ -2,8 +2,8 @@
  * Rows of the client bench (client-bench.ts) for structural colour through three.js's physical
  * shading: StructuralPhysicalMaterial (a MeshPhysicalMaterial, white, roughness 0.25 like the
  * baseline) with a structure as its specular reflectance, on the same knot (its UV tangents give
- * the groove direction). Films with each light's own OPD (perLightOpd), the jewel beetle in
- * physical amplitudes. The harness page appends them to CLIENT_BENCH_EXTRA_ROWS.
+ * the groove direction). Films with each light's own OPD (perLightOpd) and in the default mode
+ * (every light shares the mirror direction's value), the jewel beetle in physical amplitudes. The harness page appends them to CLIENT_BENCH_EXTRA_ROWS.
  */
 import * as THREE from 'three';
 import { createCompactDiscMaterial, createPhysicalFilmMaterial, createThinFilmMaterial, StructuralPhysicalMaterial, type StructuralColorMaterial } from '../../three/index.js';
@@ -24,6 +24,11 @@ export const CLIENT_BENCH_PHYSICAL_ROWS: ClientBenchRow[] = [
     name: 'physical shading: film physical', family: 'film', create: (i: ClientBenchInputs) => physical(createPhysicalFilmMaterial({
       nFilm: FILM_N, nSubstrate: FILM_SUBSTRATE_N, thicknessMap: i.thicknessMap, thicknessMaxNm: FILM_MAX_NM, opdMaxNm: 5000, illuminant: 'D65', envMap: i.ctx.envMap,
     }), true, { perLightOpd: true }),
+  },
+  {
+    name: 'physical shading: film physical, mirror value', family: 'film-mirror-lights', create: (i: ClientBenchInputs) => physical(createPhysicalFilmMaterial({
+      nFilm: FILM_N, nSubstrate: FILM_SUBSTRATE_N, thicknessMap: i.thicknessMap, thicknessMaxNm: FILM_MAX_NM, opdMaxNm: 5000, illuminant: 'D65', envMap: i.ctx.envMap,
+    }), true),
   },
   {
     name: 'physical shading: film paper', family: 'film', create: (i: ClientBenchInputs) => physical(createThinFilmMaterial({

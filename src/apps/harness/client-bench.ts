@@ -48,19 +48,31 @@ function threePhysical(iridescence?: THREE.Texture): THREE.MeshPhysicalMaterial 
   return m;
 }
 
-const paperFilm = (i: ClientBenchInputs, o: Parameters<typeof createThinFilmMaterial>[0]) =>
+export const paperFilm = (i: ClientBenchInputs, o: Parameters<typeof createThinFilmMaterial>[0]) =>
   ({ material: createThinFilmMaterial({ thicknessMap: i.thicknessMap, nFilm: FILM_N, envMap: i.ctx.envMap, illuminant: 'D65', ...o }), owned: true });
 const physicalFilm = (i: ClientBenchInputs, mirrorLights: boolean) =>
   ({ material: createPhysicalFilmMaterial({ nFilm: FILM_N, nSubstrate: FILM_SUBSTRATE_N, thicknessMap: i.thicknessMap, thicknessMaxNm: FILM_MAX_NM, opdMaxNm: 5000, illuminant: 'D65', envMap: i.ctx.envMap, mirrorLights }), owned: true });
-/** A demo scene's own structural material at its defaults (one amplitude model), put on the knot. */
-const sceneMaterial = (name: SceneName, amplitudes?: AmplitudeModel) => () => {
+/**
+ * A demo scene's own structural material at its defaults (one amplitude model), cloned onto the
+ * knot as the baseline is drawn: front faces, opaque. The scenes draw open discs and wings
+ * double-sided and the oil slick blended; on the closed knot a double-sided material would also
+ * shade the hidden back faces (measured: the CD 3.3× plain instead of 1.7×), work the baseline
+ * does not do.
+ */
+export const sceneMaterial = (name: SceneName, amplitudes?: AmplitudeModel) => (): { material: THREE.Material; owned: boolean } => {
   const s = getScene(name);
   s.setParams({ ...s.defaults, ...(amplitudes ? { amplitudes } : {}) });
-  return { material: s.materials[0], owned: false };
+  const material = s.materials[0].clone();
+  material.side = THREE.FrontSide;
+  material.transparent = false;
+  return { material, owned: true };
 };
 
+/** The baseline every client-scene ratio divides by: plain MeshPhysicalMaterial. */
+export const CLIENT_BASELINE_ROW: ClientBenchRow = { name: 'three-physical', family: 'baseline', create: () => ({ material: threePhysical(), owned: true }) };
+
 export const CLIENT_BENCH_ROWS: ClientBenchRow[] = [
-  { name: 'three-physical', family: 'baseline', create: () => ({ material: threePhysical(), owned: true }) },
+  CLIENT_BASELINE_ROW,
   { name: 'three-iridescence', family: 'three-iridescence', create: (i) => ({ material: threePhysical(i.thicknessTexture), owned: true }) },
   { name: 'film paper, per-light OPD', family: 'film', create: (i) => paperFilm(i, { mirrorLights: false }) },
   { name: 'film paper, mirrorLights', family: 'film-mirror-lights', create: (i) => paperFilm(i, { mirrorLights: true }) },
@@ -136,6 +148,16 @@ const round3 = (v: number) => Math.round(v * 1000) / 1000;
  * `frames` timed rounds, order rotated each round; frames synchronised by a 1-pixel readPixels.
  */
 export async function runClientBench(options: { sizes?: number[]; frames?: number; warmup?: number; rows?: string[] } = {}): Promise<ClientBenchResult[]> {
+  const all = [...CLIENT_BENCH_ROWS, ...CLIENT_BENCH_EXTRA_ROWS];
+  return timeClientRows(all.filter((row) => row.family === 'baseline' || !options.rows || options.rows.includes(row.name)), options);
+}
+
+/**
+ * Times the given rows on the client scene as runClientBench does (one of them must be the
+ * baseline, family 'baseline'): every row compiled first, interleaved rounds, medians.
+ */
+export async function timeClientRows(chosen: ClientBenchRow[], options: { sizes?: number[]; frames?: number; warmup?: number } = {}): Promise<ClientBenchResult[]> {
+  if (!chosen.some((row) => row.family === 'baseline')) throw new Error('timeClientRows: no baseline row');
   const sizes = options.sizes ?? [512, 1024];
   const frames = checkInteger('frames', options.frames ?? 15, 3, 1000);
   const warmup = checkInteger('warmup', options.warmup ?? 2, 0, 100);
@@ -148,8 +170,6 @@ export async function runClientBench(options: { sizes?: number[]; frames?: numbe
   const map = thicknessMapData('drainage');
   const thicknessTexture = new THREE.DataTexture(new Uint8Array(map.width * map.height * 4).map((_v, i) => Math.round(255 * map.data[i])), map.width, map.height);
   thicknessTexture.needsUpdate = true;
-  const all = [...CLIENT_BENCH_ROWS, ...CLIENT_BENCH_EXTRA_ROWS];
-  const chosen = all.filter((row) => row.family === 'baseline' || !options.rows || options.rows.includes(row.name));
   const made = chosen.map((row) => ({ row, ...row.create({ ctx, thicknessMap: map, thicknessTexture }) }));
   const results: ClientBenchResult[] = [];
   const keep = mesh.material;

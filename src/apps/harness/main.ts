@@ -6,6 +6,7 @@ import * as harness from './harness.js';
 import { runAliasing, runBench, runStructureBench } from './bench.js';
 import { CLIENT_BENCH_EXTRA_ROWS, runClientBench } from './client-bench.js';
 import { CLIENT_BENCH_PHYSICAL_ROWS } from './client-bench-physical.js';
+import { runClientBreakdown } from './client-breakdown.js';
 import { runSliderBench } from './slider-bench.js';
 import { startupProfile } from './startup-bench.js';
 import * as pageExtras from './three-iridescence-readback.js';
@@ -20,5 +21,5 @@ import { materialFuzz } from './material-fuzz.js';
 import { runPbrBench } from './bench-pbr.js';
 
 CLIENT_BENCH_EXTRA_ROWS.push(...CLIENT_BENCH_PHYSICAL_ROWS);
-const api = { ...harness, ...pageExtras, ...gltfPage, ...pbrPage, ...opalPage, ...texturePage, ...livingPage, ...leaks, ...threeApi, materialFuzz, runBench, runPbrBench, runStructureBench, runAliasing, runClientBench, runSliderBench, startupProfile, ready: true };
+const api = { ...harness, ...pageExtras, ...gltfPage, ...pbrPage, ...opalPage, ...texturePage, ...livingPage, ...leaks, ...threeApi, materialFuzz, runBench, runPbrBench, runStructureBench, runAliasing, runClientBench, runClientBreakdown, runSliderBench, startupProfile, ready: true };
 (window as unknown as { structuralColor: typeof api }).structuralColor = api;

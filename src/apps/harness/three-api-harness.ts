@@ -6,7 +6,7 @@
  */
 import * as THREE from 'three';
 import { buildThicknessMap, type TextureData } from '../../core/index.js';
-import { checkGlError, createThinFilmMaterial, StructuralColorMaterial } from '../../three/index.js';
+import { checkGlError, createCompactDiscMaterial, createThinFilmMaterial, mirrorEnvironment, StructuralColorMaterial } from '../../three/index.js';
 import { renderContext } from './harness.js';
 
 const SIZE = 64;
@@ -115,4 +115,130 @@ export function compareClones(): CloneComparison {
   r.dispose();
   checkGlError(c);
   return { source: src, clone: cl, copied: cp, fresh: fr, cloneAfterSourceChange: after, texturesBefore, texturesWithClone, texturesAfterDispose, isStructural, errors: [...c.errors] };
+}
+
+export interface OpdFormulaComparison {
+  /** OPD_FORMULA0 of: the builder's tables, fresh copies of them, THREE.Texture tables, tables edited in place. */
+  defines: { built: number; copied: number; textures: number; edited: number; disc: number; discCopied: number };
+  film: { formula: number[]; table: number[]; textures: number[] };
+  disc: { formula: number[]; table: number[] };
+  errors: string[];
+}
+
+const copyTable = (t: TextureData): TextureData => ({ ...t, data: new Float32Array(t.data), meta: { ...t.meta } });
+const tableTexture = (t: TextureData): THREE.DataTexture => {
+  const tex = new THREE.DataTexture(new Float32Array(t.data), t.width, t.height, THREE.RGBAFormat, THREE.FloatType);
+  tex.userData = { ...t.meta };
+  tex.needsUpdate = true;
+  return tex;
+};
+
+/**
+ * The micro OPD tables' two paths: a film and a CD drawn with the core's own tables (the shader
+ * evaluates their formula), with fresh copies of the same texels (read from the texture), and
+ * the film with the same texels as THREE.DataTextures; the define each case compiles with, and
+ * whether editing the builder's tables in place switches back to reading them.
+ */
+export function compareOpdFormulas(): OpdFormulaComparison {
+  const r = rig();
+  const formulaOf = (m: StructuralColorMaterial) => Number((m.defines as Record<string, unknown>).OPD_FORMULA0);
+  const film = createThinFilmMaterial({ thicknessMap: buildThicknessMap('swirl'), thicknessScale: 0.6, nFilm: 1.4, shininess: 8, strength: 2 });
+  const built = film.components[0].tables;
+  const defines = { built: formulaOf(film), copied: 0, textures: 0, edited: 0, disc: 0, discCopied: 0 };
+  const filmFormula = r.draw(film);
+  film.setTables(0, { opdIn: copyTable(built.opdIn), opdOut: copyTable(built.opdOut) });
+  defines.copied = formulaOf(film);
+  const filmTable = r.draw(film);
+  const texIn = tableTexture(built.opdIn), texOut = tableTexture(built.opdOut);
+  film.setTables(0, { opdIn: texIn, opdOut: texOut });
+  defines.textures = formulaOf(film);
+  const filmTextures = r.draw(film);
+  built.opdOut.data[4 * 5] += 0.01; // one texel of the builder's own table, edited in place
+  film.setTables(0, built);
+  defines.edited = formulaOf(film);
+  film.dispose(); texIn.dispose(); texOut.dispose();
+  const disc = createCompactDiscMaterial({});
+  defines.disc = formulaOf(disc);
+  const discFormula = r.draw(disc);
+  for (let i = 0; i < disc.components.length; i++) {
+    const t = disc.components[i].tables;
+    disc.setTables(i, { opdIn: copyTable(t.opdIn), opdOut: copyTable(t.opdOut) });
+  }
+  defines.discCopied = formulaOf(disc);
+  const discTable = r.draw(disc);
+  disc.dispose();
+  r.dispose();
+  const c = renderContext();
+  checkGlError(c);
+  return { defines, film: { formula: filmFormula, table: filmTable, textures: filmTextures }, disc: { formula: discFormula, table: discTable }, errors: [...c.errors] };
+}
+
+export interface MirrorEnvironmentCheck {
+  /** Largest |difference| between the PMREM's level 0 and its copy, over all six faces. */
+  maxTexelDiff: number;
+  texels: number;
+  /** The first frame (copy made inside the render, into a render target) against the next. */
+  firstVsSecondFrame: number;
+  /** renderer.info.memory.textures: before, after the first frame, after the material's dispose(), after the source's. */
+  textures: [number, number, number, number];
+  copyIsFloat: boolean;
+  errors: string[];
+}
+
+/**
+ * mirrorEnvironment on a PMREM of its own (a coloured room with one bright box): the copy equals level 0 texel for
+ * texel; the frame during which it is made (inside a render into a target) equals the next;
+ * disposing the source's render target frees the copy at the next call.
+ */
+export function checkMirrorEnvironment(): MirrorEnvironmentCheck {
+  const c = renderContext();
+  const renderer = c.renderer;
+  const gl = renderer.getContext() as WebGL2RenderingContext;
+  const room = new THREE.Scene();
+  room.background = new THREE.Color(0.2, 0.3, 0.5);
+  const lamp = new THREE.Mesh(new THREE.BoxGeometry(1, 1, 1), new THREE.MeshBasicMaterial({ color: new THREE.Color(4, 3, 2) }));
+  lamp.position.set(0, 2, 0);
+  room.add(lamp);
+  const pmrem = new THREE.PMREMGenerator(renderer);
+  const envTarget = pmrem.fromScene(room, 0, 0.1, 100);
+  const env = envTarget.texture;
+  pmrem.dispose();
+  lamp.geometry.dispose(); (lamp.material as THREE.Material).dispose();
+  const r = rig();
+  const m = createThinFilmMaterial({ thicknessMap: buildThicknessMap('rings'), envMap: env, envIntensity: 1 });
+  const t0 = renderer.info.memory.textures;
+  const first = r.draw(m);
+  const t1 = renderer.info.memory.textures;
+  const second = r.draw(m);
+  const copy = mirrorEnvironment(renderer, env);
+  const size = (env.image as Array<{ width: number }>)[0].width;
+  const fb = gl.createFramebuffer();
+  const read = (tex: THREE.Texture, face: number) => {
+    const handle = (renderer.properties.get(tex) as { __webglTexture: WebGLTexture }).__webglTexture;
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, fb);
+    gl.framebufferTexture2D(gl.READ_FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_CUBE_MAP_POSITIVE_X + face, handle, 0);
+    const px = new Float32Array(size * size * 4);
+    gl.readPixels(0, 0, size, size, gl.RGBA, gl.FLOAT, px);
+    return px;
+  };
+  let maxTexelDiff = 0;
+  for (let f = 0; f < 6; f++) {
+    const a = read(env, f), b = read(copy, f);
+    for (let k = 0; k < a.length; k++) maxTexelDiff = Math.max(maxTexelDiff, Math.abs(a[k] - b[k]));
+  }
+  gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+  gl.deleteFramebuffer(fb);
+  renderer.resetState();
+  const copyIsFloat = copy !== env && copy.type === THREE.FloatType;
+  m.dispose();
+  r.dispose();
+  const t2 = renderer.info.memory.textures;
+  envTarget.dispose();
+  const plain = new THREE.Texture();
+  mirrorEnvironment(renderer, plain); // the next call for this renderer frees the copy
+  const t3 = renderer.info.memory.textures;
+  let firstVsSecondFrame = 0;
+  for (let k = 0; k < first.length; k++) firstVsSecondFrame = Math.max(firstVsSecondFrame, Math.abs(first[k] - second[k]));
+  checkGlError(c);
+  return { maxTexelDiff, texels: 6 * size * size, firstVsSecondFrame, textures: [t0, t1, t2, t3], copyIsFloat, errors: [...c.errors] };
 }

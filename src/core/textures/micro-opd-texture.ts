@@ -74,10 +74,10 @@ export function buildThinFilmOpdTables(nFilm: number, nOutside = 1, s: MicroTabl
   const { w, h } = size(s);
   const sinOf = (dn: number) => Math.sqrt(Math.max(0, 1 - dn * dn));
   const meta = { structure: 'thin-film', nFilm, nOutside, scale: 'film thickness d in nm (global texture)' };
-  return {
+  return registerFormula({ kind: 'thin-film', nFilm, nOutside }, {
     opdIn: tabulate('thin-film-opd-in', 'Δin/d of a thin film, paper eq. 9, normalised', 'L', w, h, (dn) => thinFilmOpdInPerNm(sinOf(dn), nFilm, nOutside), { ...meta, equation: 'paper eq. 9' }),
     opdOut: tabulate('thin-film-opd-out', 'Δout/d of a thin film, paper eq. 10, normalised', 'E', w, h, (dn) => thinFilmOpdOutPerNm(sinOf(dn), nFilm, nOutside), { ...meta, equation: 'paper eq. 10' }),
-  };
+  });
 }
 
 /**
@@ -88,10 +88,10 @@ export function buildThinFilmOpdTables(nFilm: number, nOutside = 1, s: MicroTabl
 export function buildGratingOpdTables(s: MicroTableSize = {}): MicroOpdTables {
   const { w, h } = size(s);
   const meta = { structure: 'grating', scale: 'grating pitch d in nm', equation: 'paper eq. 11' };
-  return {
+  return registerFormula({ kind: 'grating' }, {
     opdIn: tabulate('grating-opd-in', 'Δin/d of a grating along U, paper eq. 11, normalised', 'L', w, h, (_dn, du) => gratingOpdPerNm(du), meta),
     opdOut: tabulate('grating-opd-out', 'Δout/d of a grating along U, paper eq. 11, normalised', 'E', w, h, (_dn, du) => gratingOpdPerNm(du), meta),
-  };
+  });
 }
 
 /** Recovers Δ/scale from a normalised texel value (the inverse of the table's normalisation). */
@@ -112,8 +112,46 @@ export function buildConstantOpdTables(opdPerNmIn: number, opdPerNmOut: number, 
   checkNumber('opdPerNmOut', opdPerNmOut);
   const { w, h } = size(s);
   const meta = { structure: 'constant', scale: 'structure scale (the reflectance texture’s u axis)' };
-  return {
+  return registerFormula({ kind: 'constant', opdPerNmIn, opdPerNmOut }, {
     opdIn: tabulate('constant-opd-in', 'Direction-independent Δin/scale', 'L', w, h, () => opdPerNmIn, meta),
     opdOut: tabulate('constant-opd-out', 'Direction-independent Δout/scale', 'E', w, h, () => opdPerNmOut, meta),
-  };
+  });
+}
+
+/**
+ * The closed form a pair of micro OPD tables samples, when the tables are this module's own
+ * output and unchanged: a thin film (eq. 9, 10, with its indices), a grating (eq. 11: Δ/d = D·U
+ * in and out) or a constant. A renderer may evaluate the formula instead of reading the table:
+ * the same function without a texture fetch or the bilinear interpolation error.
+ */
+export type MicroOpdFormula =
+  | { readonly kind: 'thin-film'; readonly nFilm: number; readonly nOutside: number }
+  | { readonly kind: 'grating' }
+  | { readonly kind: 'constant'; readonly opdPerNmIn: number; readonly opdPerNmOut: number };
+
+/** Fingerprint of a table's texels and meta: edits in place after building change it. */
+function tableFingerprint(t: TextureData): number {
+  let h = t.width * 31 + t.height;
+  const d = t.data;
+  for (let k = 0; k < d.length; k++) h = (h * 1.0000001 + d[k] * ((k % 13) + 1)) % 1e15;
+  return h + Number(t.meta.opdPerNmOffset) * 7 + Number(t.meta.opdPerNmRange) * 11;
+}
+
+const formulas = new WeakMap<TextureData, { formula: MicroOpdFormula; fingerprint: number }>();
+
+function registerFormula(formula: MicroOpdFormula, tables: MicroOpdTables): MicroOpdTables {
+  for (const t of [tables.opdIn, tables.opdOut]) formulas.set(t, { formula, fingerprint: tableFingerprint(t) });
+  return tables;
+}
+
+/**
+ * The formula behind tables built by buildThinFilmOpdTables, buildGratingOpdTables or
+ * buildConstantOpdTables, or null for any other tables, including those edited in place since
+ * (texels or meta), loaded from files or read from textures. Cost: one pass over the texels.
+ */
+export function microOpdFormula(tables: MicroOpdTables): MicroOpdFormula | null {
+  const a = formulas.get(tables.opdIn), b = formulas.get(tables.opdOut);
+  if (!a || !b || a.formula !== b.formula) return null;
+  if (tableFingerprint(tables.opdIn) !== a.fingerprint || tableFingerprint(tables.opdOut) !== b.fingerprint) return null;
+  return a.formula;
 }

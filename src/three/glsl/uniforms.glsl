@@ -2,7 +2,14 @@
 // Units: OPDs and scales in nm; table meta = (opdPerNmOffset, opdPerNmRange, width, height).
 // ISOTROPIC_STRUCTURE: no component's tables depend on D·U (a film), so the mirror direction
 // reflect(−E, N), which has the eye's D·N, reads the eye's own texels.
+#ifndef OPD_FORMULA0
+#define OPD_FORMULA0 0
+#endif
+#ifndef OPD_FORMULA1
+#define OPD_FORMULA1 0
+#endif
 uniform sampler2D uOpd0;       // packed micro OPD tables: (in R, in couples, out R, out couples)
+uniform vec2 uOpdFormula0;     // the tables' formula parameters (componentTexel; unused for formula 0 and 2)
 uniform vec4 uOpdInMeta0;
 uniform vec4 uOpdOutMeta0;
 uniform float uScale0;        // film thickness for a global value 1, or grating pitch (nm)
@@ -11,6 +18,7 @@ uniform float uWaves0;        // interfering waves m (whole number ≥ 1)
 uniform float uGlobal0;       // 1: scale by the global texture, 0: not
 #if NUM_COMPONENTS > 1
 uniform sampler2D uOpd1;
+uniform vec2 uOpdFormula1;
 uniform vec4 uOpdInMeta1;
 uniform vec4 uOpdOutMeta1;
 uniform float uScale1;

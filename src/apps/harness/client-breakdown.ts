@@ -1,0 +1,111 @@
+/**
+ * Where a structural material's time goes in the client scene (client-bench.ts): the shipped
+ * material against variants of its own fragment shader with one kind of work taken out, all
+ * timed in the same interleaved rounds as plain MeshPhysicalMaterial (`bench --only breakdown`).
+ *
+ * The variants are measurements, not pictures: a removed texture fetch returns a value the
+ * shader still uses (so the compiler keeps the arithmetic around it), not the right colour.
+ * Each variant replaces exact lines of the shipped GLSL (glsl/*.glsl); a line that is no longer
+ * there is reported as zero replacements, and the bench test in test/browser/cli.test.ts fails on it.
+ */
+import * as THREE from 'three';
+import { createPhysicalFilmMaterial, StructuralPhysicalMaterial } from '../../three/index.js';
+import { CLIENT_BASELINE_ROW, CLIENT_BENCH_ROWS, paperFilm, sceneMaterial, timeClientRows, type ClientBenchInputs, type ClientBenchRow } from './client-bench.js';
+
+/** A line of the shipped shader and what a variant puts there. */
+type Patch = readonly [line: string, replacement: string];
+
+const ENV_FETCH: Patch = ['return textureLod( uEnvMap, w, 0.0 ).rgb;', 'return abs( w );'];
+const R_FETCH: Patch = ['return texture( uReflectance, vec2( ( x * ( n - 1.0 ) + 0.5 ) / n, y ) ).rgb;', 'return vec3( x, y, 0.5 );'];
+const INTEGRAL_FETCH: Patch = ['vec3 i = texture( uReflectanceIntegral, vec2( ( x * ( n - 1.0 ) + 0.5 ) / n, y ) ).rgb;', 'vec3 i = vec3( x, y, 0.5 );'];
+const SINC_FETCH: Patch = ['return texture( uIntensity, vec2( ( a / uIntensityMeta.x * ( n - 1.0 ) + 0.5 ) / n, 0.5 ) ).r;', 'return a;'];
+const GLOBAL_FETCH: Patch = ['return textureLod( uGlobalMap, uv, 0.0 ).r;', 'return 0.5 + 0.25 * uv.x;'];
+const PER_LIGHT_LOOKUP: Patch = ['direct += lightColour( opd, L, E, fp ) * ', 'direct += mirrorColour * '];
+
+const STRUCTURE_FETCHES = [R_FETCH, INTEGRAL_FETCH, SINC_FETCH];
+
+interface Variant { name: string; patches: readonly Patch[] }
+const VARIANTS: Variant[] = [
+  { name: 'as shipped', patches: [] },
+  { name: 'no environment fetch', patches: [ENV_FETCH] },
+  { name: 'no reflectance / sinc² fetch', patches: STRUCTURE_FETCHES },
+  { name: 'no texture fetch at all', patches: [...STRUCTURE_FETCHES, ENV_FETCH, GLOBAL_FETCH] },
+  { name: 'lights reuse the mirror colour', patches: [PER_LIGHT_LOOKUP] },
+];
+
+interface Case { name: string; variants: string[]; create(i: ClientBenchInputs): { material: THREE.Material; owned: boolean }; physical?: boolean }
+const CASES: Case[] = [
+  { name: 'film paper, per-light OPD', variants: VARIANTS.map((v) => v.name), create: (i) => paperFilm(i, { mirrorLights: false }) },
+  { name: 'film paper, mirrorLights', variants: VARIANTS.slice(0, 4).map((v) => v.name), create: (i) => paperFilm(i, { mirrorLights: true }) },
+  { name: 'cd', variants: VARIANTS.map((v) => v.name), create: sceneMaterial('cd') },
+  {
+    name: 'physical shading: film physical, mirror value', physical: true, variants: ['as shipped', 'no reflectance / sinc² fetch'],
+    create: (i) => {
+      const structure = createPhysicalFilmMaterial({ nFilm: 1.33, nSubstrate: 1.5, thicknessMap: i.thicknessMap, thicknessMaxNm: 1400, opdMaxNm: 5000, illuminant: 'D65', envMap: i.ctx.envMap });
+      const material = new StructuralPhysicalMaterial({ color: 0xffffff, metalness: 0, roughness: 0.25, structure });
+      material.addEventListener('dispose', () => structure.dispose());
+      return { material, owned: true };
+    },
+  },
+];
+
+/** Replaces every occurrence of each patch's line; returns the source and how many lines were replaced. */
+function applyPatches(src: string, patches: readonly Patch[]): { src: string; replaced: number } {
+  let replaced = 0;
+  for (const [line, by] of patches) {
+    const parts = src.split(line);
+    replaced += parts.length - 1;
+    src = parts.join(by);
+  }
+  return { src, replaced };
+}
+
+export interface BreakdownResult { case: string; variant: string; size: number; median_ms: number; ratio_to_three_physical: number; replaced_lines: number }
+
+/**
+ * Times every case × variant (and three.js iridescence for reference) at one size, interleaved
+ * with plain MeshPhysicalMaterial; replaced_lines is 0 for 'as shipped' and must be > 0 otherwise.
+ */
+export async function runClientBreakdown(options: { size?: number; frames?: number } = {}): Promise<BreakdownResult[]> {
+  const replaced = new Map<string, number>();
+  const labels = new Map<string, { case: string; variant: string }>();
+  const rows: ClientBenchRow[] = [CLIENT_BASELINE_ROW, CLIENT_BENCH_ROWS.find((r) => r.name === 'three-iridescence')!];
+  for (const c of CASES) {
+    for (const vName of c.variants) {
+      const v = VARIANTS.find((x) => x.name === vName)!;
+      const name = `${c.name}: ${v.name}`;
+      labels.set(name, { case: c.name, variant: v.name });
+      rows.push({
+        name, family: 'breakdown', create: (inputs) => {
+          const made = c.create(inputs);
+          const m = made.material;
+          if (c.physical) {
+            // three.js builds this shader at compile time: patch it there, under a program key of its own
+            const pm = m as StructuralPhysicalMaterial;
+            const onCompile = pm.onBeforeCompile.bind(pm), key = pm.customProgramCacheKey.bind(pm);
+            pm.onBeforeCompile = (shader: THREE.WebGLProgramParametersWithUniforms) => {
+              onCompile(shader);
+              const p = applyPatches(shader.fragmentShader, v.patches);
+              shader.fragmentShader = p.src;
+              replaced.set(name, p.replaced);
+            };
+            pm.customProgramCacheKey = () => `${key()}:breakdown:${v.name}`;
+          } else {
+            const sm = m as THREE.ShaderMaterial;
+            const p = applyPatches(sm.fragmentShader, v.patches);
+            sm.fragmentShader = p.src;
+            sm.needsUpdate = true;
+            replaced.set(name, p.replaced);
+          }
+          return made;
+        },
+      });
+    }
+  }
+  const size = options.size ?? 512;
+  const timed = await timeClientRows(rows, { sizes: [size], frames: options.frames ?? 9 });
+  return timed.map((t) => {
+    const l = labels.get(t.row) ?? { case: t.row, variant: 'as shipped' };
+    return { ...l, size: t.size, median_ms: t.median_ms, ratio_to_three_physical: t.ratio_to_three_physical, replaced_lines: replaced.get(t.row) ?? 0 };
+  });
+}
