@@ -22,14 +22,21 @@ export interface TextureBuildRow {
   target_ms: number | null;
 }
 
-function medianOf(fn: () => TextureData, runs: number): { ms: number; tex: TextureData } {
-  const t: number[] = [];
-  let tex = fn(); // one untimed build: JIT warm-up
-  for (let i = 0; i < runs; i++) { const t0 = performance.now(); tex = fn(); t.push(performance.now() - t0); }
+function median(t: number[]): number {
   t.sort((a, b) => a - b);
   const n = t.length;
-  return { ms: n % 2 ? t[(n - 1) / 2] : (t[n / 2 - 1] + t[n / 2]) / 2, tex };
+  return n % 2 ? t[(n - 1) / 2] : (t[n / 2 - 1] + t[n / 2]) / 2;
 }
+
+interface BenchCase { texture: string; fn: () => TextureData; target_ms: number | null; runs: number }
+
+/**
+ * Untimed builds of every case before any is timed. One untimed build of the case about to be
+ * timed is not enough: V8 keeps tiering up the shared code (xyzWeights, the spectral tables, the
+ * TMM) over the first few builds of any case, so whichever case ran first measured cold (R(Δ, m)
+ * under E: 12–16 ms cold, 8 ms warm, the same code path as D65).
+ */
+const WARM_UP_ROUNDS = 3;
 
 // The scenes' stacks (src/render/scenes/structure-scenes.ts), restated here so the Node bench does not load the renderer.
 const JEWEL_BEETLE_STACK: MultilayerStack = { nOutside: 1, layers: [{ n: 1.55, thicknessNm: 90 }, { n: 1.68, thicknessNm: 78 }], repeat: 12, nSubstrate: 1.55 };
@@ -37,11 +44,8 @@ const MORPHO_STACK: MultilayerStack = { nOutside: 1, layers: [{ n: 1.28, thickne
 
 /** Times the builds; `runs` per case (odd is best), reference builds `referenceRuns` times. */
 export function benchTextureBuilds(runs = 9, referenceRuns = 1): TextureBuildRow[] {
-  const rows: TextureBuildRow[] = [];
-  const add = (texture: string, fn: () => TextureData, target: number | null, n = runs) => {
-    const { ms, tex } = medianOf(fn, n);
-    rows.push({ texture, size: `${tex.width}×${tex.height}`, median_ms: Math.round(ms * 100) / 100, runs: n, target_ms: target });
-  };
+  const cases: BenchCase[] = [];
+  const add = (texture: string, fn: () => TextureData, target: number | null, n = runs) => { cases.push({ texture, fn, target_ms: target, runs: n }); };
   for (const illuminant of ['E', 'D65', 'F11', 'blackbody:1850', 'blackbody:6500']) add(`R(Δ, m) ${illuminant}`, () => buildReflectanceTexture({ illuminant }), 10);
   add('R(Δ, m) D65, exact 1 nm reference', () => buildReflectanceTextureExact({ illuminant: 'D65' }), null, referenceRuns);
   const films = [
@@ -54,7 +58,22 @@ export function benchTextureBuilds(runs = 9, referenceRuns = 1): TextureBuildRow
   add('Fresnel film soap, D65, exact reference', () => buildFresnelFilmReflectanceTextureExact({ nFilm: 1.33, illuminant: 'D65' }), null, referenceRuns);
   add('Fresnel film dispersive TiO2 on titanium (exact path)', () => buildFresnelFilmReflectanceTexture({ nFilm: material('tio2'), nSubstrate: material('titanium'), illuminant: 'D65' }), 20, referenceRuns);
   // the renderer's multilayer table size (physical-structures.ts: 129 × 128)
-  add('multilayer jewel beetle, 129×128 (renderer)', () => buildMultilayerReflectanceTexture({ stack: JEWEL_BEETLE_STACK, scaleMax: 2, scaleSamples: 129, cosSamples: 128, illuminant: 'D65' }), 50, referenceRuns);
-  add('multilayer Morpho, 129×128', () => buildMultilayerReflectanceTexture({ stack: MORPHO_STACK, scaleMax: 2, scaleSamples: 129, cosSamples: 128, illuminant: 'D65' }), 50, referenceRuns);
-  return rows;
+  add('multilayer jewel beetle, 129×128 (renderer)', () => buildMultilayerReflectanceTexture({ stack: JEWEL_BEETLE_STACK, scaleMax: 2, scaleSamples: 129, cosSamples: 128, illuminant: 'D65' }), 50);
+  add('multilayer Morpho, 129×128', () => buildMultilayerReflectanceTexture({ stack: MORPHO_STACK, scaleMax: 2, scaleSamples: 129, cosSamples: 128, illuminant: 'D65' }), 50);
+  // Warm every case (reference builds once, they are slow), then time each.
+  const sizes = new Map<BenchCase, string>();
+  for (let round = 0; round < WARM_UP_ROUNDS; round++) {
+    for (const c of cases) {
+      if (round > 0 && c.target_ms === null) continue;
+      const tex = c.fn();
+      sizes.set(c, `${tex.width}×${tex.height}`);
+    }
+  }
+  // Each case's timed builds run back to back: interleaved with the other cases, a build would
+  // also pay for collecting the previous case's garbage (megabytes of tables per build).
+  return cases.map((c) => {
+    const t: number[] = [];
+    for (let i = 0; i < c.runs; i++) { const t0 = performance.now(); c.fn(); t.push(performance.now() - t0); }
+    return { texture: c.texture, size: sizes.get(c)!, median_ms: Math.round(median(t) * 100) / 100, runs: c.runs, target_ms: c.target_ms };
+  });
 }
