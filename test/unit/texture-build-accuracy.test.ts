@@ -8,12 +8,13 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import { spectrumToXYZ, type Vec3 } from '../../src/core/colour/colorimetry.js';
 import { deltaE2000 } from '../../src/core/colour/colour-difference.js';
-import { material } from '../../src/core/optics/dispersion.js';
+import { dispersiveIndex, material } from '../../src/core/optics/dispersion.js';
 import {
   airyFourierCoefficients, buildFresnelFilmReflectanceTexture, buildFresnelFilmReflectanceTextureExact, buildMultilayerReflectanceTexture,
   buildMultilayerReflectanceTextureExact, texelToLab, type FresnelFilmTextureOptions, type MultilayerTextureOptions,
 } from '../../src/core/textures/fresnel-texture.js';
 import { interfaceAmplitudes } from '../../src/core/optics/fresnel.js';
+import { checkStack, stackAngle, tmmPowerRaw, tmmReflectanceSweep } from '../../src/core/optics/multilayer.js';
 import { parseIlluminant } from '../../src/core/colour/illuminants.js';
 import { buildReflectanceTexture, buildReflectanceTextureExact, type ReflectanceTextureOptions } from '../../src/core/textures/reflectance-texture.js';
 import { SAMPLE_COUNT } from '../../src/core/colour/spectral-grid.js';
@@ -88,10 +89,48 @@ test('multilayer R(s, cosθi): the phase-function build matches the TMM at every
   }
 });
 
-test('dispersive films take the exact sum (same table as the exact build)', () => {
-  const o = { nFilm: material('tio2'), nSubstrate: material('titanium'), opdSamples: 64, cosSamples: 8, illuminant: 'D65' };
+test('dispersive films: the phase-recurrence build matches the exact build (Math.cos/sin/exp per texel) at every texel', () => {
+  // Default size (1024 Δ samples: the recurrence is re-seeded three times per row), both quantities.
+  // Measured: identical float32 texels for both; allowed: one float32 rounding step at 1.
+  for (const quantity of ['reflectance', 'transmittance'] as const) {
+    const o = { nFilm: material('tio2'), nSubstrate: material('titanium'), illuminant: 'D65', quantity };
+    const fast = buildFresnelFilmReflectanceTexture(o), exact = buildFresnelFilmReflectanceTextureExact(o);
+    assert.equal(fast.width, 1024);
+    let maxDiff = 0;
+    for (let q = 0; q < exact.data.length; q++) maxDiff = Math.max(maxDiff, Math.abs(fast.data[q] - exact.data[q]));
+    assert.ok(maxDiff <= 1.2e-7, `${quantity}: largest texel difference ${maxDiff}`);
+    const { max } = maxTexelDeltaE(fast, exact, o.illuminant);
+    assert.ok(max <= 1e-4, `${quantity}: ΔE2000 ${max}`);
+    assert.deepEqual(fast.meta, exact.meta);
+  }
+  // A film that absorbs below 500 nm (|e^{iφ}| falls along Δ at 140 of the 471 wavelengths), on glass.
+  const blueAbsorber = dispersiveIndex('test-blue-absorber', 'test film, κ > 0 below 500 nm', 300, 900, (l) => ({ re: 2.3 + 2e4 / (l * l), im: l < 500 ? (0.05 * (500 - l)) / 140 : 0 }));
+  const o = { nFilm: blueAbsorber, nSubstrate: 1.5, opdSamples: 600, cosSamples: 12, illuminant: 'A' };
   const fast = buildFresnelFilmReflectanceTexture(o), exact = buildFresnelFilmReflectanceTextureExact(o);
-  assert.deepEqual(Array.from(fast.data), Array.from(exact.data));
+  let maxDiff = 0;
+  for (let q = 0; q < exact.data.length; q++) maxDiff = Math.max(maxDiff, Math.abs(fast.data[q] - exact.data[q]));
+  assert.ok(maxDiff <= 1.2e-7, `absorbing film: largest texel difference ${maxDiff}`);
+});
+
+test('periodic stacks: the phase sweep and the binary power of the period match the layer-by-layer product', () => {
+  // tmmReflectanceSweep (phase recurrence, period^repeat by squaring) against tmmPowerRaw of the
+  // same stack written out layer by layer (repeat 1: one matrix product per layer), over the
+  // multilayer table's x grid. Measured: ≤ 3e-14 for the scenes' stacks, 1.3e-12 for 100 periods.
+  const beetle = { nOutside: 1, layers: [{ n: 1.55, thicknessNm: 90 }, { n: 1.68, thicknessNm: 78 }], repeat: 12, nSubstrate: 1.55 };
+  const morpho = { nOutside: 1, layers: [{ n: 1.28, thicknessNm: 80 }, { n: 1, thicknessNm: 120 }], repeat: 10, nSubstrate: 1.28 };
+  const deep = { nOutside: 1, layers: [{ n: 2.35, thicknessNm: 58 }, { n: 1.46, thicknessNm: 94 }], repeat: 100, nSubstrate: 1.52 };
+  const lossy = { nOutside: 1, layers: [{ n: { re: 2.0, im: 0.05 }, thicknessNm: 120 }, { n: 1.4, thicknessNm: 90 }], repeat: 5, nSubstrate: { re: 0.5, im: 3 } };
+  const dx = 2 / 360 / 1535, count = 1539, out = new Float64Array(count);
+  for (const [stack, limit] of [[beetle, 1e-13], [morpho, 1e-13], [deep, 4e-12], [lossy, 1e-14]] as const) {
+    const s = checkStack(stack), plain = checkStack({ ...stack, layers: Array.from({ length: stack.repeat }, () => stack.layers).flat(), repeat: 1 });
+    let max = 0;
+    for (const cosThetaI of [1, 0.8, 0.5, 0.2, 0.05, 0.003, 0]) {
+      const a = stackAngle(s, cosThetaI), aPlain = stackAngle(plain, cosThetaI);
+      tmmReflectanceSweep(s, a, 1, dx, count, out);
+      for (let n = 0; n < count; n++) max = Math.max(max, Math.abs(out[n] - tmmPowerRaw(plain, aPlain, 1, n * dx).R));
+    }
+    assert.ok(max <= limit, `${JSON.stringify(stack)}: largest |ΔR| ${max}`);
+  }
 });
 
 test('Airy Fourier coefficients: the series sums to the Airy reflectance; too long a series is refused', () => {

@@ -367,6 +367,41 @@ export function tmmReflectanceFast(s: CheckedStack, a: StackAngle, lambdaNm: num
 }
 const PS = new Float64Array(8), PP = new Float64Array(8);
 
+/** Steps of tmmReflectanceSweep's phase recurrence between two direct evaluations of cos δ, sin δ. */
+const SWEEP_RESEED_STEPS = 64;
+
+/**
+ * tmmReflectanceFast(s, a, lambdaNm, n · scaleStep) for n = 0 … count − 1, into out[0 … count − 1]
+ * (λ in nm, scaleStep ≥ 0 multiplies every thickness, out.length ≥ count). Lossless stacks
+ * (a.lossless): every layer's phase δ_j(n) = n β_j, β_j = 2π q_j d_j scaleStep / λ, grows
+ * linearly in n, so cos δ_j and sin δ_j follow by the angle-addition recurrence
+ * (cos, sin)((n + 1) β) = (cos nβ cos β − sin nβ sin β, sin nβ cos β + cos nβ sin β), an exact
+ * identity (no approximation), re-seeded with Math.cos/sin every SWEEP_RESEED_STEPS steps so
+ * that rounding stays ≈ 1e-14; the rest is the TMM of tmmReflectanceFast. Other stacks:
+ * tmmReflectanceFast at every point.
+ */
+export function tmmReflectanceSweep(s: CheckedStack, a: StackAngle, lambdaNm: number, scaleStep: number, count: number, out: Float64Array): void {
+  if (a.perGridSample) a = angleAtWavelength(s, a, lambdaNm);
+  if (a.cosThetaI === 0 || !a.lossless) {
+    for (let n = 0; n < count; n++) out[n] = tmmReflectanceFast(s, a, lambdaNm, n * scaleStep);
+    return;
+  }
+  const layers = a.qs.length;
+  const k = (2 * Math.PI * scaleStep) / lambdaNm;
+  for (let j = 0; j < layers; j++) { const beta = a.qs[j].re * k * a.ds[j]; COS_STEP[j] = Math.cos(beta); SIN_STEP[j] = Math.sin(beta); }
+  for (let n = 0; n < count; n++) {
+    if (n % SWEEP_RESEED_STEPS === 0) {
+      for (let j = 0; j < layers; j++) { const delta = n * a.qs[j].re * k * a.ds[j]; COS_DELTA[j] = Math.cos(delta); SIN_DELTA[j] = Math.sin(delta); }
+    } else {
+      for (let j = 0; j < layers; j++) {
+        const c = COS_DELTA[j], sn = SIN_DELTA[j], cb = COS_STEP[j], sb = SIN_STEP[j];
+        COS_DELTA[j] = c * cb - sn * sb; SIN_DELTA[j] = sn * cb + c * sb;
+      }
+    }
+    out[n] = losslessReflectanceAtPhases(s, a, COS_DELTA, SIN_DELTA);
+  }
+}
+
 /**
  * Lossless layers with real q_j (no absorption, no evanescent layer): every characteristic
  * matrix has the form [[a, i b], [i c, d]] with a, b, c, d real, and so has every product
@@ -375,11 +410,26 @@ const PS = new Float64Array(8), PP = new Float64Array(8);
  */
 function tmmReflectanceLossless(s: CheckedStack, a: StackAngle, lambdaNm: number, scale: number): number {
   const k = (2 * Math.PI * scale) / lambdaNm;
+  for (let j = 0; j < a.qs.length; j++) {
+    const delta = a.qs[j].re * k * a.ds[j];
+    COS_DELTA[j] = Math.cos(delta); SIN_DELTA[j] = Math.sin(delta);
+  }
+  return losslessReflectanceAtPhases(s, a, COS_DELTA, SIN_DELTA);
+}
+
+/** cos δ_j, sin δ_j of every layer j (scratch of the lossless TMM), and the per-step rotation of tmmReflectanceSweep. */
+const COS_DELTA = new Float64Array(MAX_LAYERS), SIN_DELTA = new Float64Array(MAX_LAYERS);
+const COS_STEP = new Float64Array(MAX_LAYERS), SIN_STEP = new Float64Array(MAX_LAYERS);
+
+/**
+ * The lossless TMM (tmmReflectanceLossless) given cos δ_j and sin δ_j of every layer's phase:
+ * period matrix for s and p, its power `repeat` by binary exponentiation, then R = (Rs + Rp)/2.
+ */
+function losslessReflectanceAtPhases(s: CheckedStack, a: StackAngle, cosDelta: Float64Array, sinDelta: Float64Array): number {
   let sa = 1, sb = 0, sc = 0, sd = 1, pa = 1, pb = 0, pc = 0, pd = 1;
   for (let j = 0; j < a.qs.length; j++) {
     const q = a.qs[j].re;
-    const delta = q * k * a.ds[j];
-    const cs = Math.cos(delta), sn = Math.sin(delta);
+    const cs = cosDelta[j], sn = sinDelta[j];
     // s: η = q; layer [[cs, −i sn/η], [−i η sn, cs]] → b = −sn/η, c = −η sn
     let eta = q;
     let lb = -sn / eta, lc = -eta * sn;

@@ -44,7 +44,7 @@ import {
 import { checkChoice, checkInteger, checkNumber, ParameterError } from '../errors.js';
 import { interfaceAmplitudes, nCosTheta } from '../optics/fresnel.js';
 import { parseIlluminant, type Illuminant } from '../colour/illuminants.js';
-import { checkStack, stackAngle, tmmPowerRaw, tmmReflectanceFast, type MultilayerStack } from '../optics/multilayer.js';
+import { checkStack, stackAngle, tmmPowerRaw, tmmReflectanceFast, tmmReflectanceSweep, type MultilayerStack } from '../optics/multilayer.js';
 import { tabulateSpectralExponential } from '../colour/spectral-fourier.js';
 import { SAMPLE_COUNT, WAVELENGTHS_NM } from '../colour/spectral-grid.js';
 import { sampleBilinear, type TextureData } from './texture-data.js';
@@ -141,9 +141,10 @@ function writeTexel(data: Float32Array, o: number, x: number, y: number, z: numb
  * a₀ W + 2 Re Σ_d a_d E(dΔ) with E the spectral exponential sum of spectral-fourier.ts,
  * tabulated once per light; the series is cut where its tail is below AIRY_SERIES_TAIL (rows
  * whose |r₁₂ r₂₃| is too close to 1 for AIRY_SERIES_MAX_TERMS terms, near grazing on a metal,
- * take the exact sum). Dispersive film or substrate: the exact per-wavelength sum of
- * buildFresnelFilmReflectanceTextureExact. Same table as the exact build within ΔE2000 0.05 at
- * every texel (test/texture-build-accuracy.test.ts).
+ * take the exact sum, airyRowSums). Dispersive film or substrate: the exact per-wavelength Airy
+ * sum with the phase factor e^{iφ} by recurrence along Δ (airyRowSums; the same float32 texels
+ * as buildFresnelFilmReflectanceTextureExact, which evaluates cos, sin, exp per texel). Same
+ * table as the exact build within ΔE2000 0.05 at every texel (test/texture-build-accuracy.test.ts).
  */
 export function buildFresnelFilmReflectanceTexture(options: FresnelFilmTextureOptions = {}): TextureData {
   const c = checkFilmTextureOptions(options);
@@ -243,34 +244,11 @@ export function airyFourierCoefficients(r12s: Complex, r23s: Complex, r12p: Comp
   return { re, im, terms };
 }
 
-/** One row j > 0 of the constant-index film table by the exact Airy sum (rows where the series is too long). */
+/** One row j > 0 of the constant-index film table by the exact Airy sum (rows where the series is too long): airyRowSums. */
 function exactFilmRow(c: CheckedFilmTexture, j: number, wx: Float64Array, wy: Float64Array, wz: Float64Array, data: Float32Array): void {
-  const n0: Complex = { re: c.nOutside, im: 0 }, nf: Complex = { re: c.nFilm, im: 0 };
-  const transmit = c.quantity === 'transmittance';
-  const cosThetaI = j / (c.height - 1);
-  const nSin = c.nOutside * Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI));
-  const i12 = interfaceAmplitudes(n0, nf, nSin), i23 = interfaceAmplitudes(nf, c.nSubstrate, nSin);
-  const pols = [[i12.rs, i23.rs], [i12.rp, i23.rp]] as const;
-  for (let i = 0; i < c.width; i++) {
-    const opdNm = (i * c.opdMaxNm) / (c.width - 1);
-    let X = 0, Y = 0, Z = 0;
-    for (let k = 0; k < SAMPLE_COUNT; k++) {
-      const phi = (opdNm * 2 * Math.PI) / WAVELENGTHS_NM[k];
-      const er = Math.cos(phi), ei = Math.sin(phi);
-      let R = 0;
-      for (let p = 0; p < 2; p++) {
-        const r12 = pols[p][0], r23 = pols[p][1];
-        const ar = r23.re * er - r23.im * ei, ai = r23.re * ei + r23.im * er;
-        const numR = r12.re + ar, numI = r12.im + ai;
-        const denR = 1 + r12.re * ar - r12.im * ai, denI = r12.re * ai + r12.im * ar;
-        R += (numR * numR + numI * numI) / (denR * denR + denI * denI);
-      }
-      R *= 0.5;
-      if (transmit) R = 1 - R;
-      X += R * wx[k]; Y += R * wy[k]; Z += R * wz[k];
-    }
-    writeTexel(data, (j * c.width + i) * 4, X, Y, Z);
-  }
+  const X = new Float64Array(c.width), Y = new Float64Array(c.width), Z = new Float64Array(c.width);
+  airyRowSums(c, j, newDispersiveFilmRow(), wx, wy, wz, X, Y, Z);
+  writeFilmRow(c, j, wx, wy, wz, X, Y, Z, data);
 }
 
 /**
@@ -285,7 +263,7 @@ function exactFilmRow(c: CheckedFilmTexture, j: number, wx: Float64Array, wy: Fl
  */
 export function buildFresnelFilmReflectanceTextureExact(options: FresnelFilmTextureOptions = {}): TextureData {
   const c = checkFilmTextureOptions(options);
-  if (c.nFilmD || c.nSubstrateD) return buildDispersiveFilmTexture(c);
+  if (c.nFilmD || c.nSubstrateD) return buildDispersiveFilmTextureExact(c);
   const { wx, wy, wz } = xyzWeights(c.illuminant);
   const twoPiOverLambda = new Float64Array(SAMPLE_COUNT);
   for (let k = 0; k < SAMPLE_COUNT; k++) twoPiOverLambda[k] = (2 * Math.PI) / WAVELENGTHS_NM[k];
@@ -323,34 +301,77 @@ export function buildFresnelFilmReflectanceTextureExact(options: FresnelFilmText
   return filmTextureData(c, data);
 }
 
-/** The dispersive film table (file comment): per row and wavelength r₁₂, r₂₃ and the phase rate. */
-function buildDispersiveFilmTexture(c: CheckedFilmTexture): TextureData {
-  const { wx, wy, wz } = xyzWeights(c.illuminant);
-  const data = new Float32Array(c.width * c.height * 4);
+/**
+ * Per-wavelength constants of one row (one cosθi) of the dispersive film table: the Fresnel
+ * coefficients r₁₂, r₂₃ for s and p; the phase rate φ/Δ = 2π q_f(λ) / (q_f,ref λ), complex where
+ * the film absorbs (q_f = N_f cosθ_f), so that z = e^{iφ} = e^{iΔ rate}; and, per polarisation,
+ * the Airy quotient |r|² = |r₁₂ + r₂₃ z|² / |1 + g z|² (g = r₁₂ r₂₃) expanded in z, ρ = |z|²:
+ *   |r₁₂ + r₂₃ z|² = |r₁₂|² + |r₂₃|² ρ + 2 Re(r̄₁₂ r₂₃ z),   |1 + g z|² = 1 + |g|² ρ + 2 Re(g z),
+ * stored as n0 = |r₁₂|², n1 = |r₂₃|², nz = 2 r̄₁₂ r₂₃ and d1 = |g|², dz = 2g.
+ */
+interface DispersiveFilmRow {
+  r12sR: Float64Array; r12sI: Float64Array; r23sR: Float64Array; r23sI: Float64Array;
+  r12pR: Float64Array; r12pI: Float64Array; r23pR: Float64Array; r23pI: Float64Array;
+  rateR: Float64Array; rateI: Float64Array;
+  n0s: Float64Array; n1s: Float64Array; nzsR: Float64Array; nzsI: Float64Array; d1s: Float64Array; dzsR: Float64Array; dzsI: Float64Array;
+  n0p: Float64Array; n1p: Float64Array; nzpR: Float64Array; nzpI: Float64Array; d1p: Float64Array; dzpR: Float64Array; dzpI: Float64Array;
+}
+
+function newDispersiveFilmRow(): DispersiveFilmRow {
+  const f = () => new Float64Array(SAMPLE_COUNT);
+  return {
+    r12sR: f(), r12sI: f(), r23sR: f(), r23sI: f(), r12pR: f(), r12pI: f(), r23pR: f(), r23pI: f(), rateR: f(), rateI: f(),
+    n0s: f(), n1s: f(), nzsR: f(), nzsI: f(), d1s: f(), dzsR: f(), dzsI: f(),
+    n0p: f(), n1p: f(), nzpR: f(), nzpI: f(), d1p: f(), dzpR: f(), dzpI: f(),
+  };
+}
+
+/** The expanded Airy quotient constants of one polarisation at sample k (DispersiveFilmRow). */
+function expandAiryQuotient(r12: Complex, r23: Complex, k: number, n0: Float64Array, n1: Float64Array, nzR: Float64Array, nzI: Float64Array, d1: Float64Array, dzR: Float64Array, dzI: Float64Array): void {
+  const gR = r12.re * r23.re - r12.im * r23.im, gI = r12.re * r23.im + r12.im * r23.re;
+  n0[k] = r12.re * r12.re + r12.im * r12.im; n1[k] = r23.re * r23.re + r23.im * r23.im;
+  nzR[k] = 2 * (r12.re * r23.re + r12.im * r23.im); nzI[k] = 2 * (r12.re * r23.im - r12.im * r23.re);
+  d1[k] = gR * gR + gI * gI; dzR[k] = 2 * gR; dzI[k] = 2 * gI;
+}
+
+/** Fills `row` for Snell's invariant nSin = n₀ sinθi (row j > 0); returns whether the film absorbs at any λ. */
+function fillDispersiveFilmRow(c: CheckedFilmTexture, nSin: number, row: DispersiveFilmRow): boolean {
   const n0: Complex = { re: c.nOutside, im: 0 };
   const nfConst: Complex = { re: c.nFilm, im: 0 };
+  // q_f,ref = n_ref cosθ_f,ref, real and > 0 for j > 0 (n_ref ≥ n₀).
+  const qRef = Math.sqrt(Math.max(0, c.nFilm * c.nFilm - nSin * nSin));
+  let absorbs = false;
+  for (let k = 0; k < SAMPLE_COUNT; k++) {
+    const nf = c.nFilmD ? indexAtGridSample(c.nFilmD, k) : nfConst;
+    const ns = c.nSubstrateD ? indexAtGridSample(c.nSubstrateD, k) : c.nSubstrate;
+    const i12 = interfaceAmplitudes(n0, nf, nSin), i23 = interfaceAmplitudes(nf, ns, nSin);
+    row.r12sR[k] = i12.rs.re; row.r12sI[k] = i12.rs.im; row.r12pR[k] = i12.rp.re; row.r12pI[k] = i12.rp.im;
+    row.r23sR[k] = i23.rs.re; row.r23sI[k] = i23.rs.im; row.r23pR[k] = i23.rp.re; row.r23pI[k] = i23.rp.im;
+    expandAiryQuotient(i12.rs, i23.rs, k, row.n0s, row.n1s, row.nzsR, row.nzsI, row.d1s, row.dzsR, row.dzsI);
+    expandAiryQuotient(i12.rp, i23.rp, k, row.n0p, row.n1p, row.nzpR, row.nzpI, row.d1p, row.dzpR, row.dzpI);
+    const q = nCosTheta(nf, nSin);
+    const w = (2 * Math.PI) / (WAVELENGTHS_NM[k] * qRef);
+    row.rateR[k] = q.re * w; row.rateI[k] = q.im * w;
+    if (q.im !== 0) absorbs = true;
+  }
+  return absorbs;
+}
+
+/**
+ * The dispersive film table (file comment) by the exact Airy sum at every texel and wavelength,
+ * with Math.cos, Math.sin (and Math.exp where the film absorbs) of each phase: the reference of
+ * buildDispersiveFilmTexture.
+ */
+function buildDispersiveFilmTextureExact(c: CheckedFilmTexture): TextureData {
+  const { wx, wy, wz } = xyzWeights(c.illuminant);
+  const data = new Float32Array(c.width * c.height * 4);
   const transmit = c.quantity === 'transmittance';
-  // Per wavelength of one row: r₁₂ and r₂₃ for s and p, and the phase rate φ/Δ (complex).
-  const r12sR = new Float64Array(SAMPLE_COUNT), r12sI = new Float64Array(SAMPLE_COUNT), r23sR = new Float64Array(SAMPLE_COUNT), r23sI = new Float64Array(SAMPLE_COUNT);
-  const r12pR = new Float64Array(SAMPLE_COUNT), r12pI = new Float64Array(SAMPLE_COUNT), r23pR = new Float64Array(SAMPLE_COUNT), r23pI = new Float64Array(SAMPLE_COUNT);
-  const rateR = new Float64Array(SAMPLE_COUNT), rateI = new Float64Array(SAMPLE_COUNT);
+  const row = newDispersiveFilmRow();
+  const { r12sR, r12sI, r23sR, r23sI, r12pR, r12pI, r23pR, r23pI, rateR, rateI } = row;
   for (let j = 0; j < c.height; j++) {
     const cosThetaI = j / (c.height - 1);
     const nSin = c.nOutside * Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI));
-    // q_f,ref = n_ref cosθ_f,ref, real and > 0 for j > 0 (n_ref ≥ n₀).
-    const qRef = Math.sqrt(Math.max(0, c.nFilm * c.nFilm - nSin * nSin));
-    let absorbs = false;
-    if (j > 0) for (let k = 0; k < SAMPLE_COUNT; k++) {
-      const nf = c.nFilmD ? indexAtGridSample(c.nFilmD, k) : nfConst;
-      const ns = c.nSubstrateD ? indexAtGridSample(c.nSubstrateD, k) : c.nSubstrate;
-      const i12 = interfaceAmplitudes(n0, nf, nSin), i23 = interfaceAmplitudes(nf, ns, nSin);
-      r12sR[k] = i12.rs.re; r12sI[k] = i12.rs.im; r12pR[k] = i12.rp.re; r12pI[k] = i12.rp.im;
-      r23sR[k] = i23.rs.re; r23sI[k] = i23.rs.im; r23pR[k] = i23.rp.re; r23pI[k] = i23.rp.im;
-      const q = nCosTheta(nf, nSin);
-      const w = (2 * Math.PI) / (WAVELENGTHS_NM[k] * qRef);
-      rateR[k] = q.re * w; rateI[k] = q.im * w;
-      if (q.im !== 0) absorbs = true;
-    }
+    const absorbs = j > 0 && fillDispersiveFilmRow(c, nSin, row);
     for (let i = 0; i < c.width; i++) {
       const opdNm = (i * c.opdMaxNm) / (c.width - 1);
       let X = 0, Y = 0, Z = 0;
@@ -379,6 +400,94 @@ function buildDispersiveFilmTexture(c: CheckedFilmTexture): TextureData {
     }
   }
   return filmTextureData(c, data);
+}
+
+/** Steps of the film phase recurrence of airyRowSums between two direct evaluations of e^{iφ}. */
+const FILM_PHASE_RESEED_STEPS = 256;
+
+/**
+ * The dispersive film table (file comment), the exact Airy sum of buildDispersiveFilmTextureExact
+ * row by row through airyRowSums.
+ */
+function buildDispersiveFilmTexture(c: CheckedFilmTexture): TextureData {
+  const { wx, wy, wz } = xyzWeights(c.illuminant);
+  const data = new Float32Array(c.width * c.height * 4);
+  const row = newDispersiveFilmRow();
+  const X = new Float64Array(c.width), Y = new Float64Array(c.width), Z = new Float64Array(c.width);
+  for (let j = 0; j < c.height; j++) {
+    if (j === 0) { X.fill(sum(wx)); Y.fill(sum(wy)); Z.fill(sum(wz)); } // cosθi = 0: grazing incidence, R = 1 (as in the exact table)
+    else airyRowSums(c, j, row, wx, wy, wz, X, Y, Z);
+    writeFilmRow(c, j, wx, wy, wz, X, Y, Z, data);
+  }
+  return filmTextureData(c, data);
+}
+
+function sum(w: Float64Array): number {
+  let t = 0;
+  for (let k = 0; k < w.length; k++) t += w[k];
+  return t;
+}
+
+/**
+ * Tristimulus sums X_i = Σ_k w_x[k] R(Δ_i, λ_k) (likewise Y, Z) of row j > 0 of the film table,
+ * Δ_i = i · opdMaxNm / (width − 1), by the exact Airy sum (R as in
+ * buildDispersiveFilmTextureExact; indices constant or dispersive), into X, Y, Z (length width);
+ * `row` is scratch. Exact, ordered for speed: for each λ_k the phase factor z = e^{iφ},
+ * φ = Δ_i rate_k, follows along Δ by the recurrence z_{i+1} = z_i e^{iβ_k}, β_k = ΔΔ rate_k (ΔΔ
+ * the texel step; |e^{iβ}| < 1 where the film absorbs), an identity (no approximation), re-seeded
+ * with Math.cos/sin/exp every FILM_PHASE_RESEED_STEPS texels so that rounding stays ≈ 1e-13;
+ * |r|² per polarisation is the expanded quotient of DispersiveFilmRow, and the two are averaged
+ * with one division, R = (Ns Dp + Np Ds) / (2 Ds Dp).
+ */
+function airyRowSums(c: CheckedFilmTexture, j: number, row: DispersiveFilmRow, wx: Float64Array, wy: Float64Array, wz: Float64Array, X: Float64Array, Y: Float64Array, Z: Float64Array): void {
+  const cosThetaI = j / (c.height - 1);
+  fillDispersiveFilmRow(c, c.nOutside * Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI)), row);
+  const { rateR, rateI, n0s, n1s, nzsR, nzsI, d1s, dzsR, dzsI, n0p, n1p, nzpR, nzpI, d1p, dzpR, dzpI } = row;
+  const width = c.width, stepNm = c.opdMaxNm / (width - 1);
+  X.fill(0); Y.fill(0); Z.fill(0);
+  for (let k = 0; k < SAMPLE_COUNT; k++) {
+    const an0s = n0s[k], an1s = n1s[k], bzsR = nzsR[k], bzsI = nzsI[k], ad1s = d1s[k], czsR = dzsR[k], czsI = dzsI[k];
+    const an0p = n0p[k], an1p = n1p[k], bzpR = nzpR[k], bzpI = nzpI[k], ad1p = d1p[k], czpR = dzpR[k], czpI = dzpI[k];
+    const wxk = 0.5 * wx[k], wyk = 0.5 * wy[k], wzk = 0.5 * wz[k];
+    const stepDecay = Math.exp(-stepNm * rateI[k]);
+    const stepR = stepDecay * Math.cos(stepNm * rateR[k]), stepI = stepDecay * Math.sin(stepNm * rateR[k]);
+    // The film absorbs at λ_k: ρ = |z|² falls along Δ. It does not (rateI = 0): ρ = 1, so the
+    // constant terms fold (n0 + n1, 1 + d1), 4 products and 4 sums fewer per texel.
+    const absorbing = rateI[k] !== 0;
+    const ns0 = an0s + an1s, ds0 = 1 + ad1s, np0 = an0p + an1p, dp0 = 1 + ad1p;
+    for (let i0 = 0; i0 < width; i0 += FILM_PHASE_RESEED_STEPS) {
+      const opd0Nm = i0 * stepNm, decay0 = Math.exp(-opd0Nm * rateI[k]);
+      let zr = decay0 * Math.cos(opd0Nm * rateR[k]), zi = decay0 * Math.sin(opd0Nm * rateR[k]);
+      const iEnd = Math.min(width, i0 + FILM_PHASE_RESEED_STEPS);
+      if (absorbing) for (let i = i0; i < iEnd; i++) {
+        const rho = zr * zr + zi * zi;
+        const Ns = an0s + an1s * rho + bzsR * zr - bzsI * zi, Ds = 1 + ad1s * rho + czsR * zr - czsI * zi;
+        const Np = an0p + an1p * rho + bzpR * zr - bzpI * zi, Dp = 1 + ad1p * rho + czpR * zr - czpI * zi;
+        const twoR = (Ns * Dp + Np * Ds) / (Ds * Dp);
+        X[i] += twoR * wxk; Y[i] += twoR * wyk; Z[i] += twoR * wzk;
+        const t = zr * stepR - zi * stepI; zi = zr * stepI + zi * stepR; zr = t;
+      } else for (let i = i0; i < iEnd; i++) {
+        const Ns = ns0 + bzsR * zr - bzsI * zi, Ds = ds0 + czsR * zr - czsI * zi;
+        const Np = np0 + bzpR * zr - bzpI * zi, Dp = dp0 + czpR * zr - czpI * zi;
+        const twoR = (Ns * Dp + Np * Ds) / (Ds * Dp);
+        X[i] += twoR * wxk; Y[i] += twoR * wyk; Z[i] += twoR * wzk;
+        const t = zr * stepR - zi * stepI; zi = zr * stepI + zi * stepR; zr = t;
+      }
+    }
+  }
+}
+
+/** Writes row j of the film table from its tristimulus sums (1 − R under 'transmittance': W − X). */
+function writeFilmRow(c: CheckedFilmTexture, j: number, wx: Float64Array, wy: Float64Array, wz: Float64Array, X: Float64Array, Y: Float64Array, Z: Float64Array, data: Float32Array): void {
+  const transmit = c.quantity === 'transmittance';
+  const Wx = transmit ? sum(wx) : 0, Wy = transmit ? sum(wy) : 0, Wz = transmit ? sum(wz) : 0;
+  const M = XYZ_TO_LINEAR_SRGB;
+  for (let i = 0; i < c.width; i++) {
+    let x = X[i], y = Y[i], z = Z[i];
+    if (transmit) { x = Wx - x; y = Wy - y; z = Wz - z; }
+    const o = (j * c.width + i) * 4;
+    data[o] = M[0] * x + M[1] * y + M[2] * z; data[o + 1] = M[3] * x + M[4] * y + M[5] * z; data[o + 2] = M[6] * x + M[7] * y + M[8] * z; data[o + 3] = y;
+  }
 }
 
 function filmTextureData(c: CheckedFilmTexture, data: Float32Array): TextureData {
@@ -496,7 +605,8 @@ export const MULTILAYER_PHASE_SAMPLES = 1536;
  * (an approximation: ΔE2000 ≤ 0.03 against the exact table at every texel for the scenes'
  * stacks, test/texture-build-accuracy.test.ts). The tristimulus sums are then linear in F:
  * X(s_i) = Σ_n W_x[i][n] F_j[n], with the weights W (light × interpolation, the same for every
- * row) built once, so a row costs the TMM at the samples plus one short dot product per texel.
+ * row) built once, so a row costs the TMM at the samples (tmmReflectanceSweep: the layer phases
+ * by recurrence along x, the period's power by squaring) plus one short dot product per texel.
  */
 const LAGRANGE6 = new Float64Array(6);
 function multilayerRowsByPhase(stack: ReturnType<typeof checkStack>, scaleMax: number, width: number, height: number, transmit: boolean, wx: Float64Array, wy: Float64Array, wz: Float64Array, data: Float32Array): void {
@@ -530,19 +640,48 @@ function multilayerRowsByPhase(stack: ReturnType<typeof checkStack>, scaleMax: n
       for (let q = 0; q < 6; q++) { Wx[o + q] += a * l[q]; Wy[o + q] += b * l[q]; Wz[o + q] += c * l[q]; }
     }
   }
-  for (let j = 0; j < height; j++) {
-    const a = stackAngle(stack, j / (height - 1));
-    for (let n = 0; n <= N + 2; n++) F[n + 2] = tmmReflectanceFast(stack, a, 1, n * dx);
-    F[1] = F[3]; F[0] = F[4]; // R is even in x (a negative phase conjugates r)
+  // Rows are summed ROW_BLOCK at a time: each weight loaded serves ROW_BLOCK rows (the weights,
+  // ≈ 1.4 MB at 129 texels, do not stay in cache from one row to the next). FB[n · ROW_BLOCK + r]
+  // = F of row j0 + r at node n (F indices as above); the sums per texel and row are the same,
+  // in the same order, as one row at a time.
+  const B = ROW_BLOCK;
+  const FB = new Float64Array((N + 5) * B);
+  const Fx = F.subarray(2);
+  const M = XYZ_TO_LINEAR_SRGB;
+  for (let j0 = 0; j0 < height; j0 += B) {
+    for (let r = 0; r < B; r++) {
+      const j = j0 + r;
+      if (j < height) {
+        const a = stackAngle(stack, j / (height - 1));
+        tmmReflectanceSweep(stack, a, 1, dx, N + 3, Fx); // F(n dx), n = 0 … N + 2
+        F[1] = F[3]; F[0] = F[4]; // R is even in x (a negative phase conjugates r)
+      } else F.fill(0);
+      for (let n = 0; n < N + 5; n++) FB[n * B + r] = F[n];
+    }
     for (let i = 0; i < width; i++) {
-      let X = 0, Y = 0, Z = 0;
-      const o = off[i], f = lo[i], m = len[i];
-      for (let q = 0; q < m; q++) { const r = F[f + q]; X += Wx[o + q] * r; Y += Wy[o + q] * r; Z += Wz[o + q] * r; }
-      if (transmit) { X = Wsx - X; Y = Wsy - Y; Z = Wsz - Z; }
-      writeTexel(data, (j * width + i) * 4, X, Y, Z);
+      let X0 = 0, Y0 = 0, Z0 = 0, X1 = 0, Y1 = 0, Z1 = 0, X2 = 0, Y2 = 0, Z2 = 0, X3 = 0, Y3 = 0, Z3 = 0;
+      const o = off[i], m = len[i];
+      for (let q = 0, f = lo[i] * B; q < m; q++, f += B) {
+        const wX = Wx[o + q], wY = Wy[o + q], wZ = Wz[o + q];
+        const r0 = FB[f], r1 = FB[f + 1], r2 = FB[f + 2], r3 = FB[f + 3];
+        X0 += wX * r0; Y0 += wY * r0; Z0 += wZ * r0;
+        X1 += wX * r1; Y1 += wY * r1; Z1 += wZ * r1;
+        X2 += wX * r2; Y2 += wY * r2; Z2 += wZ * r2;
+        X3 += wX * r3; Y3 += wY * r3; Z3 += wZ * r3;
+      }
+      const sums = [X0, Y0, Z0, X1, Y1, Z1, X2, Y2, Z2, X3, Y3, Z3];
+      for (let r = 0; r < B && j0 + r < height; r++) {
+        let X = sums[r * 3], Y = sums[r * 3 + 1], Z = sums[r * 3 + 2];
+        if (transmit) { X = Wsx - X; Y = Wsy - Y; Z = Wsz - Z; }
+        const t = ((j0 + r) * width + i) * 4;
+        data[t] = M[0] * X + M[1] * Y + M[2] * Z; data[t + 1] = M[3] * X + M[4] * Y + M[5] * Z; data[t + 2] = M[6] * X + M[7] * Y + M[8] * Z; data[t + 3] = Y;
+      }
     }
   }
 }
+
+/** Rows of multilayerRowsByPhase summed together (the four accumulators of its inner loop). */
+const ROW_BLOCK = 4;
 
 /** Result of a lookup-vs-direct measurement. */
 export interface TextureErrorReport {
