@@ -156,7 +156,6 @@ export function buildFresnelFilmReflectanceTexture(options: FresnelFilmTextureOp
   const n0: Complex = { re: c.nOutside, im: 0 }, nf: Complex = { re: c.nFilm, im: 0 };
   const transmit = c.quantity === 'transmittance';
   const rows: (AiryFourierSeries | null)[] = [];
-  let maxTerms = 0;
   for (let j = 0; j < c.height; j++) {
     if (j === 0) { rows.push(null); continue; }
     const cosThetaI = j / (c.height - 1);
@@ -164,8 +163,12 @@ export function buildFresnelFilmReflectanceTexture(options: FresnelFilmTextureOp
     const i12 = interfaceAmplitudes(n0, nf, nSin), i23 = interfaceAmplitudes(nf, c.nSubstrate, nSin);
     const series = airyFourierCoefficients(i12.rs, i23.rs, i12.rp, i23.rp);
     rows.push(series);
-    if (series) maxTerms = Math.max(maxTerms, series.terms);
   }
+  // Rows whose series is longer than the table needs to be for the others take the exact row sum
+  // instead, when that is cheaper (exactRowsCheaper); the choice changes the time, not the table
+  // beyond rounding (both are within the accuracy bound; the exact row is exact).
+  const maxTerms = seriesTermsToTabulate(rows);
+  for (let j = 1; j < c.height; j++) if (rows[j] && rows[j]!.terms > maxTerms) rows[j] = null;
   const stepNm = c.opdMaxNm / (c.width - 1);
   const E = tabulateSpectralExponential(wx, wy, wz, stepNm, maxTerms * (c.width - 1) + 1);
   const M = XYZ_TO_LINEAR_SRGB;
@@ -190,6 +193,35 @@ export function buildFresnelFilmReflectanceTexture(options: FresnelFilmTextureOp
     }
   }
   return filmTextureData(c, data);
+}
+
+/**
+ * Measured costs per texel of the film table's parts (Node 20, one core), in units of one term of
+ * the spectral exponential table (tabulateSpectralExponential, ≈ 80 ns per Δ sample and term):
+ * one row by the exact sum (airyRowSums over 471 wavelengths, ≈ 3 µs) and one term of one row's
+ * series sum (≈ 9 ns).
+ */
+const EXACT_ROW_COST_IN_TABLE_TERMS = 38;
+const SERIES_TERM_COST_IN_TABLE_TERMS = 0.1;
+
+/**
+ * The number of series terms T to tabulate for the film table: rows with more than T terms take
+ * the exact row sum. T minimises the modelled time T + Σ_{rows ≤ T} SERIES_TERM_COST · terms +
+ * Σ_{rows > T} EXACT_ROW_COST (costs as measured above). rows: the series of each row (null: exact
+ * or the grazing row 0).
+ */
+function seriesTermsToTabulate(rows: readonly (AiryFourierSeries | null)[]): number {
+  const terms = rows.filter((r): r is AiryFourierSeries => r !== null).map((r) => r.terms).sort((a, b) => b - a);
+  let best = Infinity, bestT = 0;
+  // Candidate T = terms[e]: the e longest rows go exact.
+  for (let e = 0; e <= terms.length; e++) {
+    if (e > 0 && e < terms.length && terms[e] === terms[e - 1]) continue; // T = terms[e] would keep row e − 1 on the series
+    const T = e < terms.length ? terms[e] : 0;
+    let cost = T + e * EXACT_ROW_COST_IN_TABLE_TERMS;
+    for (let q = e; q < terms.length; q++) cost += SERIES_TERM_COST_IN_TABLE_TERMS * terms[q];
+    if (cost < best) { best = cost; bestT = T; }
+  }
+  return bestT;
 }
 
 /** Largest number of Fourier terms of a row before it takes the exact sum. */
