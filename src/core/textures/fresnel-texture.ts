@@ -165,7 +165,7 @@ export function buildFresnelFilmReflectanceTexture(options: FresnelFilmTextureOp
     rows.push(series);
   }
   // Rows whose series is longer than the table needs to be for the others take the exact row sum
-  // instead, when that is cheaper (exactRowsCheaper); the choice changes the time, not the table
+  // instead, when that is cheaper (seriesTermsToTabulate); the choice changes the time, not the table
   // beyond rounding (both are within the accuracy bound; the exact row is exact).
   const maxTerms = seriesTermsToTabulate(rows);
   for (let j = 1; j < c.height; j++) if (rows[j] && rows[j]!.terms > maxTerms) rows[j] = null;
@@ -279,7 +279,7 @@ export function airyFourierCoefficients(r12s: Complex, r23s: Complex, r12p: Comp
 /** One row j > 0 of the constant-index film table by the exact Airy sum (rows where the series is too long): airyRowSums. */
 function exactFilmRow(c: CheckedFilmTexture, j: number, wx: Float64Array, wy: Float64Array, wz: Float64Array, data: Float32Array): void {
   const X = new Float64Array(c.width), Y = new Float64Array(c.width), Z = new Float64Array(c.width);
-  airyRowSums(c, j, newDispersiveFilmRow(), wx, wy, wz, X, Y, Z);
+  airyRowSums(c, j, newAiryRowConstants(), wx, wy, wz, X, Y, Z);
   writeFilmRow(c, j, wx, wy, wz, X, Y, Z, data);
 }
 
@@ -334,14 +334,14 @@ export function buildFresnelFilmReflectanceTextureExact(options: FresnelFilmText
 }
 
 /**
- * Per-wavelength constants of one row (one cosθi) of the dispersive film table: the Fresnel
- * coefficients r₁₂, r₂₃ for s and p; the phase rate φ/Δ = 2π q_f(λ) / (q_f,ref λ), complex where
+ * Per-wavelength constants of one row (one cosθi) of the film table, for the exact Airy sum
+ * (indices constant or dispersive): the Fresnel coefficients r₁₂, r₂₃ for s and p; the phase rate φ/Δ = 2π q_f(λ) / (q_f,ref λ), complex where
  * the film absorbs (q_f = N_f cosθ_f), so that z = e^{iφ} = e^{iΔ rate}; and, per polarisation,
  * the Airy quotient |r|² = |r₁₂ + r₂₃ z|² / |1 + g z|² (g = r₁₂ r₂₃) expanded in z, ρ = |z|²:
  *   |r₁₂ + r₂₃ z|² = |r₁₂|² + |r₂₃|² ρ + 2 Re(r̄₁₂ r₂₃ z),   |1 + g z|² = 1 + |g|² ρ + 2 Re(g z),
  * stored as n0 = |r₁₂|², n1 = |r₂₃|², nz = 2 r̄₁₂ r₂₃ and d1 = |g|², dz = 2g.
  */
-interface DispersiveFilmRow {
+interface AiryRowConstants {
   r12sR: Float64Array; r12sI: Float64Array; r23sR: Float64Array; r23sI: Float64Array;
   r12pR: Float64Array; r12pI: Float64Array; r23pR: Float64Array; r23pI: Float64Array;
   rateR: Float64Array; rateI: Float64Array;
@@ -349,7 +349,7 @@ interface DispersiveFilmRow {
   n0p: Float64Array; n1p: Float64Array; nzpR: Float64Array; nzpI: Float64Array; d1p: Float64Array; dzpR: Float64Array; dzpI: Float64Array;
 }
 
-function newDispersiveFilmRow(): DispersiveFilmRow {
+function newAiryRowConstants(): AiryRowConstants {
   const f = () => new Float64Array(SAMPLE_COUNT);
   return {
     r12sR: f(), r12sI: f(), r23sR: f(), r23sI: f(), r12pR: f(), r12pI: f(), r23pR: f(), r23pI: f(), rateR: f(), rateI: f(),
@@ -358,7 +358,7 @@ function newDispersiveFilmRow(): DispersiveFilmRow {
   };
 }
 
-/** The expanded Airy quotient constants of one polarisation at sample k (DispersiveFilmRow). */
+/** The expanded Airy quotient constants of one polarisation at sample k (AiryRowConstants). */
 function expandAiryQuotient(r12: Complex, r23: Complex, k: number, n0: Float64Array, n1: Float64Array, nzR: Float64Array, nzI: Float64Array, d1: Float64Array, dzR: Float64Array, dzI: Float64Array): void {
   const gR = r12.re * r23.re - r12.im * r23.im, gI = r12.re * r23.im + r12.im * r23.re;
   n0[k] = r12.re * r12.re + r12.im * r12.im; n1[k] = r23.re * r23.re + r23.im * r23.im;
@@ -367,7 +367,7 @@ function expandAiryQuotient(r12: Complex, r23: Complex, k: number, n0: Float64Ar
 }
 
 /** Fills `row` for Snell's invariant nSin = n₀ sinθi (row j > 0); returns whether the film absorbs at any λ. */
-function fillDispersiveFilmRow(c: CheckedFilmTexture, nSin: number, row: DispersiveFilmRow): boolean {
+function fillAiryRowConstants(c: CheckedFilmTexture, nSin: number, row: AiryRowConstants): boolean {
   const n0: Complex = { re: c.nOutside, im: 0 };
   const nfConst: Complex = { re: c.nFilm, im: 0 };
   // q_f,ref = n_ref cosθ_f,ref, real and > 0 for j > 0 (n_ref ≥ n₀).
@@ -398,12 +398,12 @@ function buildDispersiveFilmTextureExact(c: CheckedFilmTexture): TextureData {
   const { wx, wy, wz } = xyzWeights(c.illuminant);
   const data = new Float32Array(c.width * c.height * 4);
   const transmit = c.quantity === 'transmittance';
-  const row = newDispersiveFilmRow();
+  const row = newAiryRowConstants();
   const { r12sR, r12sI, r23sR, r23sI, r12pR, r12pI, r23pR, r23pI, rateR, rateI } = row;
   for (let j = 0; j < c.height; j++) {
     const cosThetaI = j / (c.height - 1);
     const nSin = c.nOutside * Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI));
-    const absorbs = j > 0 && fillDispersiveFilmRow(c, nSin, row);
+    const absorbs = j > 0 && fillAiryRowConstants(c, nSin, row);
     for (let i = 0; i < c.width; i++) {
       const opdNm = (i * c.opdMaxNm) / (c.width - 1);
       let X = 0, Y = 0, Z = 0;
@@ -444,7 +444,7 @@ const FILM_PHASE_RESEED_STEPS = 256;
 function buildDispersiveFilmTexture(c: CheckedFilmTexture): TextureData {
   const { wx, wy, wz } = xyzWeights(c.illuminant);
   const data = new Float32Array(c.width * c.height * 4);
-  const row = newDispersiveFilmRow();
+  const row = newAiryRowConstants();
   const X = new Float64Array(c.width), Y = new Float64Array(c.width), Z = new Float64Array(c.width);
   for (let j = 0; j < c.height; j++) {
     if (j === 0) { X.fill(sum(wx)); Y.fill(sum(wy)); Z.fill(sum(wz)); } // cosθi = 0: grazing incidence, R = 1 (as in the exact table)
@@ -468,12 +468,15 @@ function sum(w: Float64Array): number {
  * φ = Δ_i rate_k, follows along Δ by the recurrence z_{i+1} = z_i e^{iβ_k}, β_k = ΔΔ rate_k (ΔΔ
  * the texel step; |e^{iβ}| < 1 where the film absorbs), an identity (no approximation), re-seeded
  * with Math.cos/sin/exp every FILM_PHASE_RESEED_STEPS texels so that rounding stays ≈ 1e-13;
- * |r|² per polarisation is the expanded quotient of DispersiveFilmRow, and the two are averaged
- * with one division, R = (Ns Dp + Np Ds) / (2 Ds Dp).
+ * |r|² per polarisation is the expanded quotient of AiryRowConstants, and the two are averaged
+ * with one division, R = (Ns Dp + Np Ds) / (2 Ds Dp). Rounding: the expanded |1 + g z|² ≥
+ * (1 − |g|)² carries an absolute error of a few 1e-16, so R's relative error is ≈ 1e-16 / (1 − |g|)²,
+ * below 1e-8 for |g| ≤ 0.9999 (test/texture-build-accuracy.test.ts compares with the per-texel
+ * quotient of the exact builds).
  */
-function airyRowSums(c: CheckedFilmTexture, j: number, row: DispersiveFilmRow, wx: Float64Array, wy: Float64Array, wz: Float64Array, X: Float64Array, Y: Float64Array, Z: Float64Array): void {
+function airyRowSums(c: CheckedFilmTexture, j: number, row: AiryRowConstants, wx: Float64Array, wy: Float64Array, wz: Float64Array, X: Float64Array, Y: Float64Array, Z: Float64Array): void {
   const cosThetaI = j / (c.height - 1);
-  fillDispersiveFilmRow(c, c.nOutside * Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI)), row);
+  fillAiryRowConstants(c, c.nOutside * Math.sqrt(Math.max(0, 1 - cosThetaI * cosThetaI)), row);
   const { rateR, rateI, n0s, n1s, nzsR, nzsI, d1s, dzsR, dzsI, n0p, n1p, nzpR, nzpI, d1p, dzpR, dzpI } = row;
   const width = c.width, stepNm = c.opdMaxNm / (width - 1);
   X.fill(0); Y.fill(0); Z.fill(0);
