@@ -373,15 +373,16 @@ function fillAiryRowConstants(c: CheckedFilmTexture, nSin: number, row: AiryRowC
   // q_f,ref = n_ref cosθ_f,ref, real and > 0 for j > 0 (n_ref ≥ n₀).
   const qRef = Math.sqrt(Math.max(0, c.nFilm * c.nFilm - nSin * nSin));
   let absorbs = false;
+  const q0 = nCosTheta(n0, nSin);
   for (let k = 0; k < SAMPLE_COUNT; k++) {
     const nf = c.nFilmD ? indexAtGridSample(c.nFilmD, k) : nfConst;
     const ns = c.nSubstrateD ? indexAtGridSample(c.nSubstrateD, k) : c.nSubstrate;
-    const i12 = interfaceAmplitudes(n0, nf, nSin), i23 = interfaceAmplitudes(nf, ns, nSin);
+    const q = nCosTheta(nf, nSin); // q_f = N_f cosθ_f, shared by both interfaces and the phase rate
+    const i12 = interfaceAmplitudes(n0, nf, nSin, q0, q), i23 = interfaceAmplitudes(nf, ns, nSin, q);
     row.r12sR[k] = i12.rs.re; row.r12sI[k] = i12.rs.im; row.r12pR[k] = i12.rp.re; row.r12pI[k] = i12.rp.im;
     row.r23sR[k] = i23.rs.re; row.r23sI[k] = i23.rs.im; row.r23pR[k] = i23.rp.re; row.r23pI[k] = i23.rp.im;
     expandAiryQuotient(i12.rs, i23.rs, k, row.n0s, row.n1s, row.nzsR, row.nzsI, row.d1s, row.dzsR, row.dzsI);
     expandAiryQuotient(i12.rp, i23.rp, k, row.n0p, row.n1p, row.nzpR, row.nzpI, row.d1p, row.dzpR, row.dzpI);
-    const q = nCosTheta(nf, nSin);
     const w = (2 * Math.PI) / (WAVELENGTHS_NM[k] * qRef);
     row.rateR[k] = q.re * w; row.rateI[k] = q.im * w;
     if (q.im !== 0) absorbs = true;
