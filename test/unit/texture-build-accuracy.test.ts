@@ -3,6 +3,9 @@
 // at every texel, in
 // ΔE2000 relative to the light’s white. The brief allows 0.05; the measured maximum over the
 // film and R(Δ, m) cases is ≈ 0.004 (assertion 0.01), multilayers up to 0.010 (Morpho; 0.03).
+// The dispersive film build (Airy sum with the phase by recurrence) gives the float32 texels of
+// its per-texel exact build; the multilayer TMM sweep (phases by recurrence, the period's power by
+// squaring) matches the layer-by-layer matrix product to ≤ 1.3e-12 in R.
 // Timings are in `bench` (not asserted here).
 import test from 'node:test';
 import assert from 'node:assert/strict';
@@ -115,13 +118,14 @@ test('dispersive films: the phase-recurrence build matches the exact build (Math
 test('periodic stacks: the phase sweep and the binary power of the period match the layer-by-layer product', () => {
   // tmmReflectanceSweep (phase recurrence, period^repeat by squaring) against tmmPowerRaw of the
   // same stack written out layer by layer (repeat 1: one matrix product per layer), over the
-  // multilayer table's x grid. Measured: ≤ 3e-14 for the scenes' stacks, 1.3e-12 for 100 periods.
+  // multilayer table's x grid. Measured: 8e-15 (jewel beetle), 3.3e-14 (Morpho), 1.3e-12 (100
+  // periods), 2.5e-15 (lossy: tmmReflectanceFast per point, no recurrence).
   const beetle = { nOutside: 1, layers: [{ n: 1.55, thicknessNm: 90 }, { n: 1.68, thicknessNm: 78 }], repeat: 12, nSubstrate: 1.55 };
   const morpho = { nOutside: 1, layers: [{ n: 1.28, thicknessNm: 80 }, { n: 1, thicknessNm: 120 }], repeat: 10, nSubstrate: 1.28 };
   const deep = { nOutside: 1, layers: [{ n: 2.35, thicknessNm: 58 }, { n: 1.46, thicknessNm: 94 }], repeat: 100, nSubstrate: 1.52 };
   const lossy = { nOutside: 1, layers: [{ n: { re: 2.0, im: 0.05 }, thicknessNm: 120 }, { n: 1.4, thicknessNm: 90 }], repeat: 5, nSubstrate: { re: 0.5, im: 3 } };
   const dx = 2 / 360 / 1535, count = 1539, out = new Float64Array(count);
-  for (const [stack, limit] of [[beetle, 1e-13], [morpho, 1e-13], [deep, 4e-12], [lossy, 1e-14]] as const) {
+  for (const [stack, limit] of [[beetle, 2.5e-14], [morpho, 1e-13], [deep, 4e-12], [lossy, 8e-15]] as const) {
     const s = checkStack(stack), plain = checkStack({ ...stack, layers: Array.from({ length: stack.repeat }, () => stack.layers).flat(), repeat: 1 });
     let max = 0;
     for (const cosThetaI of [1, 0.8, 0.5, 0.2, 0.05, 0.003, 0]) {
