@@ -37,6 +37,14 @@ interface BenchCase { texture: string; fn: () => TextureData; target_ms: number 
  * under E: 12–16 ms cold, 8 ms warm, the same code path as D65).
  */
 const WARM_UP_ROUNDS = 3;
+/**
+ * Untimed builds of each case right before its timed ones (not for reference builds). After the
+ * other cases' builds, the first few builds of a case are still slower (measured: R(Δ, m) ≈ 10 ms
+ * for its first five builds after the multilayer cases, 7 ms after; whichever light comes first;
+ * gone with glibc's heap trimming off, so consistent with freed multi-megabyte tables returning
+ * to the OS and being faulted back in).
+ */
+const BUILDS_BEFORE_TIMING = 5;
 
 // The scenes' stacks (src/render/scenes/structure-scenes.ts), restated here so the Node bench does not load the renderer.
 const JEWEL_BEETLE_STACK: MultilayerStack = { nOutside: 1, layers: [{ n: 1.55, thicknessNm: 90 }, { n: 1.68, thicknessNm: 78 }], repeat: 12, nSubstrate: 1.55 };
@@ -72,6 +80,7 @@ export function benchTextureBuilds(runs = 9, referenceRuns = 1): TextureBuildRow
   // Each case's timed builds run back to back: interleaved with the other cases, a build would
   // also pay for collecting the previous case's garbage (megabytes of tables per build).
   return cases.map((c) => {
+    if (c.target_ms !== null) for (let i = 0; i < BUILDS_BEFORE_TIMING; i++) c.fn();
     const t: number[] = [];
     for (let i = 0; i < c.runs; i++) { const t0 = performance.now(); c.fn(); t.push(performance.now() - t0); }
     return { texture: c.texture, size: sizes.get(c)!, median_ms: Math.round(median(t) * 100) / 100, runs: c.runs, target_ms: c.target_ms };
