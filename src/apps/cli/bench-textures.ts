@@ -50,7 +50,10 @@ const BUILDS_BEFORE_TIMING = 5;
 const JEWEL_BEETLE_STACK: MultilayerStack = { nOutside: 1, layers: [{ n: 1.55, thicknessNm: 90 }, { n: 1.68, thicknessNm: 78 }], repeat: 12, nSubstrate: 1.55 };
 const MORPHO_STACK: MultilayerStack = { nOutside: 1, layers: [{ n: 1.28, thicknessNm: 80 }, { n: 1, thicknessNm: 120 }], repeat: 10, nSubstrate: 1.28 };
 
-/** Times the builds; `runs` per case (odd is best), reference builds `referenceRuns` times. */
+/**
+ * Times the builds: `runs` per case (odd is best), reference builds `referenceRuns` times, each
+ * case after WARM_UP_ROUNDS untimed builds of every case and BUILDS_BEFORE_TIMING of its own.
+ */
 export function benchTextureBuilds(runs = 9, referenceRuns = 1): TextureBuildRow[] {
   const cases: BenchCase[] = [];
   const add = (texture: string, fn: () => TextureData, target: number | null, n = runs) => { cases.push({ texture, fn, target_ms: target, runs: n }); };
