@@ -422,6 +422,16 @@ const COS_DELTA = new Float64Array(MAX_LAYERS), SIN_DELTA = new Float64Array(MAX
 const COS_STEP = new Float64Array(MAX_LAYERS), SIN_STEP = new Float64Array(MAX_LAYERS);
 
 /**
+ * When the power of a lossless period needs no renormalisation: the product of two 2×2 matrices
+ * with entries of modulus ≤ B₁, ≤ B₂ has entries ≤ 2 B₁ B₂, so every power P^k, k ≤ n, reached
+ * by squaring has entries ≤ (2B)^k / 2 ≤ 1e100 when B < ½ · 1e100^{1/n} (periodEntryBound, for
+ * n = boundRepeat); and a lossless period is unimodular (det = cos²δ + sin²δ = 1 per layer), so
+ * the largest entry of every P^k is ≥ 1/√2 and cannot underflow. Below the bound the checks are
+ * skipped (same arithmetic, same result).
+ */
+let boundRepeat = 0, periodEntryBound = 0;
+
+/**
  * The lossless TMM (tmmReflectanceLossless) given cos δ_j and sin δ_j of every layer's phase:
  * period matrix for s and p, its power `repeat` by binary exponentiation, then R = (Rs + Rp)/2.
  */
@@ -445,19 +455,25 @@ function losslessReflectanceAtPhases(s: CheckedStack, a: StackAngle, cosDelta: F
     let ba = pol === 0 ? sa : pa, bb = pol === 0 ? sb : pb, bc = pol === 0 ? sc : pc, bd = pol === 0 ? sd : pd;
     let ma = 1, mb = 0, mc = 0, md = 1;
     let n = s.repeat;
+    if (n !== boundRepeat) { boundRepeat = n; periodEntryBound = 0.5 * Math.pow(1e100, 1 / n); }
+    const checked = !(Math.max(Math.abs(ba), Math.abs(bb), Math.abs(bc), Math.abs(bd)) < periodEntryBound);
     while (n > 0) {
       if (n & 1) {
         const na = ma * ba - mb * bc, nb = ma * bb + mb * bd, nc = mc * ba + md * bc, nd = md * bd - mc * bb;
         ma = na; mb = nb; mc = nc; md = nd;
-        const mx = Math.max(Math.abs(ma), Math.abs(mb), Math.abs(mc), Math.abs(md));
-        if (mx > 1e100 || (mx > 0 && mx < 1e-100)) { ma /= mx; mb /= mx; mc /= mx; md /= mx; } // r is scale-invariant (see renormalise)
+        if (checked) {
+          const mx = Math.max(Math.abs(ma), Math.abs(mb), Math.abs(mc), Math.abs(md));
+          if (mx > 1e100 || (mx > 0 && mx < 1e-100)) { ma /= mx; mb /= mx; mc /= mx; md /= mx; } // r is scale-invariant (see renormalise)
+        }
       }
       n >>= 1;
       if (n > 0) {
         const na = ba * ba - bb * bc, nb = ba * bb + bb * bd, nc = bc * ba + bd * bc, nd = bd * bd - bc * bb;
         ba = na; bb = nb; bc = nc; bd = nd;
-        const mx = Math.max(Math.abs(ba), Math.abs(bb), Math.abs(bc), Math.abs(bd));
-        if (mx > 1e100 || (mx > 0 && mx < 1e-100)) { ba /= mx; bb /= mx; bc /= mx; bd /= mx; }
+        if (checked) {
+          const mx = Math.max(Math.abs(ba), Math.abs(bb), Math.abs(bc), Math.abs(bd));
+          if (mx > 1e100 || (mx > 0 && mx < 1e-100)) { ba /= mx; bb /= mx; bc /= mx; bd /= mx; }
+        }
       }
     }
     const eta0 = pol === 0 ? a.eta0s : a.eta0p;
