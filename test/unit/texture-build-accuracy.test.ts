@@ -93,7 +93,7 @@ test('multilayer R(s, cosθi): the phase-function build matches the TMM at every
 });
 
 test('dispersive films: the phase-recurrence build matches the exact build (Math.cos/sin/exp per texel) at every texel', () => {
-  // Default size (1024 Δ samples: the recurrence is re-seeded three times per row), both quantities.
+  // Default size (1024 Δ samples: the recurrence is re-seeded once per row and wavelength), both quantities.
   // Measured: identical float32 texels for both; allowed: one float32 rounding step at 1.
   for (const quantity of ['reflectance', 'transmittance'] as const) {
     const o = { nFilm: material('tio2'), nSubstrate: material('titanium'), illuminant: 'D65', quantity };
