@@ -28,7 +28,7 @@ function worst(name: string, list: number[]): number {
   return max;
 }
 
-test('flat patch, lookup path: matches the CPU model within ΔE2000 0.02 over thickness × angle (E light; measured 0.007)', async () => {
+test('flat patch, lookup path: matches the CPU model within ΔE2000 0.008 over thickness × angle (E light; measured 0.003, the film OPD evaluated as eq. 9–10)', async () => {
   const cases = sweep({ mode: 'lookup', nFilm: 1.33, waves: 2, illuminant: 'E' });
   const res = await call<{ rgb: number[][]; errors: string[] }>(s, 'renderPatch', cases);
   assert.deepEqual(res.errors, []);
@@ -38,17 +38,17 @@ test('flat patch, lookup path: matches the CPU model within ΔE2000 0.02 over th
     assert.ok(gpu.every(Number.isFinite), `finite pixels at ${JSON.stringify(c)}`);
     return deltaE(gpu, cpuFilmRGB(c.thicknessNm, c.thetaDeg, 1.33, 2, 'E'));
   });
-  assert.ok(worst('lookup vs CPU', des) < 0.02);
+  assert.ok(worst('lookup vs CPU', des) < 0.008);
 });
 
-test('flat patch, more waves and another index: lookup path still within ΔE2000 0.02 (measured 0.007)', async () => {
+test('flat patch, more waves and another index: lookup path still within ΔE2000 0.015 (measured 0.007)', async () => {
   const cases = sweep({ mode: 'lookup', nFilm: 1.5, waves: 5, illuminant: 'E' }).filter((_c, i) => i % 2 === 0);
   const res = await call<{ rgb: number[][]; errors: string[] }>(s, 'renderPatch', cases);
   const des = cases.map((c, i) => {
     const cos = Math.cos((c.thetaDeg * Math.PI) / 180);
     return deltaE(res.rgb[i].map((v) => v / cos), cpuFilmRGB(c.thicknessNm, c.thetaDeg, 1.5, 5, 'E'));
   });
-  assert.ok(worst('lookup vs CPU (n 1.5, m 5)', des) < 0.02);
+  assert.ok(worst('lookup vs CPU (n 1.5, m 5)', des) < 0.015);
 });
 
 test('spectral reference mode on the 1 nm grid reproduces the CPU model under D65 (ΔE2000 < 0.04; measured 0.013)', async () => {

@@ -24,9 +24,14 @@ const PER_LIGHT_LOOKUP: Patch = ['direct += lightColour( opd, L, E, fp ) * ', 'd
 
 const STRUCTURE_FETCHES = [R_FETCH, INTEGRAL_FETCH, SINC_FETCH];
 
-interface Variant { name: string; patches: readonly Patch[] }
+interface Variant { name: string; patches: readonly Patch[]; setup?(m: THREE.ShaderMaterial): void }
 const VARIANTS: Variant[] = [
   { name: 'as shipped', patches: [] },
+  {
+    // the PMREM itself (mip-mapped half floats) instead of its single-level float copy (three/mirror-environment.ts)
+    name: 'environment from the PMREM as given', patches: [],
+    setup: (m) => { const env = m.uniforms.uEnvMap.value; m.onBeforeRender = () => { m.uniforms.uEnvMap.value = env; }; },
+  },
   { name: 'no environment fetch', patches: [ENV_FETCH] },
   { name: 'no reflectance / sinc² fetch', patches: STRUCTURE_FETCHES },
   { name: 'no texture fetch at all', patches: [...STRUCTURE_FETCHES, ENV_FETCH, GLOBAL_FETCH] },
@@ -36,7 +41,7 @@ const VARIANTS: Variant[] = [
 interface Case { name: string; variants: string[]; create(i: ClientBenchInputs): { material: THREE.Material; owned: boolean }; physical?: boolean }
 const CASES: Case[] = [
   { name: 'film paper, per-light OPD', variants: VARIANTS.map((v) => v.name), create: (i) => paperFilm(i, { mirrorLights: false }) },
-  { name: 'film paper, mirrorLights', variants: VARIANTS.slice(0, 4).map((v) => v.name), create: (i) => paperFilm(i, { mirrorLights: true }) },
+  { name: 'film paper, mirrorLights', variants: VARIANTS.slice(0, 5).map((v) => v.name), create: (i) => paperFilm(i, { mirrorLights: true }) },
   { name: 'cd', variants: VARIANTS.map((v) => v.name), create: sceneMaterial('cd') },
   {
     name: 'physical shading: film physical, mirror value', physical: true, variants: ['as shipped', 'no reflectance / sinc² fetch'],
@@ -64,7 +69,8 @@ export interface BreakdownResult { case: string; variant: string; size: number; 
 
 /**
  * Times every case × variant (and three.js iridescence for reference) at one size, interleaved
- * with plain MeshPhysicalMaterial; replaced_lines is 0 for 'as shipped' and must be > 0 otherwise.
+ * with plain MeshPhysicalMaterial; replaced_lines is 0 for 'as shipped' and must be > 0 otherwise
+ * (a variant that binds another texture counts as one).
  */
 export async function runClientBreakdown(options: { size?: number; frames?: number } = {}): Promise<BreakdownResult[]> {
   const replaced = new Map<string, number>();
@@ -95,7 +101,8 @@ export async function runClientBreakdown(options: { size?: number; frames?: numb
             const p = applyPatches(sm.fragmentShader, v.patches);
             sm.fragmentShader = p.src;
             sm.needsUpdate = true;
-            replaced.set(name, p.replaced);
+            v.setup?.(sm);
+            replaced.set(name, p.replaced + (v.setup ? 1 : 0));
           }
           return made;
         },
