@@ -9,7 +9,7 @@
  * there is reported as zero replacements, and the bench test in test/browser/cli.test.ts fails on it.
  */
 import * as THREE from 'three';
-import { createPhysicalFilmMaterial, StructuralPhysicalMaterial } from '../../three/index.js';
+import { createPhysicalFilmMaterial, StructuralPhysicalMaterial, type StructuralColorMaterial } from '../../three/index.js';
 import { CLIENT_BASELINE_ROW, CLIENT_BENCH_ROWS, paperFilm, sceneMaterial, timeClientRows, type ClientBenchInputs, type ClientBenchRow } from './client-bench.js';
 
 /** A line of the shipped shader and what a variant puts there. */
@@ -24,13 +24,25 @@ const PER_LIGHT_LOOKUP: Patch = ['direct += lightColour( opd, L, E, fp ) * ', 'd
 
 const STRUCTURE_FETCHES = [R_FETCH, INTEGRAL_FETCH, SINC_FETCH];
 
-interface Variant { name: string; patches: readonly Patch[]; setup?(m: THREE.ShaderMaterial): void }
+interface Variant { name: string; patches: readonly Patch[]; setup?(m: THREE.Material): void }
 const VARIANTS: Variant[] = [
   { name: 'as shipped', patches: [] },
   {
     // the PMREM itself (mip-mapped half floats) instead of its single-level float copy (three/mirror-environment.ts)
     name: 'environment from the PMREM as given', patches: [],
-    setup: (m) => { const env = m.uniforms.uEnvMap.value; m.onBeforeRender = () => { m.uniforms.uEnvMap.value = env; }; },
+    setup: (m) => {
+      const sm = m as THREE.ShaderMaterial;
+      const env = sm.uniforms.uEnvMap.value;
+      sm.onBeforeRender = () => { sm.uniforms.uEnvMap.value = env; };
+    },
+  },
+  {
+    // the Δ-footprint box filter (FILTER_OPD) off: one plain lookup per component
+    name: 'footprint filter off', patches: [],
+    setup: (m) => {
+      const structure = m instanceof StructuralPhysicalMaterial ? m.structure : m;
+      (structure as StructuralColorMaterial).filterOpd = false;
+    },
   },
   { name: 'no environment fetch', patches: [ENV_FETCH] },
   { name: 'no reflectance / sinc² fetch', patches: STRUCTURE_FETCHES },
@@ -41,10 +53,10 @@ const VARIANTS: Variant[] = [
 interface Case { name: string; variants: string[]; create(i: ClientBenchInputs): { material: THREE.Material; owned: boolean }; physical?: boolean }
 const CASES: Case[] = [
   { name: 'film paper, per-light OPD', variants: VARIANTS.map((v) => v.name), create: (i) => paperFilm(i, { mirrorLights: false }) },
-  { name: 'film paper, mirrorLights', variants: VARIANTS.slice(0, 5).map((v) => v.name), create: (i) => paperFilm(i, { mirrorLights: true }) },
+  { name: 'film paper, mirrorLights', variants: VARIANTS.slice(0, 6).map((v) => v.name), create: (i) => paperFilm(i, { mirrorLights: true }) },
   { name: 'cd', variants: VARIANTS.map((v) => v.name), create: sceneMaterial('cd') },
   {
-    name: 'physical shading: film physical, mirror value', physical: true, variants: ['as shipped', 'no reflectance / sinc² fetch'],
+    name: 'physical shading: film physical, mirror value', physical: true, variants: ['as shipped', 'footprint filter off', 'no reflectance / sinc² fetch'],
     create: (i) => {
       const structure = createPhysicalFilmMaterial({ nFilm: 1.33, nSubstrate: 1.5, thicknessMap: i.thicknessMap, thicknessMaxNm: 1400, opdMaxNm: 5000, illuminant: 'D65', envMap: i.ctx.envMap });
       const material = new StructuralPhysicalMaterial({ color: 0xffffff, metalness: 0, roughness: 0.25, structure });
@@ -93,9 +105,10 @@ export async function runClientBreakdown(options: { size?: number; frames?: numb
               onCompile(shader);
               const p = applyPatches(shader.fragmentShader, v.patches);
               shader.fragmentShader = p.src;
-              replaced.set(name, p.replaced);
+              replaced.set(name, p.replaced + (v.setup ? 1 : 0));
             };
             pm.customProgramCacheKey = () => `${key()}:breakdown:${v.name}`;
+            v.setup?.(pm);
           } else {
             const sm = m as THREE.ShaderMaterial;
             const p = applyPatches(sm.fragmentShader, v.patches);

@@ -12,7 +12,7 @@ vec3 structuralLightFresnel( vec3 L, vec3 V, vec3 F ) {
 	vec4 opd = lightOpd( L, scN, scT, scB, scE0, scE1, scG );
 	vec3 R = max( structureColour( opd, cosI, scFootprint ), 0.0 ) * uWhiteInv;
 #ifdef PHYSICAL_AMPLITUDES
-	vec3 bare = max( structureColour( vec4( 0.0 ), cosI, vec2( 0.0 ) ), 0.0 ) * uWhiteInv;
+	vec3 bare = max( bareReflectance( cosI ), 0.0 ) * uWhiteInv;
 #endif
 #else
 	vec3 R = scMirrorF;

@@ -17,6 +17,7 @@
 #include "spectral-reflectance.glsl"
 #include "intensity-lookup.glsl"
 #include "structure-colour.glsl"
+#include "bare-reflectance.glsl"
 #include "light-colour.glsl"
 #include "structural-tint.glsl"
 #include "structural-pbr-state.glsl"

@@ -23,7 +23,7 @@ void structuralSetup( vec3 N, vec3 V, vec3 p, vec3 specularBlended ) {
 	float cosV = clamp( dot( N, V ), 0.0, 1.0 );
 	scMirrorF = max( structureColour( scMirrorOpd, cosV, scFootprint ), 0.0 ) * uWhiteInv;
 #ifdef PHYSICAL_AMPLITUDES
-	scBareF = max( structureColour( vec4( 0.0 ), cosV, vec2( 0.0 ) ), 0.0 ) * uWhiteInv;
+	scBareF = max( bareReflectance( cosV ), 0.0 ) * uWhiteInv;
 #else
 	scBareF = vec3( 1.0 );
 #endif
