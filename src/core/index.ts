@@ -89,14 +89,14 @@ export {
 } from './flow/film-drainage.js';
 
 // ── The paper's textures (textures/) ────────────────────────────────────────────────────────
-export { axisValue, sampleBilinear, type TextureAxis, type TextureData } from './textures/texture-data.js';
+export { axisValue, sampleBilinear, textureFingerprint, type TextureAxis, type TextureData } from './textures/texture-data.js';
 export {
   DEFAULT_OPD_MAX_NM, DEFAULT_MAX_WAVES, DEFAULT_OPD_SAMPLES, buildReflectanceTexture, buildReflectanceTextureExact, type ReflectanceTextureOptions,
 } from './textures/reflectance-texture.js';
 export {
   buildThinFilmOpdTables, buildGratingOpdTables, buildConstantOpdTables, microOpdPerNm, microOpdFormula, type MicroOpdFormula, type MicroOpdTables, type MicroTableSize,
 } from './textures/micro-opd-texture.js';
-export { buildIntensityTexture, type IntensityTextureOptions } from './textures/intensity-texture.js';
+export { buildIntensityTexture, intensityFormula, type IntensityTextureOptions } from './textures/intensity-texture.js';
 export {
   THICKNESS_MAX_NM, THICKNESS_MAP_NAMES, buildThicknessMap, thicknessMapFromGrey, type ThicknessMapName, type ThicknessMapOptions,
 } from './textures/thickness-maps.js';

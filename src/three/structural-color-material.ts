@@ -21,7 +21,8 @@
  * texture's G, B tilt the normal, opal); OPD_FORMULA0 / OPD_FORMULA1 (set from the data: a
  * component's micro tables are the core's own thin-film, grating or constant tables, unchanged
  * (core microOpdFormula), so the shader evaluates their formula instead of fetching them — the
- * same values without the fetch and the table's bilinear error; any other tables are read).
+ * same values without the fetch and the table's bilinear error; any other tables are read);
+ * INTENSITY_FORMULA (likewise for the core's own single-slit intensity texture: sin²x / x²).
  *
  * The light path — 'paper' (texture under E × light RGB) or
  * 'exact' (a texture built under the light, from `reflectanceSource`, cached per light);
@@ -31,7 +32,7 @@
  */
 import * as THREE from 'three';
 import {
-  buildReflectanceIntegralTexture, buildThinFilmOpdTables, microOpdFormula, type MicroOpdFormula, checkChoice, checkInteger, checkNumber, illuminantToLinearSRGB, parseIlluminant, ParameterError,
+  buildReflectanceIntegralTexture, buildThinFilmOpdTables, intensityFormula, microOpdFormula, type MicroOpdFormula, checkChoice, checkInteger, checkNumber, illuminantToLinearSRGB, parseIlluminant, ParameterError,
   AMPLITUDE_MODELS, COLOUR_MODES, LIGHT_PATHS, SHADING_MODES,
   type AmplitudeModel, type ColourMode, type LightPath, type MicroOpdTables, type ShadingMode, type TextureData,
 } from '../core/index.js';
@@ -229,6 +230,8 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   private _components!: CheckedComponent[];
   /** Per component: the OPD_FORMULA define (0: read the micro table; see microOpdFormula). */
   private _formulas!: number[];
+  /** The intensity texture is the core's own single-slit table, unchanged (intensityFormula): the shader evaluates sin²x / x². */
+  private _intensityFormula = false;
   /** The environment as given (the uniform may hold its level-0 copy, see onBeforeRender). */
   private _envMap!: THREE.Texture | null;
   private _globalMap!: TextureData | null;
@@ -450,6 +453,8 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     u.uIntensity.value = this.own('intensity', toDataTexture(s.texture, THREE.LinearFilter, THREE.ClampToEdgeWrapping, 1));
     u.uIntensityMeta.value.set(s.texture.uAxis.max, s.texture.width, s.slitWidthNm, Number(s.texture.meta.lambdaRefNm ?? 550));
     u.uIntensityComponent.value = s.component;
+    this._intensityFormula = intensityFormula(s.texture) !== null;
+    if (this.defines) this.applyDefines();
   }
 
   /** The reflectance texture for a light path and light (the fixed one, or the source's: E for 'paper'). */
@@ -586,6 +591,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
       SPECTRAL_REFERENCE: this._mode === 'spectral',
       USE_GLOBAL_MAP: this._globalMap !== null,
       USE_INTENSITY: this._intensity !== null,
+      INTENSITY_FORMULA: this._intensity !== null && this._intensityFormula === true,
       USE_ENV: this.uniforms.uEnvMap.value !== null,
       MIRROR_LIGHTS: this._mirrorLights,
       ISOTROPIC_STRUCTURE: this._components.every((c) => isIsotropic(c.tables.opdIn) && isIsotropic(c.tables.opdOut)),

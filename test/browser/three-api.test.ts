@@ -44,18 +44,21 @@ test('clone() and copy() reproduce the source, stay independent of it, and dispo
   assert.equal(r.texturesAfterDispose, r.texturesBefore, 'dispose() frees what the clones allocated');
 });
 
-test('the core\'s own micro tables are evaluated as their formula; any other tables are read, and agree', async () => {
+test('the core\'s own micro tables and sinc² texture are evaluated as their formula; any others are read, and agree', async () => {
   const r = await call(s, 'compareOpdFormulas');
   assert.deepEqual(r.errors, []);
   // OPD_FORMULA0: 1 thin film, 2 grating, 0 read the table
-  assert.deepEqual(r.defines, { built: 1, copied: 0, textures: 0, edited: 0, disc: 2, discCopied: 0 });
+  assert.deepEqual(r.defines, { built: 1, copied: 0, textures: 0, edited: 0, disc: 2, discCopied: 0, discSinc: true, discSincCopied: false });
   const film = maxDiff(r.film.formula, r.film.table), filmMean = meanDiff(r.film.formula, r.film.table);
   const disc = maxDiff(r.disc.formula, r.disc.table);
-  console.log(`# formula vs table: film max |Δ| ${film.toExponential(2)} (mean ${filmMean.toExponential(2)}), CD max |Δ| ${disc.toExponential(2)}`);
+  const sinc = maxDiff(r.disc.table, r.disc.sincTable);
+  console.log(`# formula vs table: film max |Δ| ${film.toExponential(2)} (mean ${filmMean.toExponential(2)}), CD max |Δ| ${disc.toExponential(2)}, CD sinc² max |Δ| ${sinc.toExponential(2)}`);
   // the film's table is bilinear in D·N over 128 samples (measured max 2.0e-4, mean 9.4e-6 in linear RGB);
   // a grating's is linear in D·U, so only rounding differs (measured 3.2e-6)
   assert.ok(film < 6e-4 && filmMean < 3e-5, `film: formula vs table max ${film}, mean ${filmMean}`);
   assert.ok(disc < 1e-5, `CD: formula vs table max ${disc}`);
+  // the 1024-sample sinc² table's bilinear error (measured max 3.4e-4 in linear RGB)
+  assert.ok(sinc > 0 && sinc < 1e-3, `CD sinc²: formula vs table max ${sinc}`);
   assert.equal(maxDiff(r.film.table, r.film.textures), 0, 'tables given as THREE.DataTextures render as the same TextureData');
 });
 

@@ -4,7 +4,7 @@ import assert from 'node:assert/strict';
 import {
   DEFAULT_MAX_WAVES, DEFAULT_OPD_MAX_NM, ParameterError, buildGratingOpdTables, buildIntensityTexture, buildReflectanceTexture,
   buildThicknessMap, buildThinFilmOpdTables, deltaE2000, equalWavesSpectrum, illuminantToLinearSRGB, linearSRGBToXYZ,
-  buildConstantOpdTables, microOpdFormula, microOpdPerNm, parseIlluminant, sampleBilinear, singleSlitIntensity, spectrumToXYZ, thicknessMapFromGrey,
+  buildConstantOpdTables, intensityFormula, microOpdFormula, microOpdPerNm, parseIlluminant, sampleBilinear, singleSlitIntensity, spectrumToXYZ, thicknessMapFromGrey,
   thinFilmOpdInPerNm, thinFilmOpdOutPerNm, xyzToLab, SAMPLE_COUNT, type TextureData,
 } from '../../src/core/index.js';
 
@@ -146,4 +146,16 @@ test('microOpdFormula names the formula of the core\'s own tables, and nothing o
   const meta = buildThinFilmOpdTables(1.33);
   (meta.opdOut.meta as Record<string, unknown>).opdPerNmRange = 2 * Number(meta.opdOut.meta.opdPerNmRange);
   assert.equal(microOpdFormula(meta), null, 'the meta range edited in place');
+});
+
+test('intensityFormula recognises the core\'s own sinc² texture, and nothing once it is copied or edited', () => {
+  const t = buildIntensityTexture({ uMax: 6 });
+  assert.deepEqual(intensityFormula(t), { kind: 'single-slit', uMax: 6 });
+  assert.equal(intensityFormula({ ...t, data: new Float32Array(t.data) }), null, 'a copy of the texels');
+  const edited = buildIntensityTexture();
+  edited.data[40] *= 0.5;
+  assert.equal(intensityFormula(edited), null, 'one texel edited in place');
+  const meta = buildIntensityTexture();
+  (meta.meta as Record<string, unknown>).uMax = 4;
+  assert.equal(intensityFormula(meta), null, 'uMax edited in place');
 });

@@ -119,9 +119,9 @@ export function compareClones(): CloneComparison {
 
 export interface OpdFormulaComparison {
   /** OPD_FORMULA0 of: the builder's tables, fresh copies of them, THREE.Texture tables, tables edited in place. */
-  defines: { built: number; copied: number; textures: number; edited: number; disc: number; discCopied: number };
+  defines: { built: number; copied: number; textures: number; edited: number; disc: number; discCopied: number; discSinc: boolean; discSincCopied: boolean };
   film: { formula: number[]; table: number[]; textures: number[] };
-  disc: { formula: number[]; table: number[] };
+  disc: { formula: number[]; table: number[]; sincTable: number[] };
   errors: string[];
 }
 
@@ -137,14 +137,16 @@ const tableTexture = (t: TextureData): THREE.DataTexture => {
  * The micro OPD tables' two paths: a film and a CD drawn with the core's own tables (the shader
  * evaluates their formula), with fresh copies of the same texels (read from the texture), and
  * the film with the same texels as THREE.DataTextures; the define each case compiles with, and
- * whether editing the builder's tables in place switches back to reading them.
+ * whether editing the builder's tables in place switches back to reading them. The same for the
+ * CD's intensity (sinc²) texture: the core's own (evaluated) against a copy (read).
  */
 export function compareOpdFormulas(): OpdFormulaComparison {
   const r = rig();
   const formulaOf = (m: StructuralColorMaterial) => Number((m.defines as Record<string, unknown>).OPD_FORMULA0);
   const film = createThinFilmMaterial({ thicknessMap: buildThicknessMap('swirl'), thicknessScale: 0.6, nFilm: 1.4, shininess: 8, strength: 2 });
   const built = film.components[0].tables;
-  const defines = { built: formulaOf(film), copied: 0, textures: 0, edited: 0, disc: 0, discCopied: 0 };
+  const defines = { built: formulaOf(film), copied: 0, textures: 0, edited: 0, disc: 0, discCopied: 0, discSinc: false, discSincCopied: false };
+  const sincOf = (m: StructuralColorMaterial) => 'INTENSITY_FORMULA' in (m.defines as Record<string, unknown>);
   const filmFormula = r.draw(film);
   film.setTables(0, { opdIn: copyTable(built.opdIn), opdOut: copyTable(built.opdOut) });
   defines.copied = formulaOf(film);
@@ -159,6 +161,7 @@ export function compareOpdFormulas(): OpdFormulaComparison {
   film.dispose(); texIn.dispose(); texOut.dispose();
   const disc = createCompactDiscMaterial({});
   defines.disc = formulaOf(disc);
+  defines.discSinc = sincOf(disc);
   const discFormula = r.draw(disc);
   for (let i = 0; i < disc.components.length; i++) {
     const t = disc.components[i].tables;
@@ -166,11 +169,14 @@ export function compareOpdFormulas(): OpdFormulaComparison {
   }
   defines.discCopied = formulaOf(disc);
   const discTable = r.draw(disc);
+  disc.setIntensityTexture(copyTable(disc.intensityTexture!));
+  defines.discSincCopied = sincOf(disc);
+  const discSincTable = r.draw(disc);
   disc.dispose();
   r.dispose();
   const c = renderContext();
   checkGlError(c);
-  return { defines, film: { formula: filmFormula, table: filmTable, textures: filmTextures }, disc: { formula: discFormula, table: discTable }, errors: [...c.errors] };
+  return { defines, film: { formula: filmFormula, table: filmTable, textures: filmTextures }, disc: { formula: discFormula, table: discTable, sincTable: discSincTable }, errors: [...c.errors] };
 }
 
 export interface MirrorEnvironmentCheck {

@@ -14,7 +14,7 @@
 import { checkInteger, checkNumber } from '../errors.js';
 import { checkIndex, thinFilmOpdInPerNm, thinFilmOpdOutPerNm } from '../optics/thin-film.js';
 import { gratingOpdPerNm } from '../optics/grating.js';
-import type { TextureData } from './texture-data.js';
+import { textureFingerprint, type TextureData } from './texture-data.js';
 
 export interface MicroOpdTables {
   readonly opdIn: TextureData;
@@ -130,12 +130,7 @@ export type MicroOpdFormula =
   | { readonly kind: 'constant'; readonly opdPerNmIn: number; readonly opdPerNmOut: number };
 
 /** Fingerprint of a table's texels and meta: edits in place after building change it. */
-function tableFingerprint(t: TextureData): number {
-  let h = t.width * 31 + t.height;
-  const d = t.data;
-  for (let k = 0; k < d.length; k++) h = (h * 1.0000001 + d[k] * ((k % 13) + 1)) % 1e15;
-  return h + Number(t.meta.opdPerNmOffset) * 7 + Number(t.meta.opdPerNmRange) * 11;
-}
+const tableFingerprint = (t: TextureData) => textureFingerprint(t, ['opdPerNmOffset', 'opdPerNmRange']);
 
 const formulas = new WeakMap<TextureData, { formula: MicroOpdFormula; fingerprint: number }>();
 

@@ -60,3 +60,16 @@ export function sampleBilinear(tex: TextureData, x: number, y: number): [number,
   }
   return out;
 }
+
+/**
+ * A fingerprint of a texture's texels, size and the meta values named (a number; equal inputs
+ * give equal numbers): lets a builder recognise its own output unchanged later, after edits in
+ * place would have changed it. Not a cryptographic hash: it only has to see honest edits.
+ */
+export function textureFingerprint(t: TextureData, metaKeys: readonly string[] = []): number {
+  let h = t.width * 31 + t.height;
+  const d = t.data;
+  for (let k = 0; k < d.length; k++) h = (h * 1.0000001 + d[k] * ((k % 13) + 1)) % 1e15;
+  metaKeys.forEach((key, i) => { h += Number(t.meta[key]) * (7 + 4 * i); });
+  return h;
+}
