@@ -131,7 +131,7 @@ test('bench --json --only textures,startup,client,breakdown,sliders,living: text
   assert.ok(j.sliders.every((s) => s.max_ratio_to_previous > 0 && s.change_median_ms >= 0));
   // every variant of the breakdown still finds the shader lines it replaces (a GLSL edit would leave it timing the shipped shader)
   const variants = j.breakdown.filter((b) => b.variant !== 'as shipped');
-  assert.ok(variants.length >= 19, `breakdown variants: ${variants.length}`);
+  assert.ok(variants.length >= 20, `breakdown variants: ${variants.length}`);
   for (const b of variants) assert.ok(b.replaced_lines > 0, `${b.case}: ${b.variant} replaced no line`);
   assert.ok(j.breakdown.every((b) => b.size === 64 && Number.isFinite(b.ratio_to_three_physical) && b.ratio_to_three_physical > 0));
   assert.equal(j.living.length, 1);

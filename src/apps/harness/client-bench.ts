@@ -56,8 +56,8 @@ const physicalFilm = (i: ClientBenchInputs, mirrorLights: boolean) =>
  * A demo scene's own structural material at its defaults (one amplitude model), cloned onto the
  * knot as the baseline is drawn: front faces, opaque. The scenes draw open discs and wings
  * double-sided and the oil slick blended; on the closed knot a double-sided material would also
- * shade the hidden back faces (measured: the CD 3.3× plain instead of 1.7×), work the baseline
- * does not do.
+ * shade the hidden back faces, work the baseline does not do (`bench --only breakdown`: the CD
+ * drawn double-sided).
  */
 export const sceneMaterial = (name: SceneName, amplitudes?: AmplitudeModel) => (): { material: THREE.Material; owned: boolean } => {
   const s = getScene(name);

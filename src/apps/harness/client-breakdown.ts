@@ -44,6 +44,11 @@ const VARIANTS: Variant[] = [
       (structure as StructuralColorMaterial).filterOpd = false;
     },
   },
+  {
+    // the demo scene's own side for an open disc: on the closed knot the hidden back faces are shaded too
+    name: 'drawn double-sided', patches: [],
+    setup: (m) => { m.side = THREE.DoubleSide; },
+  },
   { name: 'no environment fetch', patches: [ENV_FETCH] },
   { name: 'no reflectance / sinc² fetch', patches: STRUCTURE_FETCHES },
   { name: 'no texture fetch at all', patches: [...STRUCTURE_FETCHES, ENV_FETCH, GLOBAL_FETCH] },
@@ -52,8 +57,8 @@ const VARIANTS: Variant[] = [
 
 interface Case { name: string; variants: string[]; create(i: ClientBenchInputs): { material: THREE.Material; owned: boolean }; physical?: boolean }
 const CASES: Case[] = [
-  { name: 'film paper, per-light OPD', variants: VARIANTS.map((v) => v.name), create: (i) => paperFilm(i, { mirrorLights: false }) },
-  { name: 'film paper, mirrorLights', variants: VARIANTS.slice(0, 6).map((v) => v.name), create: (i) => paperFilm(i, { mirrorLights: true }) },
+  { name: 'film paper, per-light OPD', variants: VARIANTS.filter((v) => v.name !== 'drawn double-sided').map((v) => v.name), create: (i) => paperFilm(i, { mirrorLights: false }) },
+  { name: 'film paper, mirrorLights', variants: ['as shipped', 'environment from the PMREM as given', 'footprint filter off', 'no environment fetch', 'no reflectance / sinc² fetch', 'no texture fetch at all'], create: (i) => paperFilm(i, { mirrorLights: true }) },
   { name: 'cd', variants: VARIANTS.map((v) => v.name), create: sceneMaterial('cd') },
   {
     name: 'physical shading: film physical, mirror value', physical: true, variants: ['as shipped', 'footprint filter off', 'no reflectance / sinc² fetch'],
