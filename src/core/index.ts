@@ -89,7 +89,7 @@ export {
 } from './flow/film-drainage.js';
 
 // ── The paper's textures (textures/) ────────────────────────────────────────────────────────
-export { axisValue, sampleBilinear, textureFingerprint, type TextureAxis, type TextureData } from './textures/texture-data.js';
+export { axisValue, sampleBilinear, type TextureAxis, type TextureData } from './textures/texture-data.js';
 export {
   DEFAULT_OPD_MAX_NM, DEFAULT_MAX_WAVES, DEFAULT_OPD_SAMPLES, buildReflectanceTexture, buildReflectanceTextureExact, type ReflectanceTextureOptions,
 } from './textures/reflectance-texture.js';
