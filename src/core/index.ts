@@ -106,7 +106,10 @@ export {
   type DecodedImage, type TextureFolderDecoders, type TextureSlot, type LoadedTexture, type TextureFolder,
 } from './textures/texture-folder.js';
 export { buildDefaultTextures, buildLiveTextures, type DefaultTextureSet } from './textures/textures.js';
-export { buildReflectanceIntegralTexture, filteredReflectance } from './textures/reflectance-prefilter.js';
+export {
+  buildReflectanceIntegralTexture, filteredReflectance, buildPrefilteredReflectanceTexture, firstFilterFootprintNm, prefilterLevelCount, prefilterLevel, prefilterLevelWidthNm,
+  PREFILTER_LEVELS_PER_OCTAVE,
+} from './textures/reflectance-prefilter.js';
 export {
   TEXTURE_QUANTITIES, FRESNEL_FILM_REFERENCE_WAVELENGTH_NM, DEFAULT_FRESNEL_OPD_MAX_NM, DEFAULT_FRESNEL_OPD_SAMPLES, DEFAULT_FRESNEL_COS_SAMPLES,
   DEFAULT_MULTILAYER_SCALE_MAX, DEFAULT_MULTILAYER_SCALE_SAMPLES, DEFAULT_MULTILAYER_COS_SAMPLES,

@@ -32,7 +32,7 @@
  */
 import * as THREE from 'three';
 import {
-  buildReflectanceIntegralTexture, buildThinFilmOpdTables, intensityFormula, microOpdFormula, type MicroOpdFormula, checkChoice, checkInteger, checkNumber, illuminantToLinearSRGB, parseIlluminant, ParameterError,
+  buildPrefilteredReflectanceTexture, firstFilterFootprintNm, prefilterLevelCount, buildThinFilmOpdTables, intensityFormula, microOpdFormula, type MicroOpdFormula, checkChoice, checkInteger, checkNumber, illuminantToLinearSRGB, parseIlluminant, ParameterError,
   AMPLITUDE_MODELS, COLOUR_MODES, LIGHT_PATHS, SHADING_MODES,
   type AmplitudeModel, type ColourMode, type LightPath, type MicroOpdTables, type ShadingMode, type TextureData,
 } from '../core/index.js';
@@ -218,11 +218,16 @@ function mapMax(t: TextureData): number {
   if (m === undefined) { m = 0; for (let i = 0; i < t.width * t.height; i++) m = Math.max(m, t.data[4 * i]); mapMaxCache.set(t, m); }
   return m;
 }
-const integralCache = new WeakMap<TextureData, TextureData>();
-function integralOf(t: TextureData): TextureData {
-  let i = integralCache.get(t);
-  if (!i) { i = buildReflectanceIntegralTexture(t); integralCache.set(t, i); }
-  return i;
+const prefilteredCache = new WeakMap<TextureData, TextureData>();
+/** The footprint levels of a physical-amplitude table R(Δ, cosθi): every row's first width is 2 texels. */
+function prefilteredOf(t: TextureData): TextureData {
+  let p = prefilteredCache.get(t);
+  if (!p) {
+    const w1 = firstFilterFootprintNm((t.uAxis.max - t.uAxis.min) / (t.width - 1));
+    p = buildPrefilteredReflectanceTexture(t, new Array<number>(t.height).fill(w1), prefilterLevelCount(t.uAxis.max, w1));
+    prefilteredCache.set(t, p);
+  }
+  return p;
 }
 
 export class StructuralColorMaterial extends THREE.ShaderMaterial {
@@ -255,7 +260,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   private _gpuGlobal: THREE.Texture | null = null;
   private _direction: 'tangent' | 'circular' | 'uv' = 'tangent';
   /** GPU copies of the reflectance (and integral) textures, per TextureData: switching the light back is free. */
-  private _reflectanceGpu = new Map<TextureData, { r: THREE.DataTexture; i: THREE.DataTexture }>();
+  private _reflectanceGpu = new Map<TextureData, { r: THREE.DataTexture; f: THREE.DataTexture }>();
 
   constructor(options: StructuralColorMaterialOptions = {}) {
     super();
@@ -306,7 +311,8 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
       uEnvMap: { value: null },
       uReflectance: { value: null },
       uReflectanceMeta: { value: new THREE.Vector4() },
-      uReflectanceIntegral: { value: null },
+      uReflectancePrefiltered: { value: null },
+      uPrefilterMeta: { value: new THREE.Vector4() },
       uEncodeTint: { value: 0 },
       uSpectralWeights: { value: null },
       uGlobalMap: { value: null },
@@ -424,7 +430,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     this._components.forEach((_c, i) => this.uploadComponent(i));
     // after a context loss every cached GPU copy is dead: forget them (no dispose, see own())
     if (this._dropWithoutDispose) this._reflectanceGpu.clear();
-    else { for (const g of this._reflectanceGpu.values()) { g.r.dispose(); g.i.dispose(); } this._reflectanceGpu.clear(); }
+    else { for (const g of this._reflectanceGpu.values()) { g.r.dispose(); g.f.dispose(); } this._reflectanceGpu.clear(); }
     this.bindReflectance();
     u.uGlobalMap.value = this._gpuGlobal ?? this.own('global', this._globalMap ? toDataTexture(this._globalMap, THREE.LinearFilter, THREE.RepeatWrapping, this._domainTilt ? 4 : 1) : constantTexture(1));
     if (this._intensity) this.uploadIntensity(); else this.own('intensity', null);
@@ -463,21 +469,22 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     return this._source!(path === 'exact' ? illuminant : 'E');
   }
 
-  /** Binds the current reflectance texture and its integral (GPU copies cached per texture). */
+  /** Binds the current reflectance texture and its footprint levels (GPU copies cached per texture). */
   private bindReflectance(): void {
     const t = this._reflectance, u = this.uniforms;
     if (t.vAxis.quantity === 'waves' && t.uAxis.quantity === 'opd_nm' && t.uAxis.min === 0) { this.bindReflectanceRows(); return; }
     let g = this._reflectanceGpu.get(t);
-    const hasIntegral = t.uAxis.quantity === 'opd_nm' && t.uAxis.min === 0;
+    // footprint levels only exist for an OPD axis from 0 (every reflectance texture the renderer builds)
+    const filtered = t.uAxis.quantity === 'opd_nm' && t.uAxis.min === 0;
     if (!g && this._reflectanceGpu.size >= REFLECTANCE_GPU_CACHE) {
       // A slider drag (light, film, substrate): re-upload the oldest copy of the same size in
       // place (same GPU texture, new texels) instead of allocating one more.
       for (const [old, copy] of this._reflectanceGpu) {
-        const oldHasIntegral = copy.i !== copy.r;
-        if (old.width !== t.width || old.height !== t.height || oldHasIntegral !== hasIntegral) continue;
+        const oldFiltered = copy.f !== copy.r;
+        if (old.width !== t.width || old.height !== t.height || oldFiltered !== filtered) continue;
         this._reflectanceGpu.delete(old);
         copy.r.image.data = t.data; copy.r.needsUpdate = true;
-        if (hasIntegral) { copy.i.image.data = integralOf(t).data; copy.i.needsUpdate = true; }
+        if (filtered) { copy.f.image.data = prefilteredOf(t).data; copy.f.needsUpdate = true; }
         g = copy;
         this._reflectanceGpu.set(t, g);
         break;
@@ -485,36 +492,43 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     }
     if (!g) {
       const r = toDataTexture(t);
-      // the integral only exists for an OPD axis from 0 (every reflectance texture the renderer builds)
-      const i = hasIntegral ? toDataTexture(integralOf(t)) : r;
-      g = { r, i };
+      g = { r, f: filtered ? toDataTexture(prefilteredOf(t)) : r };
       this._reflectanceGpu.set(t, g);
     }
     u.uReflectance.value = g.r;
-    u.uReflectanceIntegral.value = g.i;
+    u.uReflectancePrefiltered.value = g.f;
     u.uReflectanceMeta.value.set(t.uAxis.max, t.width, t.height, 0);
+    if (filtered) {
+      const p = prefilteredOf(t), w1 = Number(String(p.meta.firstFootprintNm).split(',')[0]);
+      u.uPrefilterMeta.value.set(Number(p.meta.levels), w1, w1, 0);
+    }
   }
 
   /**
    * Paper amplitudes: binds only the components' rows m of R(Δ, m) (row k + 1 = component k,
-   * see cropReflectanceRows) and their running integral, re-uploaded in place (same GPU
-   * textures) when the waves or the light change: two rows take well under a millisecond.
+   * see cropReflectanceRows) and their footprint levels, re-uploaded in place (same GPU
+   * textures) when the waves or the light change: two rows take a few milliseconds.
    */
   private bindReflectanceRows(): void {
     const t = this._reflectance, u = this.uniforms;
-    const rows = cropReflectanceRows(t, this._components.map((c) => c.waves));
-    const integral = buildReflectanceIntegralTexture(rows);
-    const r = this._owned.get('rowsR') as THREE.DataTexture | undefined, i = this._owned.get('rowsI') as THREE.DataTexture | undefined;
-    if (r && i && r.image.width === rows.width && r.image.height === rows.height) {
+    const waves = this._components.map((c) => c.waves);
+    const rows = cropReflectanceRows(t, waves);
+    const stepNm = (t.uAxis.max - t.uAxis.min) / (t.width - 1);
+    const w1 = waves.map((m) => firstFilterFootprintNm(stepNm, m));
+    const levels = prefilterLevelCount(t.uAxis.max, Math.min(...w1));
+    const prefiltered = buildPrefilteredReflectanceTexture(rows, w1, levels);
+    const r = this._owned.get('rowsR') as THREE.DataTexture | undefined, f = this._owned.get('rowsF') as THREE.DataTexture | undefined;
+    if (r && f && r.image.width === rows.width && r.image.height === rows.height && f.image.height === prefiltered.height) {
       r.image.data = rows.data; r.needsUpdate = true;
-      i.image.data = integral.data; i.needsUpdate = true;
+      f.image.data = prefiltered.data; f.needsUpdate = true;
     } else {
       this.own('rowsR', toDataTexture(rows));
-      this.own('rowsI', toDataTexture(integral));
+      this.own('rowsF', toDataTexture(prefiltered));
     }
     u.uReflectance.value = this._owned.get('rowsR');
-    u.uReflectanceIntegral.value = this._owned.get('rowsI');
+    u.uReflectancePrefiltered.value = this._owned.get('rowsF');
     u.uReflectanceMeta.value.set(t.uAxis.max, rows.width, rows.height, 0);
+    u.uPrefilterMeta.value.set(levels, w1[0], w1[1] ?? w1[0], 0);
   }
 
   /**
@@ -876,7 +890,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   private disposeTextures(): void {
     for (const t of this._owned.values()) t.dispose();
     this._owned.clear();
-    for (const g of this._reflectanceGpu.values()) { g.r.dispose(); g.i.dispose(); }
+    for (const g of this._reflectanceGpu.values()) { g.r.dispose(); g.f.dispose(); }
     this._reflectanceGpu.clear();
     this._reflectance = undefined as unknown as TextureData;
   }

@@ -42,3 +42,93 @@ test('a narrow footprint tends to the plain lookup', () => {
 test('only reflectance textures can be integrated', () => {
   assert.throws(() => buildReflectanceIntegralTexture(buildIntensityTexture()), (e: unknown) => e instanceof ParameterError && /reflectance/.test(e.message));
 });
+
+// The prefiltered texture: the one-fetch form of the same filter.
+import {
+  buildPrefilteredReflectanceTexture, firstFilterFootprintNm, inversePiecewiseLog2, piecewiseLog2, prefilterLevel, prefilterLevelCount, prefilterLevelWidthNm,
+} from '../../src/core/textures/reflectance-prefilter.js';
+import { cropReflectanceRows } from '../../src/three/reflectance-rows.js';
+import { deltaE2000, linearSRGBToXYZ, xyzToLab } from '../../src/core/index.js';
+
+/** ΔE2000 of two linear-sRGB colours, white = (1, 1, 1). */
+const white = linearSRGBToXYZ([1, 1, 1]);
+const deltaE = (a: number[], b: number[]) => deltaE2000(xyzToLab(linearSRGBToXYZ([a[0], a[1], a[2]]), white), xyzToLab(linearSRGBToXYZ([b[0], b[1], b[2]]), white));
+
+const stepNm = tex.uAxis.max / (tex.width - 1);
+const rowWaves = [2, 8];
+const rows = cropReflectanceRows(tex, rowWaves);
+const w1 = rowWaves.map((m) => firstFilterFootprintNm(stepNm, m));
+const levels = prefilterLevelCount(tex.uAxis.max, Math.min(...w1));
+const pre = buildPrefilteredReflectanceTexture(rows, w1, levels);
+const rowIntegral = buildReflectanceIntegralTexture(rows);
+
+/** The prefiltered texture's value at texel i of row j, level l. */
+const texel = (j: number, l: number, i: number) => Array.from(pre.data.subarray(((j * levels + l) * pre.width + i) * 4, ((j * levels + l) * pre.width + i) * 4 + 3));
+
+test('piecewiseLog2: exact at powers of two, within 0.086 of log2, inverted by inversePiecewiseLog2', () => {
+  for (const e of [-3, 0, 1, 5]) assert.equal(piecewiseLog2(2 ** e), e);
+  let worst = 0;
+  for (let x = 0.3; x < 40; x *= 1.013) {
+    worst = Math.max(worst, Math.abs(piecewiseLog2(x) - Math.log2(x)));
+    assert.ok(Math.abs(inversePiecewiseLog2(piecewiseLog2(x)) - x) < 1e-12 * x);
+  }
+  assert.ok(worst < 0.0861 && worst > 0.08, `worst ${worst}`);
+});
+
+test('prefilter levels: the shader\'s level of each ladder width is that level; clamped at both ends', () => {
+  assert.ok(prefilterLevelWidthNm(w1[1], levels - 1) >= tex.uAxis.max && prefilterLevelWidthNm(w1[1], levels - 2) < tex.uAxis.max, 'the widest level just spans Δmax');
+  for (let l = 1; l < levels; l++) assert.ok(Math.abs(prefilterLevel(prefilterLevelWidthNm(w1[0], l), w1[0], levels) - l) < 1e-9);
+  assert.deepEqual([prefilterLevelWidthNm(10, 1), prefilterLevelWidthNm(10, 2), prefilterLevelWidthNm(10, 3), prefilterLevelWidthNm(10, 4)], [10, 15, 20, 30]);
+  assert.equal(prefilterLevel(0, w1[0], levels), 0);
+  assert.equal(prefilterLevel(0.4 * w1[0], w1[0], levels), 0);
+  assert.equal(prefilterLevel(1e9, w1[0], levels), levels - 1);
+});
+
+test('prefiltered texture: level 0 is R, level l the integral\'s box mean of width w_l at every texel', () => {
+  let worst = 0;
+  for (let j = 0; j < 2; j++) {
+    for (let i = 0; i < rows.width; i += 7) assert.deepEqual(texel(j, 0, i), Array.from(rows.data.subarray((j * rows.width + i) * 4, (j * rows.width + i) * 4 + 3)));
+    for (let l = 1; l < levels; l += 3) {
+      const w = prefilterLevelWidthNm(w1[j], l);
+      for (let i = 0; i < rows.width; i += 97) {
+        const got = texel(j, l, i);
+        for (let c = 0; c < 3; c++) {
+          const want = filteredReflectance((x) => sampleBilinear(rowIntegral, x, j)[c], i * stepNm, w);
+          worst = Math.max(worst, Math.abs(got[c] - want));
+        }
+      }
+    }
+  }
+  assert.ok(worst < 2e-5, `worst ${worst}`);
+});
+
+test('prefiltered lookup between levels: the blend approximation against the exact box mean (ΔE2000 mean < 0.2)', () => {
+  // the shader's lookup at a footprint between two levels: the linear blend the bilinear filter gives
+  const blended = (j: number, opdTexel: number, w: number) => {
+    const l = prefilterLevel(w, w1[j], levels), l0 = Math.floor(l), f = l - l0;
+    const a = texel(j, l0, opdTexel), b = texel(j, Math.min(l0 + 1, levels - 1), opdTexel);
+    return a.map((v, c) => v * (1 - f) + b[c] * f);
+  };
+  let worst = 0, sum = 0, count = 0;
+  for (let j = 0; j < 2; j++) {
+    for (const ratio of [1.22, 1.73, 2.45, 3.46, 6.9, 13.9, 27.7]) {
+      const w = w1[j] * ratio;
+      for (let i = 40; i < rows.width - 40; i += 53) {
+        const exact = [0, 1, 2].map((c) => filteredReflectance((x) => sampleBilinear(rowIntegral, x, j)[c], i * stepNm, w));
+        const d = deltaE(blended(j, i, w), exact);
+        worst = Math.max(worst, d); sum += d; count++;
+      }
+    }
+  }
+  console.log(`# blend between footprint levels vs the exact box: ΔE2000 max ${worst.toFixed(3)}, mean ${(sum / count).toFixed(4)} (${count} lookups)`);
+  // measured: max 3.33 (a narrow peak at the box's edge), mean 0.093
+  assert.ok(worst < 7, `worst ${worst}`);
+  assert.ok(sum / count < 0.2, `mean ${sum / count}`);
+});
+
+test('prefiltered texture rejects bad widths and level counts, naming the parameter', () => {
+  assert.throws(() => buildPrefilteredReflectanceTexture(rows, [w1[0]], levels), (e: unknown) => e instanceof ParameterError && /firstFootprintNm/.test(e.message));
+  assert.throws(() => buildPrefilteredReflectanceTexture(rows, [0, 1], levels), (e: unknown) => e instanceof ParameterError && /firstFootprintNm/.test(e.message));
+  assert.throws(() => buildPrefilteredReflectanceTexture(rows, w1, 1), (e: unknown) => e instanceof ParameterError && /levels/.test(e.message));
+  assert.throws(() => buildPrefilteredReflectanceTexture(rows, w1, 65), (e: unknown) => e instanceof ParameterError && /levels/.test(e.message));
+});

@@ -16,13 +16,17 @@ import { CLIENT_BASELINE_ROW, CLIENT_BENCH_ROWS, paperFilm, sceneMaterial, timeC
 type Patch = readonly [line: string, replacement: string];
 
 const ENV_FETCH: Patch = ['return textureLod( uEnvMap, w, 0.0 ).rgb;', 'return abs( w );'];
-const R_FETCH: Patch = ['return texture( uReflectance, vec2( ( x * ( n - 1.0 ) + 0.5 ) / n, y ) ).rgb;', 'return vec3( x, y, 0.5 );'];
-const INTEGRAL_FETCH: Patch = ['vec3 i = texture( uReflectanceIntegral, vec2( ( x * ( n - 1.0 ) + 0.5 ) / n, y ) ).rgb;', 'vec3 i = vec3( x, y, 0.5 );'];
+const R_FETCH: Patch = ['return texture( uReflectance, vec2( x, y ) ).rgb;', 'return vec3( x, y, 0.5 );'];
+const PREFILTERED_FETCHES: Patch[] = [
+  ['return texture( uReflectancePrefiltered, vec2( x, ( ( v - 1.0 ) * levels + level + 0.5 ) / texelsY ) ).rgb;', 'return vec3( x, level, 0.5 );'],
+  ['vec3 c0 = texture( uReflectancePrefiltered, vec2( x, ( r0 * levels + level + 0.5 ) / texelsY ) ).rgb;', 'vec3 c0 = vec3( x, level, r0 );'],
+  ['vec3 c1 = texture( uReflectancePrefiltered, vec2( x, ( ( r0 + 1.0 ) * levels + level + 0.5 ) / texelsY ) ).rgb;', 'vec3 c1 = vec3( level, x, r0 );'],
+];
 const SINC_FETCH: Patch = ['return texture( uIntensity, vec2( ( a / uIntensityMeta.x * ( n - 1.0 ) + 0.5 ) / n, 0.5 ) ).r;', 'return a;'];
 const GLOBAL_FETCH: Patch = ['return textureLod( uGlobalMap, uv, 0.0 ).r;', 'return 0.5 + 0.25 * uv.x;'];
 const PER_LIGHT_LOOKUP: Patch = ['direct += lightColour( opd, L, E, fp ) * ', 'direct += mirrorColour * '];
 
-const STRUCTURE_FETCHES = [R_FETCH, INTEGRAL_FETCH, SINC_FETCH];
+const STRUCTURE_FETCHES = [R_FETCH, ...PREFILTERED_FETCHES, SINC_FETCH];
 
 interface Variant { name: string; patches: readonly Patch[]; setup?(m: THREE.Material): void }
 const VARIANTS: Variant[] = [
@@ -37,7 +41,7 @@ const VARIANTS: Variant[] = [
     },
   },
   {
-    // the Δ-footprint box filter (FILTER_OPD) off: one plain lookup per component
+    // the Δ-footprint box filter (FILTER_OPD) off: the plain lookup, no footprint
     name: 'footprint filter off', patches: [],
     setup: (m) => {
       const structure = m instanceof StructuralPhysicalMaterial ? m.structure : m;

@@ -3,13 +3,16 @@
  * faster than a pixel — thick films, grazing angles, gratings — the colour must be the average
  * of R(Δ, m) over the pixel's OPD footprint [Δ − w/2, Δ + w/2], not R at its centre.
  *
- * We store, per row m, the running integral of R along Δ (a 1-D summed-area table):
+ * Per row m, the running integral of R along Δ (a 1-D summed-area table):
  *   I(Δ_i, m) = ∫_0^{Δ_i} R(Δ', m) dΔ'   (trapezoidal rule on the texture's own samples),
- * so any footprint costs two lookups: R̄ = (I(Δ + w/2) − I(Δ − w/2)) / w, with w taken from the
+ * gives any footprint's mean in two lookups: R̄ = (I(Δ + w/2) − I(Δ − w/2)) / w, with w the
  * screen-space derivative of Δ. Because R is even in Δ, I is odd: I(−Δ) = −I(Δ).
+ * The renderer reads R̄ in one lookup instead: buildPrefilteredReflectanceTexture stores R̄ at
+ * the texels for a ladder of widths (footprint levels), and the GPU's bilinear filter blends
+ * the two levels nearest the pixel's w (on SwiftShader, one fetch per lookup instead of two).
  * Approximation: a box filter (not a pixel-shaped one), and I between texels is linear (what
  * the GPU's bilinear filter gives), i.e. R is taken piecewise-constant at scales below a texel —
- * so callers use the plain lookup when w is under about two texels.
+ * so footprints under about two texels use the plain lookup.
  * Values are stored relative to the row's start (float32: the integral reaches ~Δmax, its
  * differences stay accurate to ~1e-7 relative, about 5e-4 in colour for w of one texel).
  */
@@ -52,4 +55,117 @@ export function buildReflectanceIntegralTexture(reflectance: TextureData): Textu
 export function filteredReflectance(sample: (opdNm: number) => number, opdNm: number, footprintNm: number): number {
   const odd = (x: number) => (x < 0 ? -sample(-x) : sample(x));
   return (odd(opdNm + footprintNm / 2) - odd(opdNm - footprintNm / 2)) / footprintNm;
+}
+
+/**
+ * The piecewise-linear log₂ that picks a footprint level in the shader: e + x / 2^e − 1 for
+ * 2^e ≤ x < 2^(e+1), i.e. a float's exponent plus its mantissa (one integer conversion, where a
+ * true log₂ costs a polynomial per lookup on a software rasteriser). Exact at powers of two,
+ * continuous, increasing; within 0.086 of log₂. x > 0.
+ */
+export function piecewiseLog2(x: number): number {
+  const e = Math.floor(Math.log2(x));
+  return e + x / 2 ** e - 1;
+}
+
+/** The inverse of piecewiseLog2: 2^⌊y⌋ (1 + y − ⌊y⌋). */
+export function inversePiecewiseLog2(y: number): number {
+  const e = Math.floor(y);
+  return 2 ** e * (1 + y - e);
+}
+
+/** Footprint levels per octave of width in the prefiltered texture. */
+export const PREFILTER_LEVELS_PER_OCTAVE = 2;
+
+/**
+ * The footprint width (nm) of level l ≥ 1 for a row whose first width is w₁ (nm):
+ * w_l = w₁ · inversePiecewiseLog2((l − 1) / PREFILTER_LEVELS_PER_OCTAVE) — w₁, 1.5 w₁, 2 w₁, 3 w₁, 4 w₁, …
+ */
+export function prefilterLevelWidthNm(firstFootprintNm: number, level: number): number {
+  return firstFootprintNm * inversePiecewiseLog2((level - 1) / PREFILTER_LEVELS_PER_OCTAVE);
+}
+
+/**
+ * The (fractional) level a footprint of w nm reads, what the shader computes:
+ * ℓ = 1 + PREFILTER_LEVELS_PER_OCTAVE · piecewiseLog2(w / w₁), clamped to [0, levels − 1]; 0 for
+ * w ≤ 0. The GPU's bilinear filter blends levels ⌊ℓ⌋ and ⌊ℓ⌋ + 1.
+ */
+export function prefilterLevel(footprintNm: number, firstFootprintNm: number, levels: number): number {
+  if (!(footprintNm > 0)) return 0;
+  return Math.min(levels - 1, Math.max(0, 1 + PREFILTER_LEVELS_PER_OCTAVE * piecewiseLog2(footprintNm / firstFootprintNm)));
+}
+
+/**
+ * The narrowest footprint (nm) the prefiltered texture filters, for a table of Δ step `stepNm`
+ * and, with the paper's equal waves, m = `waves`: 2 texels (the integral is linear between
+ * texels, a narrower box adds nothing) and λmin / (8 m) = 47.5 nm / m, an eighth of the
+ * narrowest feature of R(Δ) (its peaks are ~λ/m wide), below which a box changes the colour by
+ * ≪ 1 ΔE (our choice). Physical tables (no m): 2 texels.
+ */
+export function firstFilterFootprintNm(stepNm: number, waves?: number): number {
+  return Math.max(2 * stepNm, waves === undefined ? 0 : 47.5 / waves);
+}
+
+/**
+ * Footprint levels for a table of Δmax `opdMaxNm` whose narrowest first width is
+ * `firstFootprintNm` (nm): the widest level spans at least Δmax (wider boxes only average the
+ * zeros beyond it). At least 2, at most 64.
+ */
+export function prefilterLevelCount(opdMaxNm: number, firstFootprintNm: number): number {
+  let levels = 2;
+  while (levels < 64 && prefilterLevelWidthNm(firstFootprintNm, levels - 1) < opdMaxNm) levels++;
+  return levels;
+}
+
+/**
+ * The box-filtered reflectance at footprint levels, for a one-fetch filtered lookup. Row j of
+ * the source becomes `levels` rows j·levels + l: l = 0 is R itself, l ≥ 1 the box mean
+ * R̄(Δ, w_l) = (I(Δ + w_l/2) − I(Δ − w_l/2)) / w_l of the running integral (I odd in Δ, linear
+ * between texels, held beyond Δmax: the two-lookup filter's values at the texels), with
+ * w_l = prefilterLevelWidthNm(firstFootprintNm[j], l). The shader reads level prefilterLevel(w)
+ * and the GPU's bilinear filter blends the two nearest levels.
+ * Approximation (labelled): between levels, the linear blend of the neighbouring widths' means
+ * (a trilinear mipmap's approximation at a finer width step: ×1.5 and ×1.33 alternately), and
+ * between w₁/2 and w₁ a blend of the plain lookup and the box of w₁.
+ * Sizes: levels in [2, 64]; firstFootprintNm has one positive width (nm) per row.
+ * Cost: width × rows × levels texels (a few ms for the two rows of a paper-model material).
+ */
+export function buildPrefilteredReflectanceTexture(reflectance: TextureData, firstFootprintNm: readonly number[], levels: number): TextureData {
+  const integral = buildReflectanceIntegralTexture(reflectance);
+  const { width: n, height: h } = reflectance;
+  if (firstFootprintNm.length !== h) throw new ParameterError('firstFootprintNm', `must have one width per row (${h}), got ${firstFootprintNm.length}`);
+  if (!Number.isInteger(levels) || levels < 2 || levels > 64) throw new ParameterError('levels', `must be a whole number in [2, 64], got ${levels}`);
+  const stepNm = (reflectance.uAxis.max - reflectance.uAxis.min) / (n - 1);
+  const src = reflectance.data, I = integral.data;
+  const data = new Float32Array(n * h * levels * 4);
+  for (let j = 0; j < h; j++) {
+    const w1 = firstFootprintNm[j];
+    if (!(w1 > 0)) throw new ParameterError('firstFootprintNm', `must be positive widths in nm, got ${w1}`);
+    data.set(src.subarray(j * n * 4, (j + 1) * n * 4), j * levels * n * 4);
+    const row = j * n * 4;
+    for (let l = 1; l < levels; l++) {
+      const wNm = prefilterLevelWidthNm(w1, l), half = (0.5 * wNm) / stepNm, inv = 1 / wNm;
+      const o = (j * levels + l) * n * 4;
+      for (let i = 0; i < n; i++) {
+        // I at i ± half texels: linear between texels, held beyond the last, odd below 0
+        const hi = Math.min(i + half, n - 1), hi0 = Math.min(Math.floor(hi), n - 2), fh = hi - hi0;
+        const lo = i - half, sign = lo < 0 ? -1 : 1, la = Math.min(Math.abs(lo), n - 1), lo0 = Math.min(Math.floor(la), n - 2), fl = la - lo0;
+        const a = row + hi0 * 4, b = row + lo0 * 4;
+        for (let c = 0; c < 4; c++) {
+          const iHi = I[a + c] + (I[a + 4 + c] - I[a + c]) * fh;
+          const iLo = sign * (I[b + c] + (I[b + 4 + c] - I[b + c]) * fl);
+          data[o + i * 4 + c] = (iHi - iLo) * inv;
+        }
+      }
+    }
+  }
+  return {
+    ...reflectance,
+    name: `${reflectance.name}-prefiltered`,
+    description: `${reflectance.name} box-filtered along Δ at ${levels} footprint levels per row`,
+    height: h * levels,
+    data,
+    vAxis: { quantity: 'row', unit: '1', min: 0, max: h * levels - 1, samples: h * levels, label: `row j · ${levels} + footprint level l` },
+    meta: { ...reflectance.meta, prefilteredOf: reflectance.name, levels, firstFootprintNm: firstFootprintNm.join(','), levelsPerOctave: PREFILTER_LEVELS_PER_OCTAVE },
+  };
 }

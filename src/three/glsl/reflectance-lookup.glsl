@@ -1,37 +1,39 @@
 // reflectanceLookup — R(|Δ|, v) from the reflectance texture (paper §3.2, Fig. 7): the linear
 // sRGB colour of the structure at OPD Δ (nm). v is the row: with the paper's equal waves the
 // bound texture holds only the material's rows (one per component, the material crops them),
-// v = k + 1 for component k (whole number: the centre of the row, never interpolated) and
-// waves = that component's m; with PHYSICAL_AMPLITUDES v = cosθi ∈ [0, 1] (rows interpolated),
-// waves unused. The material validates at set time that Δ stays within the
-// texture's Δmax, so the clamp below only guards rounding.
-// FILTER_OPD (anti-aliasing): with the pixel's Δ footprint w above a threshold, the box mean
-// (I(|Δ| + w/2) − I(|Δ| − w/2)) / w from the running integral; below it the plain lookup.
-// Threshold (our choice): 2 texels (the integral is linear between texels, a narrower box adds
-// nothing) and, for m equal waves, λmin / (8 m) = 47.5 nm / m — an eighth of the narrowest
-// feature of R(Δ) (its peaks are ~λ/m wide), below which a box changes the colour by ≪ 1 ΔE
-// but would cost a second fetch (the paper's 6144-texel table has 0.8 nm texels).
+// v = k + 1 for component k (whole number: the centre of the row, never interpolated); with
+// PHYSICAL_AMPLITUDES v = cosθi ∈ [0, 1] (rows interpolated). The material validates at set
+// time that Δ stays within the texture's Δmax, so the clamp below only guards rounding.
+// FILTER_OPD (anti-aliasing): the mean of R over the pixel's Δ footprint w (nm) from the
+// prefiltered texture (core buildPrefilteredReflectanceTexture) at level footprintLevel(w, w₁),
+// w₁ = firstFootprintNm the component's narrowest filtered width, with the GPU's bilinear filter
+// blending the two nearest levels: one fetch (physical rows: two, one per cosθi row).
+// Approximation (labelled): between levels the linear blend of the neighbouring widths' means.
 #ifndef SPECTRAL_REFERENCE
-#include "reflectance-integral.glsl"
-vec3 reflectanceLookup( float opdNm, float v, float waves, float footprintNm ) {
+#include "footprint-level.glsl"
+vec3 reflectanceLookup( float opdNm, float v, float firstFootprintNm, float footprintNm ) {
 	float n = uReflectanceMeta.y;
+	float x = ( clamp( abs( opdNm ) / uReflectanceMeta.x, 0.0, 1.0 ) * ( n - 1.0 ) + 0.5 ) / n;
+#ifdef FILTER_OPD
+	float levels = uPrefilterMeta.x;
+	float level = footprintLevel( footprintNm, firstFootprintNm, levels );
+	float texelsY = uReflectanceMeta.z * levels;
+#ifdef PHYSICAL_AMPLITUDES
+	float r = clamp( v, 0.0, 1.0 ) * ( uReflectanceMeta.z - 1.0 );
+	float r0 = min( floor( r ), uReflectanceMeta.z - 2.0 );
+	vec3 c0 = texture( uReflectancePrefiltered, vec2( x, ( r0 * levels + level + 0.5 ) / texelsY ) ).rgb;
+	vec3 c1 = texture( uReflectancePrefiltered, vec2( x, ( ( r0 + 1.0 ) * levels + level + 0.5 ) / texelsY ) ).rgb;
+	return mix( c0, c1, r - r0 );
+#else
+	return texture( uReflectancePrefiltered, vec2( x, ( ( v - 1.0 ) * levels + level + 0.5 ) / texelsY ) ).rgb;
+#endif
+#else
 #ifdef PHYSICAL_AMPLITUDES
 	float y = ( clamp( v, 0.0, 1.0 ) * ( uReflectanceMeta.z - 1.0 ) + 0.5 ) / uReflectanceMeta.z;
 #else
 	float y = ( v - 0.5 ) / uReflectanceMeta.z;
 #endif
-	float a = abs( opdNm );
-#ifdef FILTER_OPD
-#ifdef PHYSICAL_AMPLITUDES
-	float minFootprint = 2.0 * uReflectanceMeta.x / ( n - 1.0 );
-#else
-	float minFootprint = max( 2.0 * uReflectanceMeta.x / ( n - 1.0 ), 47.5 / waves );
+	return texture( uReflectance, vec2( x, y ) ).rgb;
 #endif
-	if ( footprintNm > minFootprint ) {
-		return ( reflectanceIntegral( a + 0.5 * footprintNm, y ) - reflectanceIntegral( a - 0.5 * footprintNm, y ) ) / footprintNm;
-	}
-#endif
-	float x = clamp( a / uReflectanceMeta.x, 0.0, 1.0 );
-	return texture( uReflectance, vec2( ( x * ( n - 1.0 ) + 0.5 ) / n, y ) ).rgb;
 }
 #endif

@@ -104,9 +104,9 @@ void main() {
 		if ( nl <= 0.0 ) continue;
 		lightSum += directionalLights[ i ].color * lightLobe( N, L, E, nl );
 #else
-		// the OPD and its footprint before any per-pixel branch (derivatives need uniform control
-		// flow); without FILTER_OPD no derivative is taken: an unlit pixel skips the OPD's fetches
-#ifndef FILTER_OPD
+		// LIGHT_FOOTPRINT_DERIVATIVES: the OPD and its footprint before any per-pixel branch
+		// (derivatives need uniform control flow); otherwise an unlit pixel skips the OPD
+#ifndef LIGHT_FOOTPRINT_DERIVATIVES
 		if ( nl <= 0.0 ) continue;
 #endif
 #ifdef PER_VERTEX_OPD
@@ -114,8 +114,14 @@ void main() {
 #else
 		opd = lightOpd( L, N, T, B, e0, e1, g );
 #endif
-		vec2 fp = opdFootprint( opd );
+#ifdef FILTER_OPD
+		vec2 fp = lightFootprint( opd, mirrorOpd, footprint );
+#else
+		vec2 fp = vec2( 0.0 );
+#endif
+#ifdef LIGHT_FOOTPRINT_DERIVATIVES
 		if ( nl <= 0.0 ) continue;
+#endif
 		float lobe = lightLobe( N, L, E, nl );
 		direct += lightColour( opd, L, E, fp ) * directionalLights[ i ].color * lobe;
 #endif
@@ -131,7 +137,7 @@ void main() {
 		if ( nl <= 0.0 ) continue;
 		lightSum += pointLights[ i ].color * lightLobe( N, L, E, nl ) * pointAttenuation( dist, pointLights[ i ].distance, pointLights[ i ].decay );
 #else
-#ifndef FILTER_OPD
+#ifndef LIGHT_FOOTPRINT_DERIVATIVES
 		if ( nl <= 0.0 ) continue;
 #endif
 #ifdef PER_VERTEX_OPD
@@ -139,8 +145,14 @@ void main() {
 #else
 		opd = lightOpd( L, N, T, B, e0, e1, g );
 #endif
-		vec2 fp = opdFootprint( opd );
+#ifdef FILTER_OPD
+		vec2 fp = lightFootprint( opd, mirrorOpd, footprint );
+#else
+		vec2 fp = vec2( 0.0 );
+#endif
+#ifdef LIGHT_FOOTPRINT_DERIVATIVES
 		if ( nl <= 0.0 ) continue;
+#endif
 		float lobe = lightLobe( N, L, E, nl ) * pointAttenuation( dist, pointLights[ i ].distance, pointLights[ i ].decay );
 		direct += lightColour( opd, L, E, fp ) * pointLights[ i ].color * lobe;
 #endif

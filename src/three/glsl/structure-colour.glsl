@@ -9,14 +9,14 @@ vec3 structureColour( vec4 opd, float cosI, vec2 footprint ) {
 	vec3 c = spectralReflectance( opd );
 #else
 #ifdef PHYSICAL_AMPLITUDES
-	vec3 c = reflectanceLookup( opd.x, cosI, 1.0, footprint.x );
+	vec3 c = reflectanceLookup( opd.x, cosI, uPrefilterMeta.y, footprint.x );
 #if NUM_COMPONENTS > 1
-	c *= reflectanceLookup( opd.y, cosI, 1.0, footprint.y );
+	c *= reflectanceLookup( opd.y, cosI, uPrefilterMeta.y, footprint.y );
 #endif
 #else
-	vec3 c = reflectanceLookup( opd.x, 1.0, uWaves0, footprint.x );
+	vec3 c = reflectanceLookup( opd.x, 1.0, uPrefilterMeta.y, footprint.x );
 #if NUM_COMPONENTS > 1
-	c *= reflectanceLookup( opd.y, 2.0, uWaves1, footprint.y );
+	c *= reflectanceLookup( opd.y, 2.0, uPrefilterMeta.z, footprint.y );
 #endif
 #endif
 #endif

@@ -39,8 +39,9 @@ uniform sampler2D uSpectralWeights; // SPECTRAL_SAMPLES × 1: (w_x, w_y, w_z, π
 #else
 uniform sampler2D uReflectance; // R(Δ, m) (paper amplitudes: only the components' rows m, in component order) or R(Δ, cosθi), linear sRGB under illuminant E
 uniform vec4 uReflectanceMeta;  // (opdMax nm, opd samples, rows (m or cosθi), unused)
+uniform vec4 uPrefilterMeta;    // (footprint levels, first footprint of component 0 nm, of component 1 nm, unused)
 #ifdef FILTER_OPD
-uniform sampler2D uReflectanceIntegral; // I(Δ, row) = ∫_0^Δ R dΔ' (colour·nm), same layout
+uniform sampler2D uReflectancePrefiltered; // R box-filtered along Δ: row j · levels + footprint level l (core buildPrefilteredReflectanceTexture)
 #endif
 #endif
 #ifdef TRANSMISSION_PASS
