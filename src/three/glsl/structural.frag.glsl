@@ -9,8 +9,9 @@
 // it — so a pixel does one OPD + reflectance lookup in all instead of one per light.
 // PHYSICAL_AMPLITUDES (physical amplitudes): the texture's rows are cosθi — N·E for the mirror
 // direction, L·H for a light (the incidence angle on the facet H that mirrors L into E).
-// FILTER_OPD: the Δ footprint of the pixel is fwidth of each lookup's own Δ (the mirror
-// direction's for the environment and MIRROR_LIGHTS), taken before any per-pixel branch.
+// FILTER_OPD: the Δ footprint of the pixel is fwidth of the mirror direction's Δ (environment,
+// MIRROR_LIGHTS), taken before any per-pixel branch; a light's is lightFootprint (its own fwidth
+// for gratings, the mirror's scaled for films).
 // DOMAIN_TILT: the normal is the crystal domain's plane normal from the global texture (opal).
 // TRANSMISSION_PASS: outputs only the colour of light passing straight through (1 − R texture at
 // the eye's Δ and N·E), which the blending multiplies into what is behind.
@@ -27,6 +28,7 @@
 #include "structure-opd-from-texels.glsl"
 #include "light-opd.glsl"
 #include "opd-footprint.glsl"
+#include "light-footprint.glsl"
 #include "reflectance-lookup.glsl"
 #include "spectral-reflectance.glsl"
 #include "intensity-lookup.glsl"
