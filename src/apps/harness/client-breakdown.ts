@@ -9,7 +9,7 @@
  * there is reported as zero replacements, and the bench test in test/browser/cli.test.ts fails on it.
  */
 import * as THREE from 'three';
-import { createPhysicalFilmMaterial, StructuralPhysicalMaterial, type StructuralColorMaterial } from '../../three/index.js';
+import { createCompactDiscMaterial, createPhysicalFilmMaterial, StructuralPhysicalMaterial, type StructuralColorMaterial } from '../../three/index.js';
 import { CLIENT_BASELINE_ROW, CLIENT_BENCH_ROWS, paperFilm, sceneMaterial, timeClientRows, type ClientBenchInputs, type ClientBenchRow } from './client-bench.js';
 
 /** A line of the shipped shader and what a variant puts there. */
@@ -25,6 +25,11 @@ const PREFILTERED_FETCHES: Patch[] = [
 const SINC_FETCH: Patch = ['return texture( uIntensity, vec2( ( a / uIntensityMeta.x * ( n - 1.0 ) + 0.5 ) / n, 0.5 ) ).r;', 'return a;'];
 const GLOBAL_FETCH: Patch = ['return textureLod( uGlobalMap, uv, 0.0 ).r;', 'return 0.5 + 0.25 * uv.x;'];
 const PER_LIGHT_LOOKUP: Patch = ['direct += lightColour( opd, L, E, fp ) * ', 'direct += mirrorColour * '];
+/** The same inside three.js's physical shading: a grating's own lobe takes the mirror direction's value. */
+const PER_LIGHT_LOBE: Patch = ['return max( structureColour( opd, cosI, scFootprint ), 0.0 ) * uWhiteInv * scTintDirect;', 'return scMirrorF * scTintDirect;'];
+
+/** Inside three.js's physical shading: the per-pixel structure setup replaced by constants (the lights' share stays). */
+const PBR_SETUP: Patch = ['structuralSetup( normal, geometryViewDir, - vViewPosition, material.specularColorBlended );', 'scN = normal; scT = vec3( 1.0, 0.0, 0.0 ); scB = vec3( 0.0, 1.0, 0.0 ); scE0 = vec4( 0.5 ); scE1 = vec4( 0.5 ); scG = 0.5; scFootprint = vec2( 1.0 ); scMirrorF = vec3( 0.5 ); scBareF = vec3( 0.4 ); scStrength = 1.0; scTintDirect = vec3( 1.0 );'];
 
 const STRUCTURE_FETCHES = [R_FETCH, ...PREFILTERED_FETCHES, SINC_FETCH];
 
@@ -56,19 +61,33 @@ const VARIANTS: Variant[] = [
   { name: 'no environment fetch', patches: [ENV_FETCH] },
   { name: 'no reflectance / sinc² fetch', patches: STRUCTURE_FETCHES },
   { name: 'no texture fetch at all', patches: [...STRUCTURE_FETCHES, ENV_FETCH, GLOBAL_FETCH] },
-  { name: 'lights reuse the mirror colour', patches: [PER_LIGHT_LOOKUP] },
+  { name: 'lights reuse the mirror colour', patches: [PER_LIGHT_LOOKUP, PER_LIGHT_LOBE] },
+  { name: 'structure setup replaced by constants', patches: [PBR_SETUP] },
+  { name: 'setup constants and lights the mirror value', patches: [PBR_SETUP, PER_LIGHT_LOBE] },
 ];
+
+/** Variants whose lines exist only in the physical-shading path. */
+const PHYSICAL_SHADING_ONLY = ['structure setup replaced by constants', 'setup constants and lights the mirror value'];
 
 interface Case { name: string; variants: string[]; create(i: ClientBenchInputs): { material: THREE.Material; owned: boolean }; physical?: boolean }
 const CASES: Case[] = [
-  { name: 'film paper, per-light OPD', variants: VARIANTS.filter((v) => v.name !== 'drawn double-sided').map((v) => v.name), create: (i) => paperFilm(i, { mirrorLights: false }) },
+  { name: 'film paper, per-light OPD', variants: VARIANTS.filter((v) => v.name !== 'drawn double-sided' && !PHYSICAL_SHADING_ONLY.includes(v.name)).map((v) => v.name), create: (i) => paperFilm(i, { mirrorLights: false }) },
   { name: 'film paper, mirrorLights', variants: ['as shipped', 'environment from the PMREM as given', 'footprint filter off', 'no environment fetch', 'no reflectance / sinc² fetch', 'no texture fetch at all'], create: (i) => paperFilm(i, { mirrorLights: true }) },
-  { name: 'cd', variants: VARIANTS.map((v) => v.name), create: sceneMaterial('cd') },
+  { name: 'cd', variants: VARIANTS.filter((v) => !PHYSICAL_SHADING_ONLY.includes(v.name)).map((v) => v.name), create: sceneMaterial('cd') },
   {
-    name: 'physical shading: film physical, mirror value', physical: true, variants: ['as shipped', 'footprint filter off', 'no reflectance / sinc² fetch'],
+    name: 'physical shading: film physical, mirror value', physical: true, variants: ['as shipped', 'footprint filter off', 'no reflectance / sinc² fetch', 'structure setup replaced by constants'],
     create: (i) => {
       const structure = createPhysicalFilmMaterial({ nFilm: 1.33, nSubstrate: 1.5, thicknessMap: i.thicknessMap, thicknessMaxNm: 1400, opdMaxNm: 5000, illuminant: 'D65', envMap: i.ctx.envMap });
       const material = new StructuralPhysicalMaterial({ color: 0xffffff, metalness: 0, roughness: 0.25, structure });
+      material.addEventListener('dispose', () => structure.dispose());
+      return { material, owned: true };
+    },
+  },
+  {
+    name: 'physical shading: cd', physical: true, variants: ['as shipped', 'footprint filter off', 'no reflectance / sinc² fetch', 'no texture fetch at all', 'lights reuse the mirror colour', 'structure setup replaced by constants', 'setup constants and lights the mirror value'],
+    create: () => {
+      const structure = createCompactDiscMaterial();
+      const material = new StructuralPhysicalMaterial({ color: 0xffffff, metalness: 1, roughness: 0.25, structure });
       material.addEventListener('dispose', () => structure.dispose());
       return { material, owned: true };
     },
