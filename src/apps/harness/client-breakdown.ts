@@ -94,6 +94,64 @@ const CASES: Case[] = [
   },
 ];
 
+/**
+ * Code size against work inside three.js's own shader: plain MeshPhysicalMaterial with blocks of
+ * arithmetic added, each a normalize, a sin of a vec3 and a division whose result is kept
+ * (× 10⁻⁴ into the light's F, so nothing folds away). Per light, the blocks sit in BRDF_GGX,
+ * which three.js's unrolled light loops copy once per light; '4 blocks in a loop' does the same
+ * work in a loop whose trip count is a uniform (the compiler cannot unroll it), so its code is
+ * one block; '12 blocks once per pixel' is the same code size as 4 per light with 3 lights,
+ * outside the loops.
+ */
+const F_LINE = 'vec3 F = F_Schlick( f0, f90, dotVH );';
+const VIEW_LINE = 'vec3 geometryClearcoatNormal = vec3( 0.0 );';
+function arithmeticBlocks(count: number, dir: string, view: string, normal: string, acc: string, index = ''): string {
+  let s = '';
+  for (let q = 0; q < count; q++) {
+    const k = index ? `float( ${index} )` : `${q}.0`;
+    s += `\n\t{ vec3 h = normalize( ${dir} * ( 1.0 + ${k} ) + ${view} ); ${acc} += 1e-4 * sin( h * ( 3.0 + ${k} ) ) / ( 1.0 + dot( h, ${normal} ) ); }`;
+  }
+  return s;
+}
+interface CodeSizeVariant { name: string; physicalPars?: string; lightsBegin?: string; header?: string }
+const CODE_SIZE_VARIANTS: CodeSizeVariant[] = [
+  { name: 'per light: 2 blocks', physicalPars: F_LINE + arithmeticBlocks(2, 'lightDir', 'viewDir', 'normal', 'F') },
+  { name: 'per light: 3 blocks', physicalPars: F_LINE + arithmeticBlocks(3, 'lightDir', 'viewDir', 'normal', 'F') },
+  { name: 'per light: 4 blocks', physicalPars: F_LINE + arithmeticBlocks(4, 'lightDir', 'viewDir', 'normal', 'F') },
+  { name: 'per light: 4 blocks in a loop', physicalPars: `${F_LINE}\n\tfor ( int q = 0; q < uBreakdownBlocks; q ++ ) ${arithmeticBlocks(1, 'lightDir', 'viewDir', 'normal', 'F', 'q')}` },
+  { name: 'once per pixel: 12 blocks', header: 'vec3 breakdownAcc;', lightsBegin: `${VIEW_LINE}\nbreakdownAcc = vec3( 0.0 );${arithmeticBlocks(12, 'pointLights[ 0 ].position', 'geometryViewDir', 'geometryNormal', 'breakdownAcc')}`, physicalPars: `${F_LINE}\n\tF += breakdownAcc;` },
+];
+const CODE_SIZE_CASE = 'three.js physical + arithmetic';
+
+/** The code-size rows (see CODE_SIZE_VARIANTS); sets each row's replaced-line count. */
+function codeSizeRows(replaced: Map<string, number>, labels: Map<string, { case: string; variant: string }>): ClientBenchRow[] {
+  return CODE_SIZE_VARIANTS.map((v) => {
+    const name = `${CODE_SIZE_CASE}: ${v.name}`;
+    labels.set(name, { case: CODE_SIZE_CASE, variant: v.name });
+    return {
+      name, family: 'breakdown', create: () => {
+        const m = new THREE.MeshPhysicalMaterial({ color: 0xffffff, metalness: 0, roughness: 0.25 });
+        m.onBeforeCompile = (shader) => {
+          shader.uniforms.uBreakdownBlocks = { value: 4 };
+          let fs = shader.fragmentShader, n = 0;
+          const expand = (chunk: 'lights_physical_pars_fragment' | 'lights_fragment_begin', line: string, by: string | undefined) => {
+            if (by === undefined) return;
+            const p = applyPatches(THREE.ShaderChunk[chunk], [[line, by]]);
+            n += p.replaced;
+            fs = fs.replace(`#include <${chunk}>`, p.src);
+          };
+          expand('lights_physical_pars_fragment', F_LINE, v.physicalPars);
+          expand('lights_fragment_begin', VIEW_LINE, v.lightsBegin);
+          shader.fragmentShader = `uniform int uBreakdownBlocks;\n${v.header ?? ''}\n${fs}`;
+          replaced.set(name, n);
+        };
+        m.customProgramCacheKey = () => `breakdown-code-size:${v.name}`;
+        return { material: m, owned: true };
+      },
+    };
+  });
+}
+
 /** Replaces every occurrence of each patch's line; returns the source and how many lines were replaced. */
 function applyPatches(src: string, patches: readonly Patch[]): { src: string; replaced: number } {
   let replaced = 0;
@@ -150,6 +208,7 @@ export async function runClientBreakdown(options: { size?: number; frames?: numb
       });
     }
   }
+  rows.push(...codeSizeRows(replaced, labels));
   const size = options.size ?? 512;
   const timed = await timeClientRows(rows, { sizes: [size], frames: options.frames ?? 9 });
   return timed.map((t) => {
