@@ -10,7 +10,7 @@
  */
 import * as THREE from 'three';
 import { createCompactDiscMaterial, createPhysicalFilmMaterial, StructuralPhysicalMaterial, type StructuralColorMaterial } from '../../three/index.js';
-import { CLIENT_BASELINE_ROW, CLIENT_BENCH_ROWS, paperFilm, sceneMaterial, timeClientRows, type ClientBenchInputs, type ClientBenchRow } from './client-bench.js';
+import { CLIENT_BASELINE_ROW, CLIENT_BENCH_ROWS, paperFilm, physicalFilm, sceneMaterial, timeClientRows, type ClientBenchInputs, type ClientBenchRow } from './client-bench.js';
 
 /** A line of the shipped shader and what a variant puts there. */
 type Patch = readonly [line: string, replacement: string];
@@ -32,6 +32,8 @@ const PER_LIGHT_LOBE: Patch = ['return max( structureColour( opd, cosI, scFootpr
 const PBR_SETUP: Patch = ['structuralSetup( normal, geometryViewDir, - vViewPosition, material.specularColorBlended );', 'scN = normal; scT = vec3( 1.0, 0.0, 0.0 ); scB = vec3( 0.0, 1.0, 0.0 ); scE0 = vec4( 0.5 ); scE1 = vec4( 0.5 ); scG = 0.5; scFootprint = vec2( 1.0 ); scMirrorF = vec3( 0.5 ); scBareF = vec3( 0.4 ); scStrength = 1.0; scTintDirect = vec3( 1.0 );'];
 
 const STRUCTURE_FETCHES = [R_FETCH, ...PREFILTERED_FETCHES, SINC_FETCH];
+/** A physical-amplitude lookup without its second cosθi row (the rows' blend kept): what the table's second fetch costs. */
+const SECOND_ROW_FETCH: Patch = [PREFILTERED_FETCHES[2][0], 'vec3 c1 = c0 * 0.9 + x;'];
 
 interface Variant { name: string; patches: readonly Patch[]; setup?(m: THREE.Material): void }
 const VARIANTS: Variant[] = [
@@ -61,6 +63,7 @@ const VARIANTS: Variant[] = [
   { name: 'no environment fetch', patches: [ENV_FETCH] },
   { name: 'no reflectance / sinc² fetch', patches: STRUCTURE_FETCHES },
   { name: 'no texture fetch at all', patches: [...STRUCTURE_FETCHES, ENV_FETCH, GLOBAL_FETCH] },
+  { name: 'second cosθi row not fetched', patches: [SECOND_ROW_FETCH] },
   { name: 'lights reuse the mirror colour', patches: [PER_LIGHT_LOOKUP, PER_LIGHT_LOBE] },
   { name: 'structure setup replaced by constants', patches: [PBR_SETUP] },
   { name: 'setup constants and lights the mirror value', patches: [PBR_SETUP, PER_LIGHT_LOBE] },
@@ -68,12 +71,15 @@ const VARIANTS: Variant[] = [
 
 /** Variants whose lines exist only in the physical-shading path. */
 const PHYSICAL_SHADING_ONLY = ['structure setup replaced by constants', 'setup constants and lights the mirror value'];
+/** Variants whose lines exist only with physical amplitudes, or only through physical shading: not in the cases that take every other variant. */
+const CASE_SPECIFIC = [...PHYSICAL_SHADING_ONLY, 'second cosθi row not fetched'];
 
 interface Case { name: string; variants: string[]; create(i: ClientBenchInputs): { material: THREE.Material; owned: boolean }; physical?: boolean }
 const CASES: Case[] = [
-  { name: 'film paper, per-light OPD', variants: VARIANTS.filter((v) => v.name !== 'drawn double-sided' && !PHYSICAL_SHADING_ONLY.includes(v.name)).map((v) => v.name), create: (i) => paperFilm(i, { mirrorLights: false }) },
+  { name: 'film paper, per-light OPD', variants: VARIANTS.filter((v) => v.name !== 'drawn double-sided' && !CASE_SPECIFIC.includes(v.name)).map((v) => v.name), create: (i) => paperFilm(i, { mirrorLights: false }) },
+  { name: 'film physical, per-light OPD', variants: ['as shipped', 'footprint filter off', 'no reflectance / sinc² fetch', 'second cosθi row not fetched', 'lights reuse the mirror colour'], create: (i) => physicalFilm(i, false) },
   { name: 'film paper, mirrorLights', variants: ['as shipped', 'environment from the PMREM as given', 'footprint filter off', 'no environment fetch', 'no reflectance / sinc² fetch', 'no texture fetch at all'], create: (i) => paperFilm(i, { mirrorLights: true }) },
-  { name: 'cd', variants: VARIANTS.filter((v) => !PHYSICAL_SHADING_ONLY.includes(v.name)).map((v) => v.name), create: sceneMaterial('cd') },
+  { name: 'cd', variants: VARIANTS.filter((v) => !CASE_SPECIFIC.includes(v.name)).map((v) => v.name), create: sceneMaterial('cd') },
   {
     name: 'physical shading: film physical, mirror value', physical: true, variants: ['as shipped', 'footprint filter off', 'no reflectance / sinc² fetch', 'structure setup replaced by constants'],
     create: (i) => {
