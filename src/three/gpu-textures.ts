@@ -45,6 +45,45 @@ function floatTexture(data: Float32Array, width: number, height: number, format:
 }
 
 /**
+ * A Data3DTexture (32-bit float RGBA, the same data, no copy) of a TextureData whose rows are
+ * `depth` equal slices stacked along v: row j · (height / depth) + k is slice j's row k, so the
+ * texture is width × (height / depth) × depth. Linear filtering on all three axes (one
+ * trilinear fetch blends two neighbouring rows within a slice and two neighbouring slices),
+ * clamp to edge on all three, no mipmaps, no colour space, no flip. A physical-amplitude
+ * table's footprint levels (core buildPrefilteredReflectanceTexture) are such a stack: one
+ * slice per cosθi row, one row per level.
+ */
+export function toDataTexture3D(tex: TextureData, depth: number): THREE.Data3DTexture {
+  checkInteger('depth', depth, 1, tex.height);
+  if (tex.height % depth !== 0) throw new ParameterError('depth', `must divide the texture's ${tex.height} rows, got ${depth}`);
+  const t = new THREE.Data3DTexture(tex.data, tex.width, tex.height / depth, depth);
+  t.format = THREE.RGBAFormat;
+  t.type = THREE.FloatType;
+  t.magFilter = THREE.LinearFilter;
+  t.minFilter = THREE.LinearFilter;
+  t.wrapS = t.wrapT = t.wrapR = THREE.ClampToEdgeWrapping;
+  t.generateMipmaps = false;
+  t.colorSpace = THREE.NoColorSpace;
+  t.flipY = false;
+  t.unpackAlignment = 1;
+  t.name = tex.name;
+  t.needsUpdate = true;
+  return t;
+}
+
+/**
+ * The largest 3D texture a renderer's context takes (GL MAX_3D_TEXTURE_SIZE, texels per axis;
+ * WebGL2 guarantees 256, desktop and mobile GPUs report 2048 or more), read once per context.
+ */
+export function max3DTextureSize(renderer: THREE.WebGLRenderer): number {
+  const gl = renderer.getContext() as WebGL2RenderingContext;
+  let n = max3DSizeByContext.get(gl);
+  if (n === undefined) { n = Number(gl.getParameter(gl.MAX_3D_TEXTURE_SIZE)) || 0; max3DSizeByContext.set(gl, n); }
+  return n;
+}
+const max3DSizeByContext = new WeakMap<WebGL2RenderingContext, number>();
+
+/**
  * Packs a component's two micro OPD tables into one RGBA float texture, (in R, in couples,
  * out R, out couples), so one fetch at (D·N, D·U) gives a direction's value both as the light
  * and as the eye. The tables must share their size and axes (the core builds them so).

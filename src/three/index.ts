@@ -51,7 +51,7 @@ export { BROWSER_DECODERS, decodeExrBrowser, decodePngBrowser } from './texture-
 
 // ── Textures: THREE.Texture in, DataTexture out ─────────────────────────────────────────────
 export { globalMapFromTexture, microOpdTableFromTexture, type MicroOpdTablesInput } from './texture-input.js';
-export { toDataTexture, sharedReflectanceFor } from './gpu-textures.js';
+export { toDataTexture, toDataTexture3D, sharedReflectanceFor } from './gpu-textures.js';
 
 // ── glTF (KHR_materials_iridescence) ────────────────────────────────────────────────────────
 export {

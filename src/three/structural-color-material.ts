@@ -16,7 +16,9 @@
  * NUM_COMPONENTS, USE_GLOBAL_MAP, USE_INTENSITY, USE_ENV, UNCLIPPED_OUTPUT, MIRROR_LIGHTS,
  * ISOTROPIC_STRUCTURE (set from the data: no table varies along D·U, e.g. a film),
  * PHYSICAL_AMPLITUDES (the texture's rows are cosθi: physical amplitudes),
- * FILTER_OPD (footprint filtering along Δ; on by default) and TRANSMISSION_PASS (the
+ * FILTER_OPD (footprint filtering along Δ; on by default), PREFILTERED_3D (set from the
+ * renderer: a physical table's footprint levels are one 3D texture, read by one trilinear fetch,
+ * where the renderer's MAX_3D_TEXTURE_SIZE holds them) and TRANSMISSION_PASS (the
  * 1 − R tint of what is behind a film); DOMAIN_TILT (crystal domains: the global
  * texture's G, B tilt the normal, opal); OPD_FORMULA0 / OPD_FORMULA1 (set from the data: a
  * component's micro tables are the core's own thin-film, grating or constant tables, unchanged
@@ -40,7 +42,7 @@ import { assembleShader } from './shader-assembly.js';
 import { globalMapFrom, microOpdTablesFrom, type MicroOpdTablesInput } from './texture-input.js';
 import { cropReflectanceRows } from './reflectance-rows.js';
 import { mirrorEnvironment } from './mirror-environment.js';
-import { constantTexture, illuminantRatio, opdTableMeta, packedOpdTexture, isIsotropic, sharedReflectanceFor, spectralWeightsTexture, toDataTexture } from './gpu-textures.js';
+import { constantTexture, illuminantRatio, max3DTextureSize, opdTableMeta, packedOpdTexture, isIsotropic, sharedReflectanceFor, spectralWeightsTexture, toDataTexture, toDataTexture3D } from './gpu-textures.js';
 
 export type { AmplitudeModel, ColourMode, LightPath, ShadingMode };
 export { AMPLITUDE_MODELS, COLOUR_MODES, LIGHT_PATHS, SHADING_MODES };
@@ -220,6 +222,25 @@ function mapMax(t: TextureData): number {
 }
 const prefilteredCache = new WeakMap<TextureData, TextureData>();
 /** The footprint levels of a physical-amplitude table R(Δ, cosθi): every row's first width is 2 texels. */
+/** Footprint levels exist for an OPD axis from 0 (every reflectance texture the renderer builds). */
+function hasFootprintLevels(t: TextureData): boolean {
+  return t.uAxis.quantity === 'opd_nm' && t.uAxis.min === 0;
+}
+/** A reflectance table's GPU copies: the table, its footprint levels as a 2D stack (r itself when it has none), and a physical table's levels as a 3D texture (the same texels). */
+interface ReflectanceGpu { r: THREE.DataTexture; f: THREE.DataTexture; f3: THREE.Data3DTexture | null }
+/**
+ * Whether a cached GPU copy can take a table's new texels in place: no footprint levels for no
+ * levels (f is r), else the same level count and texel count, and a 3D view for a physical table.
+ */
+function sameLayout(g: ReflectanceGpu, p: TextureData | null, physical: boolean): boolean {
+  if (p === null) return g.f === g.r;
+  return g.f !== g.r && g.f.image.height === p.height && (g.f.image.data as Float32Array).length === p.data.length && (g.f3 !== null) === physical;
+}
+function disposeGpu(g: ReflectanceGpu): void {
+  g.r.dispose();
+  g.f.dispose();
+  g.f3?.dispose();
+}
 function prefilteredOf(t: TextureData): TextureData {
   let p = prefilteredCache.get(t);
   if (!p) {
@@ -260,7 +281,13 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   private _gpuGlobal: THREE.Texture | null = null;
   private _direction: 'tangent' | 'circular' | 'uv' = 'tangent';
   /** GPU copies of the reflectance (and integral) textures, per TextureData: switching the light back is free. */
-  private _reflectanceGpu = new Map<TextureData, { r: THREE.DataTexture; f: THREE.DataTexture }>();
+  private _reflectanceGpu = new Map<TextureData, ReflectanceGpu>();
+  /**
+   * The largest 3D texture the renderer takes (texels per axis): a physical table's footprint
+   * levels are read as one 3D texture only where they fit. 2048 (what WebGL2 GPUs report) until
+   * the first draw reads the renderer's own.
+   */
+  private _max3DSize = 2048;
 
   constructor(options: StructuralColorMaterialOptions = {}) {
     super();
@@ -312,6 +339,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
       uReflectance: { value: null },
       uReflectanceMeta: { value: new THREE.Vector4() },
       uReflectancePrefiltered: { value: null },
+      uReflectancePrefiltered3D: { value: null },
       uPrefilterMeta: { value: new THREE.Vector4() },
       uEncodeTint: { value: 0 },
       uSpectralWeights: { value: null },
@@ -430,7 +458,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     this._components.forEach((_c, i) => this.uploadComponent(i));
     // after a context loss every cached GPU copy is dead: forget them (no dispose, see own())
     if (this._dropWithoutDispose) this._reflectanceGpu.clear();
-    else { for (const g of this._reflectanceGpu.values()) { g.r.dispose(); g.f.dispose(); } this._reflectanceGpu.clear(); }
+    else { for (const g of this._reflectanceGpu.values()) disposeGpu(g); this._reflectanceGpu.clear(); }
     this.bindReflectance();
     u.uGlobalMap.value = this._gpuGlobal ?? this.own('global', this._globalMap ? toDataTexture(this._globalMap, THREE.LinearFilter, THREE.RepeatWrapping, this._domainTilt ? 4 : 1) : constantTexture(1));
     if (this._intensity) this.uploadIntensity(); else this.own('intensity', null);
@@ -474,17 +502,18 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     const t = this._reflectance, u = this.uniforms;
     if (t.vAxis.quantity === 'waves' && t.uAxis.quantity === 'opd_nm' && t.uAxis.min === 0) { this.bindReflectanceRows(); return; }
     let g = this._reflectanceGpu.get(t);
-    // footprint levels only exist for an OPD axis from 0 (every reflectance texture the renderer builds)
-    const filtered = t.uAxis.quantity === 'opd_nm' && t.uAxis.min === 0;
+    const filtered = hasFootprintLevels(t);
+    const p = filtered ? prefilteredOf(t) : null;
+    const physical = this._axis === 'physical';
     if (!g && this._reflectanceGpu.size >= REFLECTANCE_GPU_CACHE) {
       // A slider drag (light, film, substrate): re-upload the oldest copy of the same size in
       // place (same GPU texture, new texels) instead of allocating one more.
       for (const [old, copy] of this._reflectanceGpu) {
-        const oldFiltered = copy.f !== copy.r;
-        if (old.width !== t.width || old.height !== t.height || oldFiltered !== filtered) continue;
+        if (old.width !== t.width || old.height !== t.height || !sameLayout(copy, p, physical)) continue;
         this._reflectanceGpu.delete(old);
         copy.r.image.data = t.data; copy.r.needsUpdate = true;
-        if (filtered) { copy.f.image.data = prefilteredOf(t).data; copy.f.needsUpdate = true; }
+        if (p) { copy.f.image.data = p.data; copy.f.needsUpdate = true; }
+        if (p && copy.f3) { copy.f3.image.data = p.data; copy.f3.needsUpdate = true; }
         g = copy;
         this._reflectanceGpu.set(t, g);
         break;
@@ -492,14 +521,16 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     }
     if (!g) {
       const r = toDataTexture(t);
-      g = { r, f: filtered ? toDataTexture(prefilteredOf(t)) : r };
+      // the 3D view shares the 2D stack's texels; a texture reaches the GPU only if a shader reads it
+      g = { r, f: p === null ? r : toDataTexture(p), f3: p !== null && physical ? toDataTexture3D(p, t.height) : null };
       this._reflectanceGpu.set(t, g);
     }
     u.uReflectance.value = g.r;
     u.uReflectancePrefiltered.value = g.f;
+    u.uReflectancePrefiltered3D.value = g.f3;
     u.uReflectanceMeta.value.set(t.uAxis.max, t.width, t.height, 0);
-    if (filtered) {
-      const p = prefilteredOf(t), w1 = Number(String(p.meta.firstFootprintNm).split(',')[0]);
+    if (p) {
+      const w1 = Number(String(p.meta.firstFootprintNm).split(',')[0]);
       u.uPrefilterMeta.value.set(Number(p.meta.levels), w1, w1, 0);
     }
   }
@@ -610,7 +641,8 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
       MIRROR_LIGHTS: this._mirrorLights,
       ISOTROPIC_STRUCTURE: this._components.every((c) => isIsotropic(c.tables.opdIn) && isIsotropic(c.tables.opdOut)),
       PHYSICAL_AMPLITUDES: this._axis === 'physical',
-      FILTER_OPD: this._filterOpd && this._reflectance.uAxis.quantity === 'opd_nm',
+      FILTER_OPD: this._filterOpd && hasFootprintLevels(this._reflectance),
+      PREFILTERED_3D: this.footprintLevelsFit3D,
       TRANSMISSION_PASS: this._transmission,
       DOMAIN_TILT: this._domainTilt,
       STRUCTURE_DIR_CIRCULAR: this._direction === 'circular',
@@ -637,9 +669,36 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
    * approximation of the sRGB curve).
    */
   override onBeforeRender(renderer: THREE.WebGLRenderer): void {
+    this.fitTablesToRenderer(renderer);
     // the shader reads the environment's level 0 only: bind a single-level float copy of a PMREM cube (mirror-environment.ts)
     if (this._envMap) this.uniforms.uEnvMap.value = mirrorEnvironment(renderer, this._envMap);
     if (this._transmission) this.uniforms.uEncodeTint.value = renderer.getRenderTarget() === null && renderer.outputColorSpace === THREE.SRGBColorSpace ? 1 : 0;
+  }
+
+  /**
+   * Reads a renderer's largest 3D texture before a draw (called by onBeforeRender, and by a
+   * StructuralPhysicalMaterial for its structure): a physical table whose footprint levels
+   * exceed it is read from the 2D stack (two fetches per lookup). Recompiles only when the limit
+   * changes which one is read.
+   */
+  fitTablesToRenderer(renderer: THREE.WebGLRenderer): void {
+    if (typeof renderer?.getContext !== 'function') return;
+    const n = max3DTextureSize(renderer);
+    if (n === this._max3DSize) return;
+    this._max3DSize = n;
+    if (this._reflectance) this.applyDefines();
+  }
+
+  /**
+   * Whether this material's physical-amplitude table has footprint levels (the filter on) that
+   * fit one 3D texture of the renderer last drawn with (Δ samples, levels and cosθi rows each
+   * within its MAX_3D_TEXTURE_SIZE): then `uReflectancePrefiltered3D` holds them and a shader
+   * that defines PREFILTERED_3D reads them with one trilinear fetch per lookup.
+   */
+  get footprintLevelsFit3D(): boolean {
+    const t = this._reflectance;
+    if (!t || this._axis !== 'physical' || !this._filterOpd || !hasFootprintLevels(t)) return false;
+    return Math.max(t.width, Number(prefilteredOf(t).meta.levels), t.height) <= this._max3DSize;
   }
 
   // ---- parameters (uniforms: no recompilation) --------------------------------------------
@@ -890,7 +949,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   private disposeTextures(): void {
     for (const t of this._owned.values()) t.dispose();
     this._owned.clear();
-    for (const g of this._reflectanceGpu.values()) { g.r.dispose(); g.f.dispose(); }
+    for (const g of this._reflectanceGpu.values()) disposeGpu(g);
     this._reflectanceGpu.clear();
     this._reflectance = undefined as unknown as TextureData;
   }

@@ -81,7 +81,7 @@ export interface StructuralPhysicalParameters extends THREE.MeshPhysicalMaterial
 /** The structure's defines this material takes over (the GLSL chunks read them). */
 const STRUCTURE_DEFINES = ['NUM_COMPONENTS', 'SPECTRAL_SAMPLES', 'SPECTRAL_REFERENCE', 'USE_GLOBAL_MAP', 'USE_INTENSITY', 'ISOTROPIC_STRUCTURE', 'PHYSICAL_AMPLITUDES', 'FILTER_OPD', 'OPD_FORMULA0', 'OPD_FORMULA1', 'INTENSITY_FORMULA'] as const;
 /** This material's own switches (removed and re-set on every sync). */
-const OWN_DEFINES = ['STRUCTURAL_COLOR', 'STRUCTURE_PER_LIGHT', 'STRUCTURE_OWN_LOBE', 'STRUCTURE_DIR_TANGENT', 'STRUCTURE_DIR_UV', 'STRUCTURE_DIR_CIRCULAR', 'USE_STRUCTURE_STRENGTH_MAP', 'USE_STRUCTURE_DIRECTION_MAP'] as const;
+const OWN_DEFINES = ['STRUCTURAL_COLOR', 'PREFILTERED_3D', 'STRUCTURE_PER_LIGHT', 'STRUCTURE_OWN_LOBE', 'STRUCTURE_DIR_TANGENT', 'STRUCTURE_DIR_UV', 'STRUCTURE_DIR_CIRCULAR', 'USE_STRUCTURE_STRENGTH_MAP', 'USE_STRUCTURE_DIRECTION_MAP'] as const;
 
 let fragmentPars: string | null = null, vertexPars: string | null = null, vertexBlock: string | null = null;
 const patchedChunks: Record<string, string> = {};
@@ -224,7 +224,14 @@ export class StructuralPhysicalMaterial extends THREE.MeshPhysicalMaterial {
     for (const k of STRUCTURE_DEFINES) if (k in sd) out[k] = sd[k];
     const isotropic = 'ISOTROPIC_STRUCTURE' in sd;
     out.STRUCTURAL_COLOR = '';
-    if (this._perLight ?? !isotropic) out.STRUCTURE_PER_LIGHT = '';
+    if (this._perLight ?? !isotropic) {
+      out.STRUCTURE_PER_LIGHT = '';
+      // each light's lookup from the 3D footprint levels (one trilinear fetch). With the lights
+      // sharing the mirror value there is one lookup per pixel, and through this shader the 2D
+      // stack's two fetches measured faster on SwiftShader (1.42 against 1.60 of a plain frame,
+      // `bench --only breakdown`); per light the 3D texture did (1.64 against 1.80).
+      if (s.footprintLevelsFit3D) out.PREFILTERED_3D = '';
+    }
     if (this._lobe === 'structure' || (this._lobe === 'auto' && !isotropic)) out.STRUCTURE_OWN_LOBE = '';
     if (!isotropic) out[this._direction === 'uv' ? 'STRUCTURE_DIR_UV' : this._direction === 'circular' ? 'STRUCTURE_DIR_CIRCULAR' : 'STRUCTURE_DIR_TANGENT'] = '';
     if (this.structuralUniforms.uStructureStrengthMap.value) out.USE_STRUCTURE_STRENGTH_MAP = '';
@@ -245,8 +252,11 @@ export class StructuralPhysicalMaterial extends THREE.MeshPhysicalMaterial {
     this.needsUpdate = true;
   }
 
-  /** The structure's define-level switches may have changed since the last frame. */
-  override onBeforeRender(): void { this.syncDefines(); }
+  /** The structure's define-level switches may have changed since the last frame, or its table layout for this renderer. */
+  override onBeforeRender(renderer: THREE.WebGLRenderer): void {
+    this._structure?.fitTablesToRenderer(renderer);
+    this.syncDefines();
+  }
 
   override customProgramCacheKey(): string { return `structural-physical:${this._structure?.id ?? 'none'}:${this._defineKey}`; }
 

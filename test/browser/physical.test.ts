@@ -192,3 +192,14 @@ test('physical material: bad input throws ParameterError naming the parameter', 
     assert.ok(r.parameter?.startsWith(name), `${JSON.stringify(opts)} ${JSON.stringify(after)} → ${r.parameter}: ${r.error}`);
   }
 });
+
+test("a renderer whose 3D textures are too small for a physical table's footprint levels gets the 2D stack: the same picture", async () => {
+  // the page's renderer (MAX_3D_TEXTURE_SIZE 2048) against one reporting 256 (WebGL2's minimum) for a 1024-texel table
+  const r = await call<{ as3D: boolean[]; maxDiff: number; maxValue: number; filterDiff: number; errors: string[] }>(s, 'renderPhysicalTableLayouts', 256);
+  assert.deepEqual(r.errors, []);
+  console.log(`# 3D vs 2D footprint levels: max difference ${r.maxDiff.toExponential(2)} of a brightest channel ${r.maxValue.toFixed(3)}; the filter itself changes up to ${r.filterDiff.toFixed(4)}`);
+  assert.deepEqual(r.as3D, [true, false]);
+  assert.ok(r.maxValue > 0.1, 'the sphere is lit');
+  assert.ok(r.filterDiff > 0.005, 'the footprint levels above 0 are read');
+  assert.ok(r.maxDiff < 6e-7, `3D and 2D layouts differ by ${r.maxDiff}`);
+});

@@ -10,6 +10,7 @@
  */
 import * as THREE from 'three';
 import { createCompactDiscMaterial, createPhysicalFilmMaterial, StructuralPhysicalMaterial, type StructuralColorMaterial } from '../../three/index.js';
+import { CLIENT_BENCH_PHYSICAL_ROWS } from './client-bench-physical.js';
 import { CLIENT_BASELINE_ROW, CLIENT_BENCH_ROWS, paperFilm, physicalFilm, sceneMaterial, timeClientRows, type ClientBenchInputs, type ClientBenchRow } from './client-bench.js';
 
 /** A line of the shipped shader and what a variant puts there. */
@@ -17,7 +18,9 @@ type Patch = readonly [line: string, replacement: string];
 
 const ENV_FETCH: Patch = ['return textureLod( uEnvMap, w, 0.0 ).rgb;', 'return abs( w );'];
 const R_FETCH: Patch = ['return texture( uReflectance, vec2( x, y ) ).rgb;', 'return vec3( x, y, 0.5 );'];
+const PREFILTERED_3D_FETCH = 'return texture( uReflectancePrefiltered3D, vec3( x, ( level + 0.5 ) / levels, ( r + 0.5 ) / uReflectanceMeta.z ) ).rgb;';
 const PREFILTERED_FETCHES: Patch[] = [
+  [PREFILTERED_3D_FETCH, 'return vec3( x, level, r );'],
   ['return texture( uReflectancePrefiltered, vec2( x, ( ( v - 1.0 ) * levels + level + 0.5 ) / texelsY ) ).rgb;', 'return vec3( x, level, 0.5 );'],
   ['vec3 c0 = texture( uReflectancePrefiltered, vec2( x, ( r0 * levels + level + 0.5 ) / texelsY ) ).rgb;', 'vec3 c0 = vec3( x, level, r0 );'],
   ['vec3 c1 = texture( uReflectancePrefiltered, vec2( x, ( ( r0 + 1.0 ) * levels + level + 0.5 ) / texelsY ) ).rgb;', 'vec3 c1 = vec3( level, x, r0 );'],
@@ -32,8 +35,24 @@ const PER_LIGHT_LOBE: Patch = ['return max( structureColour( opd, cosI, scFootpr
 const PBR_SETUP: Patch = ['structuralSetup( normal, geometryViewDir, - vViewPosition, material.specularColorBlended );', 'scN = normal; scT = vec3( 1.0, 0.0, 0.0 ); scB = vec3( 0.0, 1.0, 0.0 ); scE0 = vec4( 0.5 ); scE1 = vec4( 0.5 ); scG = 0.5; scFootprint = vec2( 1.0 ); scMirrorF = vec3( 0.5 ); scBareF = vec3( 0.4 ); scStrength = 1.0; scTintDirect = vec3( 1.0 );'];
 
 const STRUCTURE_FETCHES = [R_FETCH, ...PREFILTERED_FETCHES, SINC_FETCH];
-/** A physical-amplitude lookup without its second cosθi row (the rows' blend kept): what the table's second fetch costs. */
-const SECOND_ROW_FETCH: Patch = [PREFILTERED_FETCHES[2][0], 'vec3 c1 = c0 * 0.9 + x;'];
+/**
+ * A physical-amplitude lookup from the footprint levels as a 2D stack (row j · levels + level l,
+ * the layout of a renderer whose 3D textures are too small): two bilinear fetches, one per
+ * cosθi row, blended in the shader, instead of one trilinear fetch of the 3D texture.
+ */
+const LEVELS_AS_2D_STACK: Patch[] = [
+  [PREFILTERED_3D_FETCH, `float r0 = min( floor( r ), uReflectanceMeta.z - 2.0 );
+	float stackRows = uReflectanceMeta.z * levels;
+	vec3 c0 = texture( uReflectancePrefiltered, vec2( x, ( r0 * levels + level + 0.5 ) / stackRows ) ).rgb;
+	vec3 c1 = texture( uReflectancePrefiltered, vec2( x, ( ( r0 + 1.0 ) * levels + level + 0.5 ) / stackRows ) ).rgb;
+	return mix( c0, c1, r - r0 );`],
+];
+/** The reverse, where the shipped shader reads the 2D stack: one trilinear fetch of the same texels as a 3D texture (the material binds both; the second row's lines after the return are dead code). */
+const LEVELS_AS_3D: Patch[] = [
+  [PREFILTERED_FETCHES[2][0], `vec3 c0 = texture( uReflectancePrefiltered3D, vec3( x, ( level + 0.5 ) / levels, ( r + 0.5 ) / uReflectanceMeta.z ) ).rgb;
+	return c0;`],
+  ['uniform sampler2D uReflectancePrefiltered;', 'uniform highp sampler3D uReflectancePrefiltered3D;\nuniform sampler2D uReflectancePrefiltered;'],
+];
 
 interface Variant { name: string; patches: readonly Patch[]; setup?(m: THREE.Material): void }
 const VARIANTS: Variant[] = [
@@ -63,7 +82,8 @@ const VARIANTS: Variant[] = [
   { name: 'no environment fetch', patches: [ENV_FETCH] },
   { name: 'no reflectance / sinc² fetch', patches: STRUCTURE_FETCHES },
   { name: 'no texture fetch at all', patches: [...STRUCTURE_FETCHES, ENV_FETCH, GLOBAL_FETCH] },
-  { name: 'second cosθi row not fetched', patches: [SECOND_ROW_FETCH] },
+  { name: 'footprint levels as a 2D stack (two fetches)', patches: LEVELS_AS_2D_STACK },
+  { name: 'footprint levels as a 3D texture (one fetch)', patches: LEVELS_AS_3D },
   { name: 'lights reuse the mirror colour', patches: [PER_LIGHT_LOOKUP, PER_LIGHT_LOBE] },
   { name: 'structure setup replaced by constants', patches: [PBR_SETUP] },
   { name: 'setup constants and lights the mirror value', patches: [PBR_SETUP, PER_LIGHT_LOBE] },
@@ -72,22 +92,26 @@ const VARIANTS: Variant[] = [
 /** Variants whose lines exist only in the physical-shading path. */
 const PHYSICAL_SHADING_ONLY = ['structure setup replaced by constants', 'setup constants and lights the mirror value'];
 /** Variants whose lines exist only with physical amplitudes, or only through physical shading: not in the cases that take every other variant. */
-const CASE_SPECIFIC = [...PHYSICAL_SHADING_ONLY, 'second cosθi row not fetched'];
+const CASE_SPECIFIC = [...PHYSICAL_SHADING_ONLY, 'footprint levels as a 2D stack (two fetches)', 'footprint levels as a 3D texture (one fetch)'];
 
 interface Case { name: string; variants: string[]; create(i: ClientBenchInputs): { material: THREE.Material; owned: boolean }; physical?: boolean }
 const CASES: Case[] = [
   { name: 'film paper, per-light OPD', variants: VARIANTS.filter((v) => v.name !== 'drawn double-sided' && !CASE_SPECIFIC.includes(v.name)).map((v) => v.name), create: (i) => paperFilm(i, { mirrorLights: false }) },
-  { name: 'film physical, per-light OPD', variants: ['as shipped', 'footprint filter off', 'no reflectance / sinc² fetch', 'second cosθi row not fetched', 'lights reuse the mirror colour'], create: (i) => physicalFilm(i, false) },
+  { name: 'film physical, per-light OPD', variants: ['as shipped', 'footprint filter off', 'no reflectance / sinc² fetch', 'footprint levels as a 2D stack (two fetches)', 'lights reuse the mirror colour'], create: (i) => physicalFilm(i, false) },
   { name: 'film paper, mirrorLights', variants: ['as shipped', 'environment from the PMREM as given', 'footprint filter off', 'no environment fetch', 'no reflectance / sinc² fetch', 'no texture fetch at all'], create: (i) => paperFilm(i, { mirrorLights: true }) },
   { name: 'cd', variants: VARIANTS.filter((v) => !CASE_SPECIFIC.includes(v.name)).map((v) => v.name), create: sceneMaterial('cd') },
   {
-    name: 'physical shading: film physical, mirror value', physical: true, variants: ['as shipped', 'footprint filter off', 'no reflectance / sinc² fetch', 'structure setup replaced by constants'],
+    name: 'physical shading: film physical, mirror value', physical: true, variants: ['as shipped', 'footprint filter off', 'no reflectance / sinc² fetch', 'footprint levels as a 3D texture (one fetch)', 'structure setup replaced by constants'],
     create: (i) => {
       const structure = createPhysicalFilmMaterial({ nFilm: 1.33, nSubstrate: 1.5, thicknessMap: i.thicknessMap, thicknessMaxNm: 1400, opdMaxNm: 5000, illuminant: 'D65', envMap: i.ctx.envMap });
       const material = new StructuralPhysicalMaterial({ color: 0xffffff, metalness: 0, roughness: 0.25, structure });
       material.addEventListener('dispose', () => structure.dispose());
       return { material, owned: true };
     },
+  },
+  {
+    name: 'physical shading: film physical', physical: true, variants: ['as shipped', 'footprint levels as a 2D stack (two fetches)'],
+    create: CLIENT_BENCH_PHYSICAL_ROWS.find((r) => r.name === 'physical shading: film physical')!.create,
   },
   {
     name: 'physical shading: cd', physical: true, variants: ['as shipped', 'footprint filter off', 'no reflectance / sinc² fetch', 'no texture fetch at all', 'lights reuse the mirror colour', 'structure setup replaced by constants', 'setup constants and lights the mirror value'],

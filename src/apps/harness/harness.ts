@@ -225,6 +225,75 @@ export function renderPatch(cases: PatchCase[]): { rgb: number[][]; errors: stri
   return { rgb, errors: [...c.errors] };
 }
 
+/**
+ * A physical film (oil 1.5 on water, 600 nm, per-light OPD, the footprint filter on, so the
+ * footprint level varies over the sphere) on a sphere under a directional and a point light,
+ * rendered 64² into float targets (no tone mapping) by two renderers: the page's own, and a new
+ * one whose context reports MAX_3D_TEXTURE_SIZE = max3DSize. Returns whether each material
+ * reads its footprint levels as one 3D texture, the largest per-channel difference of the two
+ * images, the brightest channel (the image is not black), and the largest difference the
+ * footprint filter makes (a third image by the page's renderer with filterOpd off: the levels
+ * above 0 are read).
+ */
+export function renderPhysicalTableLayouts(max3DSize: number): { as3D: boolean[]; maxDiff: number; maxValue: number; filterDiff: number; errors: string[] } {
+  checkInteger('max3DSize', max3DSize, 1, 1 << 16);
+  const c = context();
+  const canvas = document.createElement('canvas');
+  canvas.width = canvas.height = 64;
+  const limited = new THREE.WebGLRenderer({ canvas, antialias: false });
+  const gl = limited.getContext() as WebGL2RenderingContext;
+  const getParameter = gl.getParameter.bind(gl);
+  gl.getParameter = (p: number) => (p === gl.MAX_3D_TEXTURE_SIZE ? max3DSize : getParameter(p));
+  const scene = new THREE.Scene();
+  const geo = new THREE.SphereGeometry(1, 48, 24);
+  geo.computeTangents();
+  const mesh = new THREE.Mesh(geo);
+  scene.add(mesh);
+  const sun = new THREE.DirectionalLight(0xffffff, 2);
+  sun.position.set(1, 2, 3);
+  const lamp = new THREE.PointLight(0xffffff, 8, 0, 2);
+  lamp.position.set(-2, 1, 2);
+  scene.add(sun, lamp);
+  const cam = new THREE.PerspectiveCamera(35, 1, 0.1, 20);
+  cam.position.set(0, 0, 4);
+  cam.lookAt(0, 0, 0);
+  const images: Float32Array[] = [], as3D: boolean[] = [], mats: StructuralColorMaterial[] = [];
+  try {
+    for (const [r, filterOpd] of [[c.renderer, true], [limited, true], [c.renderer, false]] as const) {
+      const m = createPhysicalFilmMaterial({ nFilm: 1.5, nSubstrate: 1.33, thicknessMap: null, thicknessMaxNm: 100, mirrorLights: false, unclipped: true, envMap: null, illuminant: 'E', lightPath: 'paper', opdMaxNm: 5000 });
+      m.setScale(0, 600);
+      m.filterOpd = filterOpd;
+      mats.push(m);
+      mesh.material = m;
+      const rt = new THREE.WebGLRenderTarget(64, 64, { type: THREE.FloatType, format: THREE.RGBAFormat });
+      const tm = r.toneMapping;
+      r.toneMapping = THREE.NoToneMapping;
+      r.setRenderTarget(rt);
+      r.render(scene, cam);
+      const px = new Float32Array(64 * 64 * 4);
+      r.readRenderTargetPixels(rt, 0, 0, 64, 64, px);
+      r.setRenderTarget(null);
+      r.toneMapping = tm;
+      rt.dispose();
+      images.push(px);
+      as3D.push(m.defines.PREFILTERED_3D !== undefined && (m.uniforms.uReflectancePrefiltered3D.value as THREE.Data3DTexture | null)?.isData3DTexture === true);
+    }
+  } finally {
+    for (const m of mats) m.dispose();
+    geo.dispose();
+    limited.dispose();
+  }
+  let maxDiff = 0, maxValue = 0, filterDiff = 0;
+  for (let i = 0; i < images[0].length; i++) {
+    if (i % 4 === 3) continue;
+    maxDiff = Math.max(maxDiff, Math.abs(images[0][i] - images[1][i]));
+    filterDiff = Math.max(filterDiff, Math.abs(images[0][i] - images[2][i]));
+    maxValue = Math.max(maxValue, images[0][i]);
+  }
+  checkGlError(c);
+  return { as3D: as3D.slice(0, 2), maxDiff, maxValue, filterDiff, errors: [...c.errors] };
+}
+
 export interface GratingPatchCase {
   /** Unit directions toward the light and toward the eye, patch frame: N = +z, tangent = +x. */
   lightDir: [number, number, number];

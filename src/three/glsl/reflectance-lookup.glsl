@@ -7,7 +7,10 @@
 // FILTER_OPD (anti-aliasing): the mean of R over the pixel's Δ footprint w (nm) from the
 // prefiltered texture (core buildPrefilteredReflectanceTexture) at level footprintLevel(w, w₁),
 // w₁ = firstFootprintNm the component's narrowest filtered width, with the GPU's bilinear filter
-// blending the two nearest levels: one fetch (physical rows: two, one per cosθi row).
+// blending the two nearest levels: one fetch. Physical rows (cosθi) add a third continuous axis:
+// with PREFILTERED_3D the levels are read as a 3D texture (Δ, level, cosθi row) and the GPU's
+// trilinear filter blends all three in one fetch; without it (a renderer whose 3D textures are
+// too small, or a shader that measured faster so) two fetches, one per cosθi row, blended here.
 // Approximation (labelled): between levels the linear blend of the neighbouring widths' means.
 #ifndef SPECTRAL_REFERENCE
 #include "footprint-level.glsl"
@@ -18,7 +21,10 @@ vec3 reflectanceLookup( float opdNm, float v, float firstFootprintNm, float foot
 	float levels = uPrefilterMeta.x;
 	float level = footprintLevel( footprintNm, firstFootprintNm, levels );
 	float texelsY = uReflectanceMeta.z * levels;
-#ifdef PHYSICAL_AMPLITUDES
+#if defined( PHYSICAL_AMPLITUDES ) && defined( PREFILTERED_3D )
+	float r = clamp( v, 0.0, 1.0 ) * ( uReflectanceMeta.z - 1.0 );
+	return texture( uReflectancePrefiltered3D, vec3( x, ( level + 0.5 ) / levels, ( r + 0.5 ) / uReflectanceMeta.z ) ).rgb;
+#elif defined( PHYSICAL_AMPLITUDES )
 	float r = clamp( v, 0.0, 1.0 ) * ( uReflectanceMeta.z - 1.0 );
 	float r0 = min( floor( r ), uReflectanceMeta.z - 2.0 );
 	vec3 c0 = texture( uReflectancePrefiltered, vec2( x, ( r0 * levels + level + 0.5 ) / texelsY ) ).rgb;

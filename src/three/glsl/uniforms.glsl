@@ -42,6 +42,9 @@ uniform vec4 uReflectanceMeta;  // (opdMax nm, opd samples, rows (m or cosθi), 
 uniform vec4 uPrefilterMeta;    // (footprint levels, first footprint of component 0 nm, of component 1 nm, unused)
 #ifdef FILTER_OPD
 uniform sampler2D uReflectancePrefiltered; // R box-filtered along Δ: row j · levels + footprint level l (core buildPrefilteredReflectanceTexture)
+#ifdef PREFILTERED_3D
+uniform highp sampler3D uReflectancePrefiltered3D; // the same texels as a 3D texture (Δ, footprint level l, cosθi row j), physical rows
+#endif
 #endif
 #endif
 #ifdef TRANSMISSION_PASS
