@@ -98,6 +98,7 @@ interface Case { name: string; variants: string[]; create(i: ClientBenchInputs):
 const CASES: Case[] = [
   { name: 'film paper, per-light OPD', variants: VARIANTS.filter((v) => v.name !== 'drawn double-sided' && !CASE_SPECIFIC.includes(v.name)).map((v) => v.name), create: (i) => paperFilm(i, { mirrorLights: false }) },
   { name: 'film physical, per-light OPD', variants: ['as shipped', 'footprint filter off', 'no reflectance / sinc² fetch', 'footprint levels as a 2D stack (two fetches)', 'lights reuse the mirror colour'], create: (i) => physicalFilm(i, false) },
+  { name: 'film physical, mirrorLights', variants: ['as shipped', 'footprint levels as a 2D stack (two fetches)'], create: (i) => physicalFilm(i, true) },
   { name: 'film paper, mirrorLights', variants: ['as shipped', 'environment from the PMREM as given', 'footprint filter off', 'no environment fetch', 'no reflectance / sinc² fetch', 'no texture fetch at all'], create: (i) => paperFilm(i, { mirrorLights: true }) },
   { name: 'cd', variants: VARIANTS.filter((v) => !CASE_SPECIFIC.includes(v.name)).map((v) => v.name), create: sceneMaterial('cd') },
   {
