@@ -16,9 +16,9 @@
  * NUM_COMPONENTS, USE_GLOBAL_MAP, USE_INTENSITY, USE_ENV, UNCLIPPED_OUTPUT, MIRROR_LIGHTS,
  * ISOTROPIC_STRUCTURE (set from the data: no table varies along D·U, e.g. a film),
  * PHYSICAL_AMPLITUDES (the texture's rows are cosθi: physical amplitudes),
- * FILTER_OPD (footprint filtering along Δ; on by default), PREFILTERED_3D (set from the
- * renderer: a physical table's footprint levels are one 3D texture, read by one trilinear fetch,
- * where the renderer's MAX_3D_TEXTURE_SIZE holds them) and TRANSMISSION_PASS (the
+ * FILTER_OPD (footprint filtering along Δ; on by default), PREFILTERED_3D (set from the table
+ * and the renderer: a physical table's footprint levels are read from their 3D texture, one
+ * trilinear fetch, where the renderer's MAX_3D_TEXTURE_SIZE holds them) and TRANSMISSION_PASS (the
  * 1 − R tint of what is behind a film); DOMAIN_TILT (crystal domains: the global
  * texture's G, B tilt the normal, opal); OPD_FORMULA0 / OPD_FORMULA1 (set from the data: a
  * component's micro tables are the core's own thin-film, grating or constant tables, unchanged
@@ -221,7 +221,6 @@ function mapMax(t: TextureData): number {
   return m;
 }
 const prefilteredCache = new WeakMap<TextureData, TextureData>();
-/** The footprint levels of a physical-amplitude table R(Δ, cosθi): every row's first width is 2 texels. */
 /** Footprint levels exist for an OPD axis from 0 (every reflectance texture the renderer builds). */
 function hasFootprintLevels(t: TextureData): boolean {
   return t.uAxis.quantity === 'opd_nm' && t.uAxis.min === 0;
@@ -241,6 +240,7 @@ function disposeGpu(g: ReflectanceGpu): void {
   g.f.dispose();
   g.f3?.dispose();
 }
+/** The footprint levels of a physical-amplitude table R(Δ, cosθi): every row's first width is 2 texels. */
 function prefilteredOf(t: TextureData): TextureData {
   let p = prefilteredCache.get(t);
   if (!p) {

@@ -5,7 +5,7 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import {
   createDielectricMirrorMaterial, createHolographicFoilMaterial, createJewelBeetleMaterial, createMorphoWingMaterial, createOilSlickMaterial,
-  createPhysicalFilmMaterial, createPhysicalMultilayerMaterial, createThinFilmMaterial, toDataTexture3D,
+  createPhysicalFilmMaterial, createPhysicalMultilayerMaterial, createThinFilmMaterial, StructuralPhysicalMaterial, toDataTexture3D,
 } from '../../src/three/index.js';
 import { ParameterError } from '../../src/core/index.js';
 import type * as THREE from 'three';
@@ -77,4 +77,13 @@ test('toDataTexture3D: the rows regrouped as slices, the same array, and a depth
   assert.equal(t.image.data, data);
   refuses(() => toDataTexture3D(tex, 3), 'depth');
   refuses(() => toDataTexture3D(tex, 0), 'depth');
+});
+
+test("through three.js's physical shading, a physical film reads its 3D footprint levels when each light looks up its own colour, the 2D stack when the lights share the mirror value", () => {
+  const film = createPhysicalFilmMaterial({ nFilm: 1.5, nSubstrate: 1.33, envMap: null });
+  const perLight = new StructuralPhysicalMaterial({ structure: film, perLightOpd: true });
+  const shared = new StructuralPhysicalMaterial({ structure: film });
+  assert.ok('PREFILTERED_3D' in perLight.defines && 'STRUCTURE_PER_LIGHT' in perLight.defines);
+  assert.ok(!('PREFILTERED_3D' in shared.defines) && 'FILTER_OPD' in shared.defines);
+  perLight.dispose(); shared.dispose(); film.dispose();
 });
