@@ -109,7 +109,7 @@ test('bench --json --only textures,startup,client,breakdown,sliders,living: text
   const r = await run(['bench', '--json', '--frames', '3', '--sizes', '64', '--only', 'textures,startup,client,breakdown,sliders,living']);
   assert.equal(r.code, 0, r.stderr);
   const j = JSON.parse(r.stdout) as {
-    textures: { texture: string; median_ms: number; target_ms: number | null }[];
+    textures: { texture: string; median_ms: number; target_ms: number | null; reference: boolean }[];
     startup: { what: string; ms: number }[];
     client: { row: string; family: string; size: number; median_ms: number; ratio_to_three_physical: number }[];
     sliders: { case: string; max_ratio_to_previous: number; change_median_ms: number }[];
@@ -119,7 +119,8 @@ test('bench --json --only textures,startup,client,breakdown,sliders,living: text
   };
   assert.deepEqual(j.results, []); // the bubble section was not asked for
   assert.ok(j.textures.length >= 10 && j.textures.every((t) => t.median_ms > 0));
-  assert.ok(j.textures.some((t) => t.target_ms === null), 'the exact reference builds are listed');
+  assert.ok(j.textures.some((t) => t.target_ms === null && t.reference), 'the exact reference builds are listed');
+  assert.ok(j.textures.some((t) => /^footprint levels/.test(t.texture) && !t.reference), 'the footprint levels a physical material binds are timed');
   assert.ok(j.startup.some((s) => /page load → first frame/.test(s.what)) && j.startup.some((s) => /command → PNG/.test(s.what)));
   assert.ok(j.startup.every((s) => s.ms >= 0));
   for (const family of ['baseline', 'three-iridescence', 'film', 'film-mirror-lights', 'multilayer', 'disc', 'grating', 'reference']) assert.ok(j.client.some((c) => c.family === family), family);

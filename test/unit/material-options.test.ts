@@ -83,7 +83,7 @@ test("through three.js's physical shading, a physical film reads its 3D footprin
   const film = createPhysicalFilmMaterial({ nFilm: 1.5, nSubstrate: 1.33, envMap: null });
   const perLight = new StructuralPhysicalMaterial({ structure: film, perLightOpd: true });
   const shared = new StructuralPhysicalMaterial({ structure: film });
-  assert.ok('PREFILTERED_3D' in perLight.defines && 'STRUCTURE_PER_LIGHT' in perLight.defines);
-  assert.ok(!('PREFILTERED_3D' in shared.defines) && 'FILTER_OPD' in shared.defines);
+  assert.ok('PREFILTERED_3D' in perLight.defines! && 'STRUCTURE_PER_LIGHT' in perLight.defines!);
+  assert.ok(!('PREFILTERED_3D' in shared.defines!) && 'FILTER_OPD' in shared.defines!);
   perLight.dispose(); shared.dispose(); film.dispose();
 });

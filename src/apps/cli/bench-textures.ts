@@ -5,7 +5,7 @@
  */
 import { material } from '../../core/index.js';
 import { buildFresnelFilmReflectanceTexture, buildFresnelFilmReflectanceTextureExact, buildMultilayerReflectanceTexture } from '../../core/index.js';
-import { buildReflectanceTexture, buildReflectanceTextureExact } from '../../core/index.js';
+import { buildReflectanceTexture, buildReflectanceTextureExact, buildPrefilteredReflectanceTexture, firstFilterFootprintNm, prefilterLevelCount } from '../../core/index.js';
 import type { TextureData } from '../../core/index.js';
 import type { MultilayerStack } from '../../core/index.js';
 
@@ -18,8 +18,10 @@ export interface TextureBuildRow {
   median_ms: number;
   /** Builds timed. */
   runs: number;
-  /** The frame budget it is held to, ms (null: a reference build). */
+  /** The frame budget it is held to, ms (null: a reference build, or a table with no budget of its own). */
   target_ms: number | null;
+  /** An exact reference build (timed fewer times, not warmed). */
+  reference: boolean;
 }
 
 function median(t: number[]): number {
@@ -28,7 +30,7 @@ function median(t: number[]): number {
   return n % 2 ? t[(n - 1) / 2] : (t[n / 2 - 1] + t[n / 2]) / 2;
 }
 
-interface BenchCase { texture: string; fn: () => TextureData; target_ms: number | null; runs: number }
+interface BenchCase { texture: string; fn: () => TextureData; target_ms: number | null; runs: number; reference: boolean }
 
 /**
  * Untimed builds of every case before any is timed. One untimed build of the case about to be
@@ -56,7 +58,7 @@ const MORPHO_STACK: MultilayerStack = { nOutside: 1, layers: [{ n: 1.28, thickne
  */
 export function benchTextureBuilds(runs = 9, referenceRuns = 1): TextureBuildRow[] {
   const cases: BenchCase[] = [];
-  const add = (texture: string, fn: () => TextureData, target: number | null, n = runs) => { cases.push({ texture, fn, target_ms: target, runs: n }); };
+  const add = (texture: string, fn: () => TextureData, target: number | null, n = runs, reference = target === null) => { cases.push({ texture, fn, target_ms: target, runs: n, reference }); };
   for (const illuminant of ['E', 'D65', 'F11', 'blackbody:1850', 'blackbody:6500']) add(`R(Δ, m) ${illuminant}`, () => buildReflectanceTexture({ illuminant }), 10);
   add('R(Δ, m) D65, exact 1 nm reference', () => buildReflectanceTextureExact({ illuminant: 'D65' }), null, referenceRuns);
   const films = [
@@ -71,11 +73,16 @@ export function benchTextureBuilds(runs = 9, referenceRuns = 1): TextureBuildRow
   // the renderer's multilayer table size (physical-structures.ts: 129 × 128)
   add('multilayer jewel beetle, 129×128 (renderer)', () => buildMultilayerReflectanceTexture({ stack: JEWEL_BEETLE_STACK, scaleMax: 2, scaleSamples: 129, cosSamples: 128, illuminant: 'D65' }), 50);
   add('multilayer Morpho, 129×128', () => buildMultilayerReflectanceTexture({ stack: MORPHO_STACK, scaleMax: 2, scaleSamples: 129, cosSamples: 128, illuminant: 'D65' }), 50);
+  // what a physical material binds with its table (a film or substrate change builds both): the
+  // footprint levels of the oil-on-water table, as StructuralColorMaterial makes them (no target of its own)
+  const oil = buildFresnelFilmReflectanceTexture({ nFilm: 1.5, nSubstrate: 1.33, illuminant: 'D65' });
+  const oilW1 = firstFilterFootprintNm((oil.uAxis.max - oil.uAxis.min) / (oil.width - 1));
+  add('footprint levels of the oil-on-water film table', () => buildPrefilteredReflectanceTexture(oil, new Array<number>(oil.height).fill(oilW1), prefilterLevelCount(oil.uAxis.max, oilW1)), null, runs, false);
   // Warm every case (reference builds once, they are slow), then time each.
   const sizes = new Map<BenchCase, string>();
   for (let round = 0; round < WARM_UP_ROUNDS; round++) {
     for (const c of cases) {
-      if (round > 0 && c.target_ms === null) continue;
+      if (round > 0 && c.reference) continue;
       const tex = c.fn();
       sizes.set(c, `${tex.width}×${tex.height}`);
     }
@@ -83,9 +90,9 @@ export function benchTextureBuilds(runs = 9, referenceRuns = 1): TextureBuildRow
   // Each case's timed builds run back to back: interleaved with the other cases, a build would
   // also pay for collecting the previous case's garbage (megabytes of tables per build).
   return cases.map((c) => {
-    if (c.target_ms !== null) for (let i = 0; i < BUILDS_BEFORE_TIMING; i++) c.fn();
+    if (!c.reference) for (let i = 0; i < BUILDS_BEFORE_TIMING; i++) c.fn();
     const t: number[] = [];
     for (let i = 0; i < c.runs; i++) { const t0 = performance.now(); c.fn(); t.push(performance.now() - t0); }
-    return { texture: c.texture, size: sizes.get(c)!, median_ms: Math.round(median(t) * 100) / 100, runs: c.runs, target_ms: c.target_ms };
+    return { texture: c.texture, size: sizes.get(c)!, median_ms: Math.round(median(t) * 100) / 100, runs: c.runs, target_ms: c.target_ms, reference: c.reference };
   });
 }

@@ -146,15 +146,24 @@ export function buildPrefilteredReflectanceTexture(reflectance: TextureData, fir
     for (let l = 1; l < levels; l++) {
       const wNm = prefilterLevelWidthNm(w1, l), half = (0.5 * wNm) / stepNm, inv = 1 / wNm;
       const o = (j * levels + l) * n * 4;
+      // I at i ± half texels, linear between texels, held beyond the last, odd below 0. The
+      // fractions are the same for every texel of a level: i + half lies kH texels past i at
+      // fraction fH; i − half ≥ 0 lies kL texels before i at fraction fL; i − half < 0 mirrors
+      // to half − i, kH − i texels from 0 at fraction fH.
+      const kH = Math.floor(half), kL = Math.ceil(half), fH = half - kH, fL = kL - half;
       for (let i = 0; i < n; i++) {
-        // I at i ± half texels: linear between texels, held beyond the last, odd below 0
-        const hi = Math.min(i + half, n - 1), hi0 = Math.min(Math.floor(hi), n - 2), fh = hi - hi0;
-        const lo = i - half, sign = lo < 0 ? -1 : 1, la = Math.min(Math.abs(lo), n - 1), lo0 = Math.min(Math.floor(la), n - 2), fl = la - lo0;
-        const a = row + hi0 * 4, b = row + lo0 * 4;
+        const hiInside = i + kH <= n - 2;
+        const a = row + (hiInside ? i + kH : n - 2) * 4, fh = hiInside ? fH : 1;
+        let b: number, fl: number, sign: number;
+        if (i >= kL) { b = row + (i - kL) * 4; fl = fL; sign = 1; } else {
+          const m = kH - i;
+          b = row + Math.min(m, n - 2) * 4; fl = m <= n - 2 ? fH : 1; sign = -1;
+        }
+        const d = o + i * 4;
         for (let c = 0; c < 4; c++) {
           const iHi = I[a + c] + (I[a + 4 + c] - I[a + c]) * fh;
           const iLo = sign * (I[b + c] + (I[b + 4 + c] - I[b + c]) * fl);
-          data[o + i * 4 + c] = (iHi - iLo) * inv;
+          data[d + c] = (iHi - iLo) * inv;
         }
       }
     }
