@@ -23,9 +23,9 @@ export {
 // ── Structures (the paper's, and physical amplitudes) ───────────────────────────────────────
 export { createThinFilmMaterial, setFilmIndex, filmScaleNm, createCompactDiscMaterial, type FilmOptions, type DiscOptions } from './structures.js';
 export {
-  createPhysicalFilmMaterial, createPhysicalFilmTransmissionMaterial, setPhysicalFilmThickness, physicalThicknessMap,
+  createPhysicalFilmMaterial, createPhysicalFilmTransmissionMaterial, setPhysicalFilmThickness, setPhysicalFilmIndices, physicalThicknessMap,
   createPhysicalMultilayerMaterial, MULTILAYER_SCALE_MAX,
-  type PhysicalFilmOptions, type PhysicalMultilayerOptions,
+  type PhysicalFilmOptions, type PhysicalFilmIndices, type PhysicalMultilayerOptions,
 } from './physical-structures.js';
 
 // ── Presets: the scenes' structures ─────────────────────────────────────────────────────────

@@ -13,9 +13,9 @@
 import {
   buildConstantOpdTables, buildMultilayerReflectanceTexture, type MultilayerStack,
   buildFresnelFilmReflectanceTexture, buildThinFilmOpdTables, checkIndexOrMaterial, checkStack, checkNumber, indexAtReference, indexLabel, isDispersive, parseIlluminant,
-  DEFAULT_FRESNEL_OPD_MAX_NM, DISPERSION_REFERENCE_WAVELENGTH_NM, ParameterError, type DispersiveIndex, type IndexOrMaterial, type TextureData, type TextureQuantity,
+  DEFAULT_FRESNEL_OPD_MAX_NM, DISPERSION_REFERENCE_WAVELENGTH_NM, ParameterError, type DispersiveIndex, type IndexOrMaterial, type MicroOpdTables, type TextureData, type TextureQuantity,
 } from '../core/index.js';
-import { maxMicroFactor, StructuralColorMaterial, type LightPath, type StructuralColorMaterialOptions } from './structural-color-material.js';
+import { maxMicroFactor, StructuralColorMaterial, type LightPath, type ReflectanceSource, type StructuralColorMaterialOptions } from './structural-color-material.js';
 
 /** The material's own options a physical film passes through unchanged (see StructuralColorMaterialOptions). */
 type PhysicalFilmMaterialOptions = Pick<StructuralColorMaterialOptions,
@@ -46,10 +46,23 @@ export interface PhysicalFilmOptions extends PhysicalFilmMaterialOptions {
   opdMaxNm?: number;
 }
 
+/**
+ * Physical textures kept per page (film and multilayer tables each): a dragged index or
+ * thickness slider makes a new table per step, so the caches keep the latest ones only.
+ */
+const PHYSICAL_TEXTURE_CACHE = 8;
+/** Caches t under key, dropping the oldest entry beyond PHYSICAL_TEXTURE_CACHE. */
+function cacheTexture(cache: Map<string, TextureData>, key: string, t: TextureData): TextureData {
+  if (cache.size >= PHYSICAL_TEXTURE_CACHE) cache.delete(cache.keys().next().value as string);
+  cache.set(key, t);
+  return t;
+}
+
 const filmTextures = new Map<string, TextureData>();
 /**
- * A cached Fresnel film texture (~2–20 ms to build, once per film, light and quantity per page):
- * the light-path switch and repeated materials never rebuild it.
+ * A cached Fresnel film texture (~2–20 ms to build, once per film, light and quantity; the
+ * latest PHYSICAL_TEXTURE_CACHE per page): the light-path switch and repeated materials never
+ * rebuild it.
  */
 export function physicalFilmTexture(o: { nFilm: number | DispersiveIndex; nOutside: number; nSubstrate: IndexOrMaterial; opdMaxNm: number; illuminant: string; quantity: TextureQuantity }): TextureData {
   const sub = checkIndexOrMaterial('nSubstrate', o.nSubstrate);
@@ -58,8 +71,7 @@ export function physicalFilmTexture(o: { nFilm: number | DispersiveIndex; nOutsi
   const key = `${typeof film === 'number' ? film : indexLabel(film)}|${o.nOutside}|${indexLabel(sub)}|${o.opdMaxNm}|${ill}|${o.quantity}`;
   let t = filmTextures.get(key);
   if (!t) {
-    t = buildFresnelFilmReflectanceTexture({ nFilm: film as number | DispersiveIndex, nOutside: o.nOutside, nSubstrate: sub, opdMaxNm: o.opdMaxNm, illuminant: ill, quantity: o.quantity });
-    filmTextures.set(key, t);
+    t = cacheTexture(filmTextures, key, buildFresnelFilmReflectanceTexture({ nFilm: film as number | DispersiveIndex, nOutside: o.nOutside, nSubstrate: sub, opdMaxNm: o.opdMaxNm, illuminant: ill, quantity: o.quantity }));
   }
   return t;
 }
@@ -81,7 +93,9 @@ interface CheckedFilm {
   nFilm: number;
   /** The film as given (its n(λ) enters the texture). */
   film: number | DispersiveIndex;
-  nOutside: number; nSubstrate: IndexOrMaterial; minNm: number; maxNm: number; opdMaxNm: number; map: TextureData | null }
+  nOutside: number; nSubstrate: IndexOrMaterial; minNm: number; maxNm: number; opdMaxNm: number; map: TextureData | null;
+  /** The micro OPD tables of nFilm in nOutside. */
+  tables: MicroOpdTables }
 
 function checkFilm(o: PhysicalFilmOptions): CheckedFilm {
   const nOutside = checkNumber('nOutside', o.nOutside ?? 1, { min: 0, max: 10, minExclusive: true });
@@ -101,15 +115,26 @@ function checkFilm(o: PhysicalFilmOptions): CheckedFilm {
   const opdMaxNm = checkNumber('opdMaxNm', o.opdMaxNm ?? Math.max(DEFAULT_FRESNEL_OPD_MAX_NM, Math.ceil(factor * maxNm)), { min: 0, max: 1e6, minExclusive: true, unit: 'nm' });
   const map = o.thicknessMap ?? null;
   if (map !== null && !(map && map.data instanceof Float32Array)) throw new ParameterError('thicknessMap', 'must be a TextureData or null');
-  return { nFilm, film, nOutside, nSubstrate, minNm, maxNm, opdMaxNm, map: map ? physicalThicknessMap(map, minNm, maxNm) : null };
+  return { nFilm, film, nOutside, nSubstrate, minNm, maxNm, opdMaxNm, map: map ? physicalThicknessMap(map, minNm, maxNm) : null, tables: t };
+}
+
+/** What a physical film material's reflectance source was made from (its options without the map, and the quantity). */
+interface FilmSourceRecord { options: PhysicalFilmOptions; quantity: TextureQuantity }
+/** Keyed by the source function, which a material's clone() and copy() share. */
+const filmSources = new WeakMap<ReflectanceSource, FilmSourceRecord>();
+
+function filmSource(c: CheckedFilm, options: PhysicalFilmOptions, quantity: TextureQuantity): ReflectanceSource {
+  const source: ReflectanceSource = (illuminant) => physicalFilmTexture({ nFilm: c.film, nOutside: c.nOutside, nSubstrate: c.nSubstrate, opdMaxNm: c.opdMaxNm, illuminant, quantity });
+  filmSources.set(source, { options: { nFilm: options.nFilm, nOutside: options.nOutside, nSubstrate: options.nSubstrate, thicknessMinNm: options.thicknessMinNm, thicknessMaxNm: options.thicknessMaxNm, opdMaxNm: options.opdMaxNm }, quantity });
+  return source;
 }
 
 function filmMaterial(o: PhysicalFilmOptions, quantity: TextureQuantity): StructuralColorMaterial {
   const c = checkFilm(o);
   return new StructuralColorMaterial({
-    components: [{ tables: buildThinFilmOpdTables(c.nFilm, c.nOutside), scaleNm: c.maxNm, axis: 'tangent', waves: 1, useGlobalMap: true }],
+    components: [{ tables: c.tables, scaleNm: c.maxNm, axis: 'tangent', waves: 1, useGlobalMap: true }],
     globalMap: c.map,
-    reflectanceSource: (illuminant) => physicalFilmTexture({ nFilm: c.film, nOutside: c.nOutside, nSubstrate: c.nSubstrate, opdMaxNm: c.opdMaxNm, illuminant, quantity }),
+    reflectanceSource: filmSource(c, o, quantity),
     amplitudes: 'physical',
     lightPath: o.lightPath ?? 'exact',
     illuminant: o.illuminant ?? 'D65',
@@ -141,7 +166,63 @@ export function createPhysicalFilmTransmissionMaterial(options: PhysicalFilmOpti
 /** Sets a physical film's thickness range (d = mix(min, max, t)) on its material(s), validated first. */
 export function setPhysicalFilmThickness(materials: StructuralColorMaterial[], map: TextureData | null, minNm: number, maxNm: number): void {
   const c = checkFilm({ thicknessMap: map, thicknessMinNm: minNm, thicknessMaxNm: maxNm, opdMaxNm: 1e6 });
-  for (const m of materials) { m.globalMap = c.map; m.setScale(0, c.maxNm); }
+  for (const m of materials) {
+    m.globalMap = c.map; m.setScale(0, c.maxNm);
+    // setPhysicalFilmIndices starts from the film's current thickness
+    const record = m.reflectanceSource ? filmSources.get(m.reflectanceSource) : undefined;
+    if (record) { record.options.thicknessMinNm = c.minNm; record.options.thicknessMaxNm = c.maxNm; }
+  }
+}
+
+/** A physical film's indices (see PhysicalFilmOptions): each one given replaces the material's. */
+export interface PhysicalFilmIndices {
+  nFilm?: number | DispersiveIndex;
+  nOutside?: number;
+  nSubstrate?: IndexOrMaterial;
+}
+
+/**
+ * Changes a physical film's indices in place, on its material(s) from createPhysicalFilmMaterial
+ * or createPhysicalFilmTransmissionMaterial (or their clones): the film texture R(Δ, cosθi)
+ * (~2 ms, a dispersive one ~80 ms) and its footprint levels (~15 ms) are rebuilt and
+ * re-uploaded into the same GPU textures, and with nFilm or nOutside the micro OPD tables
+ * (~1.5 ms). No new material, no recompile: what a slider drag needs. The ranges are
+ * createPhysicalFilmMaterial's (nFilm ≥ nOutside, …); a Δmax the material was built with
+ * (opdMaxNm) must still hold the thickest film's Δ, else the default Δmax is recomputed.
+ * Everything is validated first: on a ParameterError no material changes. Materials sharing a
+ * source are changed together.
+ */
+export function setPhysicalFilmIndices(materials: StructuralColorMaterial[], indices: PhysicalFilmIndices): void {
+  if (!Array.isArray(materials)) throw new ParameterError('materials', 'must be an array of physical film materials');
+  if (indices === null || typeof indices !== 'object') throw new ParameterError('indices', 'must be an object { nFilm?, nOutside?, nSubstrate? }');
+  const plans = materials.map((m, i) => {
+    const record = m instanceof StructuralColorMaterial && m.reflectanceSource ? filmSources.get(m.reflectanceSource) : undefined;
+    if (!record) throw new ParameterError(`materials[${i}]`, 'must be a physical film material (createPhysicalFilmMaterial, createPhysicalFilmTransmissionMaterial or a clone of one)');
+    const options: PhysicalFilmOptions = { ...record.options, ...definedIndices(indices), thicknessMap: null };
+    const c = checkFilm(options);
+    const source = filmSource(c, options, record.quantity);
+    const texture = source(m.lightPath === 'exact' ? m.illuminant : 'E');
+    // the material's own scale and map (setPhysicalFilmThickness may have changed them) must fit the new Δmax
+    try { m.checkScale(0, m.components[0].scaleNm, m.globalMap, c.tables, texture); } catch (e) {
+      if (!(e instanceof ParameterError)) throw e;
+      throw new ParameterError(indices.nFilm !== undefined ? 'nFilm' : 'nOutside', `gives a film whose Δ does not fit the material's opdMaxNm ${c.opdMaxNm} nm (${e.message}); make the material with a larger opdMaxNm`);
+    }
+    return { m, c, source };
+  });
+  for (const { m, c, source } of plans) {
+    const f = m.components[0].tables;
+    const sameTables = f.opdIn.meta.nFilm === c.nFilm && f.opdIn.meta.nOutside === c.nOutside;
+    m.batch(() => { if (!sameTables) m.setTables(0, c.tables); m.setReflectanceSource(source); });
+  }
+}
+
+/** The indices given (an undefined one keeps the material's). */
+function definedIndices(x: PhysicalFilmIndices): PhysicalFilmIndices {
+  const out: PhysicalFilmIndices = {};
+  if (x.nFilm !== undefined) out.nFilm = x.nFilm;
+  if (x.nOutside !== undefined) out.nOutside = x.nOutside;
+  if (x.nSubstrate !== undefined) out.nSubstrate = x.nSubstrate;
+  return out;
 }
 
 /** The material's own options a physical multilayer passes through unchanged (see StructuralColorMaterialOptions). */
@@ -165,15 +246,14 @@ const MULTILAYER_SCALE_SAMPLES = 129;
 const MULTILAYER_COS_SAMPLES = 128;
 
 const multilayerTextures = new Map<string, TextureData>();
-/** The stack's R(s, cosθi) by the transfer-matrix method, cached per stack and light (~30 ms to build, a dispersive stack ~0.5 s). */
+/** The stack's R(s, cosθi) by the transfer-matrix method, cached per stack and light (the latest PHYSICAL_TEXTURE_CACHE; ~30 ms to build, a dispersive stack ~0.5 s). */
 export function physicalMultilayerTexture(stack: MultilayerStack, illuminant: string): TextureData {
   const ill = parseIlluminant(illuminant, 'illuminant').name;
   // a dispersive index is keyed by its (catalogue) name
   const key = `${JSON.stringify(stack, (_k, v) => (isDispersive(v) ? `material:${v.name}` : v))}|${ill}`;
   let t = multilayerTextures.get(key);
   if (!t) {
-    t = buildMultilayerReflectanceTexture({ stack, scaleMax: MULTILAYER_SCALE_MAX, scaleSamples: MULTILAYER_SCALE_SAMPLES, cosSamples: MULTILAYER_COS_SAMPLES, illuminant: ill });
-    multilayerTextures.set(key, t);
+    t = cacheTexture(multilayerTextures, key, buildMultilayerReflectanceTexture({ stack, scaleMax: MULTILAYER_SCALE_MAX, scaleSamples: MULTILAYER_SCALE_SAMPLES, cosSamples: MULTILAYER_COS_SAMPLES, illuminant: ill }));
   }
   return t;
 }

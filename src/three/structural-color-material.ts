@@ -282,6 +282,8 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   private _direction: 'tangent' | 'circular' | 'uv' = 'tangent';
   /** GPU copies of the reflectance (and integral) textures, per TextureData: switching the light back is free. */
   private _reflectanceGpu = new Map<TextureData, ReflectanceGpu>();
+  /** Cached GPU copies of a replaced source's textures: the first to be re-uploaded in place. */
+  private _retiredGpu = new Set<TextureData>();
   /**
    * The largest 3D texture the renderer takes (texels per axis): a physical table's footprint
    * levels are read as one 3D texture only where they fit. 2048 (what WebGL2 GPUs report) until
@@ -459,6 +461,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     // after a context loss every cached GPU copy is dead: forget them (no dispose, see own())
     if (this._dropWithoutDispose) this._reflectanceGpu.clear();
     else { for (const g of this._reflectanceGpu.values()) disposeGpu(g); this._reflectanceGpu.clear(); }
+    this._retiredGpu.clear();
     this.bindReflectance();
     u.uGlobalMap.value = this._gpuGlobal ?? this.own('global', this._globalMap ? toDataTexture(this._globalMap, THREE.LinearFilter, THREE.RepeatWrapping, this._domainTilt ? 4 : 1) : constantTexture(1));
     if (this._intensity) this.uploadIntensity(); else this.own('intensity', null);
@@ -505,12 +508,19 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     const filtered = hasFootprintLevels(t);
     const p = filtered ? prefilteredOf(t) : null;
     const physical = this._axis === 'physical';
-    if (!g && this._reflectanceGpu.size >= REFLECTANCE_GPU_CACHE) {
-      // A slider drag (light, film, substrate): re-upload the oldest copy of the same size in
-      // place (same GPU texture, new texels) instead of allocating one more.
-      for (const [old, copy] of this._reflectanceGpu) {
+    if (g) this._retiredGpu.delete(t);
+    if (!g && (this._reflectanceGpu.size >= REFLECTANCE_GPU_CACHE || this._retiredGpu.size > 0)) {
+      // A slider drag (light, film, substrate): re-upload a copy of the same size in place
+      // (same GPU texture, new texels) instead of allocating one more: a replaced source's
+      // first, else the oldest.
+      const order = [...this._retiredGpu, ...this._reflectanceGpu.keys()];
+      for (const old of order) {
+        const copy = this._reflectanceGpu.get(old);
+        if (!copy || old === t) continue;
+        if (!this._retiredGpu.has(old) && this._reflectanceGpu.size < REFLECTANCE_GPU_CACHE) break;
         if (old.width !== t.width || old.height !== t.height || !sameLayout(copy, p, physical)) continue;
         this._reflectanceGpu.delete(old);
+        this._retiredGpu.delete(old);
         copy.r.image.data = t.data; copy.r.needsUpdate = true;
         if (p) { copy.f.image.data = p.data; copy.f.needsUpdate = true; }
         if (p && copy.f3) { copy.f3.image.data = p.data; copy.f3.needsUpdate = true; }
@@ -714,14 +724,15 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
   }
 
   /**
-   * Throws the ParameterError setScale(i, nm) would throw (with the given global map, default
-   * the current one) without changing anything: lets a scene validate a whole parameter set first.
+   * Throws the ParameterError setScale(i, nm) would throw (with the given global map, tables and
+   * reflectance texture, default the current ones) without changing anything: lets a scene
+   * validate a whole parameter set first.
    */
-  checkScale(i: number, nm: number, map: TextureData | null = this._globalMap, tables?: MicroOpdTables): void {
+  checkScale(i: number, nm: number, map: TextureData | null = this._globalMap, tables?: MicroOpdTables, reflectance?: TextureData): void {
     checkInteger('component', i, 0, this._components.length - 1);
     checkNumber(`components[${i}].scaleNm`, nm, { min: 0, max: MAX_SCALE_NM, minExclusive: true, unit: 'nm' });
     const c = this._components[i];
-    this.checkFits(i, nm, c.useGlobalMap ? map : null, tables ?? c.tables);
+    this.checkFits(i, nm, c.useGlobalMap ? map : null, tables ?? c.tables, reflectance);
   }
 
   /** Waves m of component i, integer in [1, rows of the reflectance texture]. */
@@ -847,6 +858,32 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     this.applyDefines();
   }
 
+  /** The function that gives the reflectance texture for a light (null for a material built with a fixed `reflectance`). */
+  get reflectanceSource(): ReflectanceSource | null { return this._source; }
+
+  /**
+   * Replaces the reflectance source: the function (illuminant name → TextureData) that gives
+   * the texture for a light ('E' on the paper light path), e.g. a physical film's R(Δ, cosθi)
+   * after an index change (setPhysicalFilmIndices). The new texture is re-uploaded into the
+   * GPU textures of the old source's where their size matches: no new GPU allocation, no
+   * recompile. ParameterError, and nothing changes, if the material shows a fixed reflectance
+   * texture, or the new texture's rows are of the other kind (waves or cosθi) or its Δmax does
+   * not hold the material's largest OPD (inside batch(), that check runs at the batch's end).
+   */
+  setReflectanceSource(source: ReflectanceSource): void {
+    if (typeof source !== 'function') throw new ParameterError('reflectanceSource', 'must be a function (illuminant name) => reflectance TextureData');
+    if (this._fixedReflectance) throw new ParameterError('reflectanceSource', 'this material shows a fixed reflectance texture: setReflectanceTexture(null) first');
+    const t = source(this._lightPath === 'exact' ? this._illuminant : 'E');
+    if (!t || !(t.data instanceof Float32Array)) throw new ParameterError('reflectanceSource', 'must return a reflectance TextureData');
+    const rowsAreWaves = t.vAxis.quantity === 'waves';
+    if (rowsAreWaves !== (this._axis === 'paper')) throw new ParameterError('reflectanceSource', `must give rows of ${this._axis === 'paper' ? 'waves m' : 'cosθi'} for this material, got ${t.vAxis.quantity}`);
+    if (rowsAreWaves) this._components.forEach((c, i) => { if (c.waves > t.height) throw new ParameterError('reflectanceSource', `gives ${t.height} rows, component ${i} uses m = ${c.waves}`); });
+    this.checkAllFit(t);
+    for (const old of this._reflectanceGpu.keys()) if (old !== t) this._retiredGpu.add(old);
+    this._source = source;
+    this.uploadLight();
+  }
+
   /** Replaces the intensity (sinc²) texture; ParameterError if the material has no intensity term. */
   setIntensityTexture(t: TextureData): void {
     if (!this._intensity) throw new ParameterError('intensity', 'this material has no intensity texture');
@@ -951,6 +988,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     this._owned.clear();
     for (const g of this._reflectanceGpu.values()) disposeGpu(g);
     this._reflectanceGpu.clear();
+    this._retiredGpu.clear();
     this._reflectance = undefined as unknown as TextureData;
   }
 }

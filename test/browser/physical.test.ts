@@ -203,3 +203,14 @@ test("a renderer whose 3D textures are too small for a physical table's footprin
   assert.ok(r.filterDiff > 0.005, 'the footprint levels above 0 are read');
   assert.ok(r.maxDiff < 6e-7, `3D and 2D layouts differ by ${r.maxDiff}`);
 });
+
+test('a physical film\'s indices changed in place (three drag steps) draw what a new material of those indices draws, in the same GPU textures and program', async () => {
+  const r = await call<{ sameTextures: boolean; newPrograms: number; maxDiff: number; changed: number; maxValue: number; errors: string[] }>(s, 'renderPhysicalFilmIndexInPlace');
+  assert.deepEqual(r.errors, []);
+  console.log(`# in place vs new material: max difference ${r.maxDiff.toExponential(2)}; the index change moved the picture by up to ${r.changed.toFixed(3)} (brightest ${r.maxValue.toFixed(3)})`);
+  assert.ok(r.maxValue > 0.1, 'the sphere is lit');
+  assert.ok(r.changed > 0.15, 'the new indices change the picture');
+  assert.equal(r.sameTextures, true, 'the reflectance textures are re-uploaded in place');
+  assert.equal(r.newPrograms, 0, 'no shader is compiled for an index change');
+  assert.ok(r.maxDiff < 1e-6, `in place and new material differ by ${r.maxDiff}`);
+});

@@ -5,7 +5,8 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import {
   createDielectricMirrorMaterial, createHolographicFoilMaterial, createJewelBeetleMaterial, createMorphoWingMaterial, createOilSlickMaterial,
-  createPhysicalFilmMaterial, createPhysicalMultilayerMaterial, createThinFilmMaterial, StructuralPhysicalMaterial, toDataTexture3D,
+  createPhysicalFilmMaterial, createPhysicalFilmTransmissionMaterial, createPhysicalMultilayerMaterial, createThinFilmMaterial, StructuralPhysicalMaterial, toDataTexture3D,
+  setPhysicalFilmIndices, setPhysicalFilmThickness,
 } from '../../src/three/index.js';
 import { ParameterError } from '../../src/core/index.js';
 import type * as THREE from 'three';
@@ -86,4 +87,63 @@ test("through three.js's physical shading, a physical film reads its 3D footprin
   assert.ok('PREFILTERED_3D' in perLight.defines! && 'STRUCTURE_PER_LIGHT' in perLight.defines!);
   assert.ok(!('PREFILTERED_3D' in shared.defines!) && 'FILTER_OPD' in shared.defines!);
   perLight.dispose(); shared.dispose(); film.dispose();
+});
+
+test('setPhysicalFilmIndices: the texture and tables of the new indices, in the same GPU textures, the micro tables kept for a substrate change', () => {
+  const o = { thicknessMap: null, thicknessMaxNm: 500, illuminant: 'D65' } as const;
+  const m = createPhysicalFilmMaterial({ ...o, nFilm: 1.33, nSubstrate: 1.5 });
+  const gpu = [m.uniforms.uReflectance.value, m.uniforms.uReflectancePrefiltered.value, m.uniforms.uReflectancePrefiltered3D.value];
+  const versions = gpu.map((t: THREE.Texture) => t.version);
+  const defines = JSON.stringify(m.defines);
+  const want = createPhysicalFilmMaterial({ ...o, nFilm: 1.45, nSubstrate: 2.1 });
+  setPhysicalFilmIndices([m], { nFilm: 1.45, nSubstrate: 2.1 });
+  assert.equal(m.reflectanceTexture, want.reflectanceTexture, 'the cached texture of the new film');
+  assert.deepEqual(Array.from(m.uniforms.uOpdFormula0.value.toArray()), [1.45, 1]);
+  assert.equal(m.components[0].tables.opdIn.meta.nFilm, 1.45);
+  gpu.forEach((t: THREE.Texture, i) => {
+    assert.equal([m.uniforms.uReflectance.value, m.uniforms.uReflectancePrefiltered.value, m.uniforms.uReflectancePrefiltered3D.value][i], t, 'the same GPU texture');
+    assert.ok(t.version > versions[i], 'its new texels are uploaded');
+  });
+  assert.deepEqual(m.uniforms.uReflectancePrefiltered3D.value.image.data, want.uniforms.uReflectancePrefiltered3D.value.image.data);
+  assert.equal(JSON.stringify(m.defines), defines, 'no recompile');
+  const tables = m.components[0].tables;
+  setPhysicalFilmIndices([m], { nSubstrate: 1.5 });
+  assert.equal(m.components[0].tables, tables, 'a substrate change keeps the micro tables');
+  assert.equal(m.reflectanceTexture.meta.nFilm, 1.45);
+  // a clone shares the source until its own change
+  const c = m.clone();
+  setPhysicalFilmIndices([c], { nFilm: 1.6 });
+  assert.equal(c.components[0].tables.opdIn.meta.nFilm, 1.6);
+  assert.equal(m.components[0].tables.opdIn.meta.nFilm, 1.45);
+  for (const x of [m, want, c]) x.dispose();
+});
+
+test('setPhysicalFilmIndices keeps the quantity and the thickness a transmission pass was given, and refuses bad input naming it, changing nothing', () => {
+  const t = createPhysicalFilmTransmissionMaterial({ thicknessMap: null, thicknessMaxNm: 500, nFilm: 1.33, opdMaxNm: 2000 });
+  setPhysicalFilmThickness([t], null, 0, 550);
+  setPhysicalFilmIndices([t], { nFilm: 1.4 });
+  assert.equal(t.reflectanceTexture.meta.quantity, 'transmittance');
+  assert.equal(t.components[0].scaleNm, 550);
+  const before = t.reflectanceTexture;
+  refuses(() => setPhysicalFilmIndices([t], { nFilm: 0.9 }), 'nFilm'); // below nOutside 1
+  refuses(() => setPhysicalFilmIndices([t], { nSubstrate: { re: 1.5, im: -1 } }), 'nSubstrate');
+  // opdMaxNm 2000 was given: a 550 nm film of n 2.5 needs Δ up to ~2900 nm
+  refuses(() => setPhysicalFilmIndices([t], { nFilm: 2.5 }), 'nFilm');
+  refuses(() => setPhysicalFilmIndices([createThinFilmMaterial()], { nFilm: 1.4 }), 'materials[0]');
+  refuses(() => setPhysicalFilmIndices([t, createThinFilmMaterial()], { nFilm: 1.5 }), 'materials[1]');
+  assert.equal(t.reflectanceTexture, before, 'nothing changed');
+  assert.equal(t.components[0].tables.opdIn.meta.nFilm, 1.4);
+  t.dispose();
+});
+
+test('setReflectanceSource: a function giving textures of the material\'s row kind, refused otherwise', () => {
+  const m = createPhysicalFilmMaterial({ thicknessMap: null, thicknessMaxNm: 300 });
+  const paper = createThinFilmMaterial();
+  refuses(() => m.setReflectanceSource('film' as never), 'reflectanceSource');
+  refuses(() => m.setReflectanceSource(paper.reflectanceSource!), 'reflectanceSource'); // rows m, not cosθi
+  const fixed = createPhysicalFilmMaterial({ thicknessMap: null, thicknessMaxNm: 300 });
+  fixed.lightPath = 'paper';
+  fixed.setReflectanceTexture(fixed.reflectanceTexture);
+  refuses(() => fixed.setReflectanceSource(m.reflectanceSource!), 'reflectanceSource');
+  for (const x of [m, paper, fixed]) x.dispose();
 });

@@ -12,7 +12,7 @@ import { SCENES, SCENE_NAMES, placeCamera, type SceneName, type SceneParams, typ
 import { createCompactDiscMaterial, createThinFilmMaterial } from '../../three/index.js';
 import type { StructuralColorMaterial } from '../../three/index.js';
 import type { ColourMode, ShadingMode, LightPath } from '../../core/index.js';
-import { createPhysicalFilmMaterial, createPhysicalFilmTransmissionMaterial, createPhysicalMultilayerMaterial } from '../../three/index.js';
+import { createPhysicalFilmMaterial, createPhysicalFilmTransmissionMaterial, createPhysicalMultilayerMaterial, setPhysicalFilmIndices } from '../../three/index.js';
 import type { ComplexIndex, MultilayerStack } from '../../core/index.js';
 
 export type { RenderRequest, RenderResult } from './protocol.js';
@@ -292,6 +292,68 @@ export function renderPhysicalTableLayouts(max3DSize: number): { as3D: boolean[]
   }
   checkGlError(c);
   return { as3D: as3D.slice(0, 2), maxDiff, maxValue, filterDiff, errors: [...c.errors] };
+}
+
+/**
+ * A physical film's indices changed in place (setPhysicalFilmIndices, three steps as in a
+ * drag) against a new material of the final indices, on a lit sphere (float read-back, 64²,
+ * the page's renderer): whether the GPU textures and the shader program stayed the same, the
+ * largest difference to the new material's picture, and how much the change moved the picture.
+ */
+export function renderPhysicalFilmIndexInPlace(): { sameTextures: boolean; newPrograms: number; maxDiff: number; changed: number; maxValue: number; errors: string[] } {
+  const c = context();
+  const r = c.renderer;
+  const scene = new THREE.Scene();
+  const geo = new THREE.SphereGeometry(1, 48, 24);
+  const mesh = new THREE.Mesh(geo);
+  const sun = new THREE.DirectionalLight(0xffffff, 2);
+  sun.position.set(1, 2, 3);
+  const lamp = new THREE.PointLight(0xffffff, 8, 0, 2);
+  lamp.position.set(-2, 1, 2);
+  scene.add(mesh, sun, lamp);
+  const cam = new THREE.PerspectiveCamera(35, 1, 0.1, 20);
+  cam.position.set(0, 0, 4);
+  cam.lookAt(0, 0, 0);
+  const rt = new THREE.WebGLRenderTarget(64, 64, { type: THREE.FloatType, format: THREE.RGBAFormat });
+  const draw = (m: THREE.Material): Float32Array => {
+    mesh.material = m;
+    const tm = r.toneMapping;
+    r.toneMapping = THREE.NoToneMapping;
+    r.setRenderTarget(rt);
+    r.render(scene, cam);
+    const px = new Float32Array(64 * 64 * 4);
+    r.readRenderTargetPixels(rt, 0, 0, 64, 64, px);
+    r.setRenderTarget(null);
+    r.toneMapping = tm;
+    return px;
+  };
+  const film = (nFilm: number, nSubstrate: number) => createPhysicalFilmMaterial({ nFilm, nSubstrate, thicknessMap: null, thicknessMaxNm: 600, mirrorLights: false, unclipped: true, envMap: null, illuminant: 'D65', opdMaxNm: 5000 });
+  const m = film(1.33, 1.5), fresh = film(1.5, 2);
+  try {
+    const before = draw(m);
+    const textures = () => [m.uniforms.uReflectance.value, m.uniforms.uReflectancePrefiltered.value, m.uniforms.uReflectancePrefiltered3D.value, m.uniforms.uOpd0.value];
+    const texturesBefore = textures();
+    const programs = r.info.programs?.length ?? 0;
+    for (const [nFilm, nSubstrate] of [[1.4, 1.5], [1.45, 1.8], [1.5, 2]] as const) {
+      setPhysicalFilmIndices([m], { nFilm, nSubstrate });
+      draw(m);
+    }
+    const after = draw(m);
+    const newPrograms = (r.info.programs?.length ?? 0) - programs;
+    const sameTextures = textures().slice(0, 3).every((t, i) => t === texturesBefore[i]);
+    const want = draw(fresh);
+    let maxDiff = 0, changed = 0, maxValue = 0;
+    for (let i = 0; i < want.length; i++) {
+      if (i % 4 === 3) continue;
+      maxDiff = Math.max(maxDiff, Math.abs(after[i] - want[i]));
+      changed = Math.max(changed, Math.abs(after[i] - before[i]));
+      maxValue = Math.max(maxValue, want[i]);
+    }
+    checkGlError(c);
+    return { sameTextures, newPrograms, maxDiff, changed, maxValue, errors: [...c.errors] };
+  } finally {
+    m.dispose(); fresh.dispose(); geo.dispose(); rt.dispose();
+  }
 }
 
 export interface GratingPatchCase {

@@ -5,14 +5,15 @@
  * the frame before it (the first step is compared with an unchanged frame); the change's own
  * time (before the draw) is reported too, as it does not depend on the rasteriser's load.
  * Cases: the blackbody temperature on the exact light path (R(Δ, m) rebuilt per step), the
- * film index and the substrate index of a physical film (R(Δ, cosθi) rebuilt, new material),
+ * film index and the substrate index of a physical film (R(Δ, cosθi) and its footprint levels
+ * rebuilt and re-uploaded in place, setPhysicalFilmIndices),
  * one layer's thickness of a physical multilayer (R(s, cosθi) rebuilt, new material).
  */
 import * as THREE from 'three';
 import { checkInteger, type MultilayerStack } from '../../core/index.js';
 import { clientBenchScene } from './client-bench.js';
 import { renderContext, frameSync } from './harness.js';
-import { createPhysicalFilmMaterial, createPhysicalMultilayerMaterial } from '../../three/index.js';
+import { createPhysicalFilmMaterial, createPhysicalMultilayerMaterial, setPhysicalFilmIndices, type PhysicalFilmIndices } from '../../three/index.js';
 import { thicknessMapData } from '../scenes/index.js';
 import type { StructuralColorMaterial } from '../../three/index.js';
 import { createThinFilmMaterial } from '../../three/index.js';
@@ -31,6 +32,9 @@ export interface SliderBenchResult {
   change_max_ms: number;
   /** Median frame without a change (same material, before the drag), ms. */
   still_median_ms: number;
+  /** Every step's frame and change, ms, in drag order (the first steps run before V8 has optimised the table builders). */
+  frame_ms: number[];
+  change_ms: number[];
 }
 
 interface SliderCase {
@@ -62,14 +66,16 @@ export async function runSliderBench(options: { size?: number; steps?: number } 
   // release the shared shader program, and the new material would compile it again
   let retired: THREE.Material | null = null;
   const swap = (m: THREE.Material, next: THREE.Material) => { if (next !== m) retired = m; return next; };
+  // a film's index change in place (the viewer's way): same material, same GPU textures
+  const inPlace = (m: THREE.Material, indices: PhysicalFilmIndices) => { setPhysicalFilmIndices([m as StructuralColorMaterial], indices); return m; };
   const cases: SliderCase[] = [
     {
       name: 'blackbody temperature, film exact light',
       start: () => { const m = createThinFilmMaterial({ thicknessMap: map, envMap: ctx.envMap, illuminant: 'blackbody:2000' }); m.lightPath = 'exact'; return m; },
       step: (m, i) => { (m as StructuralColorMaterial).illuminant = `blackbody:${2000 + 137 * (i + 1)}`; return m; },
     },
-    { name: 'n_film, physical film on 1.5', start: () => physical(1.33, 1.5), step: (m, i) => swap(m, physical(1.33 + 0.013 * (i + 1), 1.5)) },
-    { name: 'n_substrate, physical film 1.33', start: () => physical(1.33, 1.5), step: (m, i) => swap(m, physical(1.33, 1.5 + 0.07 * (i + 1))) },
+    { name: 'n_film, physical film on 1.5', start: () => physical(1.33, 1.5), step: (m, i) => inPlace(m, { nFilm: 1.33 + 0.013 * (i + 1) }) },
+    { name: 'n_substrate, physical film 1.33', start: () => physical(1.33, 1.5), step: (m, i) => inPlace(m, { nSubstrate: 1.5 + 0.07 * (i + 1) }) },
     {
       name: 'layer thickness, physical multilayer',
       start: () => createPhysicalMultilayerMaterial({ stack: BEETLE, envMap: ctx.envMap, illuminant: 'D65' }),
@@ -105,7 +111,7 @@ export async function runSliderBench(options: { size?: number; steps?: number } 
       }
       m.dispose();
       results.push({ case: c.name, size, steps, median_ms: Math.round(median(times) * 10) / 10, max_ms: Math.round(Math.max(...times) * 10) / 10, max_ratio_to_previous: Math.round(maxRatio * 1000) / 1000,
-        change_median_ms: Math.round(median(changes) * 10) / 10, change_max_ms: Math.round(Math.max(...changes) * 10) / 10, still_median_ms: Math.round(median(still) * 10) / 10 });
+        frame_ms: times.map((t) => Math.round(t * 10) / 10), change_ms: changes.map((t) => Math.round(t * 10) / 10), change_median_ms: Math.round(median(changes) * 10) / 10, change_max_ms: Math.round(Math.max(...changes) * 10) / 10, still_median_ms: Math.round(median(still) * 10) / 10 });
     }
   } finally {
     mesh.material = keep;

@@ -6,7 +6,7 @@
 import * as THREE from 'three';
 import type { RenderContext } from '../../three/index.js';
 import { createThinFilmMaterial, filmScaleNm, setFilmIndex } from '../../three/index.js';
-import { createPhysicalFilmMaterial, createPhysicalFilmTransmissionMaterial, physicalThicknessMap } from '../../three/index.js';
+import { createPhysicalFilmMaterial, createPhysicalFilmTransmissionMaterial, physicalThicknessMap, setPhysicalFilmIndices } from '../../three/index.js';
 import type { StructuralColorMaterial } from '../../three/index.js';
 import { buildThinFilmOpdTables, LIVING_FILM_MAX_NM, ParameterError, type TextureData } from '../../core/index.js';
 import { LivingFilmSimulation } from '../../three/index.js';
@@ -111,7 +111,8 @@ function createBubbleScene(ctx: RenderContext, name: SceneName, geometry: THREE.
       material.batch(() => {
         if (p.nFilm !== undefined && p.nFilm !== params.nFilm) {
           setFilmIndex(material, p.nFilm);
-          if (physical) { self.materials.splice(self.materials.indexOf(physical.refl), 2); scene.remove(physical.tint); physical.refl.dispose(); physical.trans.dispose(); physical = null; }
+          // in place: the film textures are rebuilt into the same GPU textures, no recompile
+          if (physical) setPhysicalFilmIndices([physical.refl, physical.trans], { nFilm: p.nFilm });
         }
         Object.assign(params, p);
         if (p.thicknessMap !== undefined || material.globalMap?.meta.gpu) material.globalMap = thicknessMapData(params.thicknessMap);

@@ -117,6 +117,31 @@ export function prefilterLevelCount(opdMaxNm: number, firstFootprintNm: number):
   return levels;
 }
 
+/** out[4i + c] = I at texel a/4 + i + f (linear between texels; RGBA), for i in [0, count), from out index o0. */
+function interpolateRun(out: Float64Array, o0: number, I: Float32Array, a: number, count: number, f: number): void {
+  for (let o = o0, end = o0 + count * 4; o < end; o += 4, a += 4) {
+    out[o] = I[a] + (I[a + 4] - I[a]) * f;
+    out[o + 1] = I[a + 1] + (I[a + 5] - I[a + 1]) * f;
+    out[o + 2] = I[a + 2] + (I[a + 6] - I[a + 2]) * f;
+    out[o + 3] = I[a + 3] + (I[a + 7] - I[a + 3]) * f;
+  }
+}
+
+/**
+ * The box means of one level's texels d in [d0, d1) (RGBA) whose lower end i − half ≥ 0:
+ * out[d] = (upper[u] − I(i − kL + fL)) · inv, u stepping from u0 with d, the lower texel b from
+ * row + (u0/4 − kL)·4, where the texel of d0 is i = u0/4 and kL = ceil(half).
+ */
+function boxMeans(out: Float32Array, upper: Float64Array, I: Float32Array, d0: number, d1: number, u0: number, row: number, fL: number, inv: number): void {
+  // i0 = u0 / 4 ≥ kL at the first texel; its lower texel is i0 − kL (the caller's mirrorEnd = kL)
+  for (let d = d0, u = u0, b = row; d < d1; d += 4, u += 4, b += 4) {
+    out[d] = (upper[u] - (I[b] + (I[b + 4] - I[b]) * fL)) * inv;
+    out[d + 1] = (upper[u + 1] - (I[b + 1] + (I[b + 5] - I[b + 1]) * fL)) * inv;
+    out[d + 2] = (upper[u + 2] - (I[b + 2] + (I[b + 6] - I[b + 2]) * fL)) * inv;
+    out[d + 3] = (upper[u + 3] - (I[b + 3] + (I[b + 7] - I[b + 3]) * fL)) * inv;
+  }
+}
+
 /**
  * The box-filtered reflectance at footprint levels, for a one-fetch filtered lookup. Row j of
  * the source becomes `levels` rows j·levels + l: l = 0 is R itself, l ≥ 1 the box mean
@@ -138,34 +163,43 @@ export function buildPrefilteredReflectanceTexture(reflectance: TextureData, fir
   const stepNm = (reflectance.uAxis.max - reflectance.uAxis.min) / (n - 1);
   const src = reflectance.data, I = integral.data;
   const data = new Float32Array(n * h * levels * 4);
+  // I(Δ + w/2) of one level's row, in double: the box mean is a difference of two values near
+  // ∫R up to Δmax, which float32 would round before the subtraction
+  const upper = new Float64Array(n * 4);
   for (let j = 0; j < h; j++) {
     const w1 = firstFootprintNm[j];
     if (!(w1 > 0)) throw new ParameterError('firstFootprintNm', `must be positive widths in nm, got ${w1}`);
     data.set(src.subarray(j * n * 4, (j + 1) * n * 4), j * levels * n * 4);
-    const row = j * n * 4;
+    const row = j * n * 4, last = row + (n - 1) * 4;
     for (let l = 1; l < levels; l++) {
       const wNm = prefilterLevelWidthNm(w1, l), half = (0.5 * wNm) / stepNm, inv = 1 / wNm;
       const o = (j * levels + l) * n * 4;
       // I at i ± half texels, linear between texels, held beyond the last, odd below 0. The
       // fractions are the same for every texel of a level: i + half lies kH texels past i at
       // fraction fH; i − half ≥ 0 lies kL texels before i at fraction fL; i − half < 0 mirrors
-      // to half − i, kH − i texels from 0 at fraction fH.
+      // to half − i, kH − i texels from 0 at fraction fH. Each span of i is a loop without
+      // branches.
       const kH = Math.floor(half), kL = Math.ceil(half), fH = half - kH, fL = kL - half;
-      for (let i = 0; i < n; i++) {
-        const hiInside = i + kH <= n - 2;
-        const a = row + (hiInside ? i + kH : n - 2) * 4, fh = hiInside ? fH : 1;
-        let b: number, fl: number, sign: number;
-        if (i >= kL) { b = row + (i - kL) * 4; fl = fL; sign = 1; } else {
-          const m = kH - i;
-          b = row + Math.min(m, n - 2) * 4; fl = m <= n - 2 ? fH : 1; sign = -1;
-        }
-        const d = o + i * 4;
-        for (let c = 0; c < 4; c++) {
-          const iHi = I[a + c] + (I[a + 4 + c] - I[a + c]) * fh;
-          const iLo = sign * (I[b + c] + (I[b + 4 + c] - I[b + c]) * fl);
-          data[d + c] = (iHi - iLo) * inv;
+      // I(i + half): between texels while i + kH ≤ n − 2, then held at I(n − 1)
+      const upperEnd = Math.max(0, Math.min(n, n - 1 - kH));
+      interpolateRun(upper, 0, I, row + kH * 4, upperEnd, fH);
+      for (let i = upperEnd * 4; i < n * 4; i += 4) { upper[i] = I[last]; upper[i + 1] = I[last + 1]; upper[i + 2] = I[last + 2]; upper[i + 3] = I[last + 3]; }
+      // minus I(i − half): mirrored (I odd) for i < kL, held where half − i reaches the last texel
+      const mirrorEnd = Math.min(n, kL);
+      for (let i = 0; i < mirrorEnd; i++) {
+        const m = kH - i, d = o + i * 4, u = i * 4;
+        if (m <= n - 2) {
+          const b = row + m * 4;
+          data[d] = (upper[u] + I[b] + (I[b + 4] - I[b]) * fH) * inv;
+          data[d + 1] = (upper[u + 1] + I[b + 1] + (I[b + 5] - I[b + 1]) * fH) * inv;
+          data[d + 2] = (upper[u + 2] + I[b + 2] + (I[b + 6] - I[b + 2]) * fH) * inv;
+          data[d + 3] = (upper[u + 3] + I[b + 3] + (I[b + 7] - I[b + 3]) * fH) * inv;
+        } else {
+          data[d] = (upper[u] + I[last]) * inv; data[d + 1] = (upper[u + 1] + I[last + 1]) * inv;
+          data[d + 2] = (upper[u + 2] + I[last + 2]) * inv; data[d + 3] = (upper[u + 3] + I[last + 3]) * inv;
         }
       }
+      if (mirrorEnd < n) boxMeans(data, upper, I, o + mirrorEnd * 4, o + n * 4, mirrorEnd * 4, row, fL, inv);
     }
   }
   return {

@@ -64,12 +64,25 @@ export function sampleBilinear(tex: TextureData, x: number, y: number): [number,
 /**
  * A fingerprint of a texture's texels, size and the meta values named (a number; equal inputs
  * give equal numbers): lets a builder recognise its own output unchanged later, after edits in
- * place would have changed it. Not a cryptographic hash: it only has to see honest edits.
+ * place would have changed it. Not a cryptographic hash: two FNV-1a-style lanes over the
+ * texels' float32 bit patterns (each step is a bijection of the lane's state, so changing any
+ * one texel always changes the result). One pass, about 1 ns per value.
  */
 export function textureFingerprint(t: TextureData, metaKeys: readonly string[] = []): number {
-  let h = t.width * 31 + t.height;
   const d = t.data;
-  for (let k = 0; k < d.length; k++) h = (h * 1.0000001 + d[k] * ((k % 13) + 1)) % 1e15;
-  metaKeys.forEach((key, i) => { h += Number(t.meta[key]) * (7 + 4 * i); });
-  return h;
+  const bits = new Uint32Array(d.buffer, d.byteOffset, d.length);
+  let a = (0x811c9dc5 ^ t.width) | 0, b = (0x9747b28c ^ t.height) | 0;
+  for (let k = 0; k < bits.length; k++) {
+    const v = bits[k];
+    a = Math.imul(a ^ v, 16777619);
+    b = Math.imul(b ^ v, 0x5bd1e995) ^ k;
+  }
+  const meta = new Float64Array(1), metaBits = new Uint32Array(meta.buffer);
+  for (const key of metaKeys) {
+    meta[0] = Number(t.meta[key]);
+    a = Math.imul(a ^ metaBits[0], 16777619); a = Math.imul(a ^ metaBits[1], 16777619);
+    b = Math.imul(b ^ metaBits[0], 0x5bd1e995); b = Math.imul(b ^ metaBits[1], 0x5bd1e995);
+  }
+  // 32 + 21 bits: an exact integer in a double
+  return (a >>> 0) * 2097152 + (b >>> 11);
 }
