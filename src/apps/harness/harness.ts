@@ -226,6 +226,41 @@ export function renderPatch(cases: PatchCase[]): { rgb: number[][]; errors: stri
 }
 
 /**
+ * A unit sphere (with tangents) under a directional and a point light, seen from 4 units, drawn
+ * into a 64² float target without tone mapping: draw(renderer, material) → RGBA floats.
+ */
+function litSphere(): { draw(r: THREE.WebGLRenderer, m: THREE.Material): Float32Array; dispose(): void } {
+  const scene = new THREE.Scene();
+  const geo = new THREE.SphereGeometry(1, 48, 24);
+  geo.computeTangents();
+  const mesh = new THREE.Mesh(geo);
+  const sun = new THREE.DirectionalLight(0xffffff, 2);
+  sun.position.set(1, 2, 3);
+  const lamp = new THREE.PointLight(0xffffff, 8, 0, 2);
+  lamp.position.set(-2, 1, 2);
+  scene.add(mesh, sun, lamp);
+  const cam = new THREE.PerspectiveCamera(35, 1, 0.1, 20);
+  cam.position.set(0, 0, 4);
+  cam.lookAt(0, 0, 0);
+  const rt = new THREE.WebGLRenderTarget(64, 64, { type: THREE.FloatType, format: THREE.RGBAFormat });
+  return {
+    draw(r, m) {
+      mesh.material = m;
+      const tm = r.toneMapping;
+      r.toneMapping = THREE.NoToneMapping;
+      r.setRenderTarget(rt);
+      r.render(scene, cam);
+      const px = new Float32Array(64 * 64 * 4);
+      r.readRenderTargetPixels(rt, 0, 0, 64, 64, px);
+      r.setRenderTarget(null);
+      r.toneMapping = tm;
+      return px;
+    },
+    dispose() { geo.dispose(); rt.dispose(); },
+  };
+}
+
+/**
  * A physical film (oil 1.5 on water, 600 nm, per-light OPD, the footprint filter on, so the
  * footprint level varies over the sphere) on a sphere under a directional and a point light,
  * rendered 64² into float targets (no tone mapping) by two renderers: the page's own, and a new
@@ -244,19 +279,7 @@ export function renderPhysicalTableLayouts(max3DSize: number): { as3D: boolean[]
   const gl = limited.getContext() as WebGL2RenderingContext;
   const getParameter = gl.getParameter.bind(gl);
   gl.getParameter = (p: number) => (p === gl.MAX_3D_TEXTURE_SIZE ? max3DSize : getParameter(p));
-  const scene = new THREE.Scene();
-  const geo = new THREE.SphereGeometry(1, 48, 24);
-  geo.computeTangents();
-  const mesh = new THREE.Mesh(geo);
-  scene.add(mesh);
-  const sun = new THREE.DirectionalLight(0xffffff, 2);
-  sun.position.set(1, 2, 3);
-  const lamp = new THREE.PointLight(0xffffff, 8, 0, 2);
-  lamp.position.set(-2, 1, 2);
-  scene.add(sun, lamp);
-  const cam = new THREE.PerspectiveCamera(35, 1, 0.1, 20);
-  cam.position.set(0, 0, 4);
-  cam.lookAt(0, 0, 0);
+  const sphere = litSphere();
   const images: Float32Array[] = [], as3D: boolean[] = [], mats: StructuralColorMaterial[] = [];
   try {
     for (const [r, filterOpd] of [[c.renderer, true], [limited, true], [c.renderer, false]] as const) {
@@ -264,23 +287,12 @@ export function renderPhysicalTableLayouts(max3DSize: number): { as3D: boolean[]
       m.setScale(0, 600);
       m.filterOpd = filterOpd;
       mats.push(m);
-      mesh.material = m;
-      const rt = new THREE.WebGLRenderTarget(64, 64, { type: THREE.FloatType, format: THREE.RGBAFormat });
-      const tm = r.toneMapping;
-      r.toneMapping = THREE.NoToneMapping;
-      r.setRenderTarget(rt);
-      r.render(scene, cam);
-      const px = new Float32Array(64 * 64 * 4);
-      r.readRenderTargetPixels(rt, 0, 0, 64, 64, px);
-      r.setRenderTarget(null);
-      r.toneMapping = tm;
-      rt.dispose();
-      images.push(px);
+      images.push(sphere.draw(r, m));
       as3D.push(m.defines.PREFILTERED_3D !== undefined && (m.uniforms.uReflectancePrefiltered3D.value as THREE.Data3DTexture | null)?.isData3DTexture === true);
     }
   } finally {
     for (const m of mats) m.dispose();
-    geo.dispose();
+    sphere.dispose();
     limited.dispose();
   }
   let maxDiff = 0, maxValue = 0, filterDiff = 0;
@@ -303,30 +315,8 @@ export function renderPhysicalTableLayouts(max3DSize: number): { as3D: boolean[]
 export function renderPhysicalFilmIndexInPlace(): { sameTextures: boolean; newPrograms: number; maxDiff: number; changed: number; maxValue: number; errors: string[] } {
   const c = context();
   const r = c.renderer;
-  const scene = new THREE.Scene();
-  const geo = new THREE.SphereGeometry(1, 48, 24);
-  const mesh = new THREE.Mesh(geo);
-  const sun = new THREE.DirectionalLight(0xffffff, 2);
-  sun.position.set(1, 2, 3);
-  const lamp = new THREE.PointLight(0xffffff, 8, 0, 2);
-  lamp.position.set(-2, 1, 2);
-  scene.add(mesh, sun, lamp);
-  const cam = new THREE.PerspectiveCamera(35, 1, 0.1, 20);
-  cam.position.set(0, 0, 4);
-  cam.lookAt(0, 0, 0);
-  const rt = new THREE.WebGLRenderTarget(64, 64, { type: THREE.FloatType, format: THREE.RGBAFormat });
-  const draw = (m: THREE.Material): Float32Array => {
-    mesh.material = m;
-    const tm = r.toneMapping;
-    r.toneMapping = THREE.NoToneMapping;
-    r.setRenderTarget(rt);
-    r.render(scene, cam);
-    const px = new Float32Array(64 * 64 * 4);
-    r.readRenderTargetPixels(rt, 0, 0, 64, 64, px);
-    r.setRenderTarget(null);
-    r.toneMapping = tm;
-    return px;
-  };
+  const sphere = litSphere();
+  const draw = (m: THREE.Material) => sphere.draw(r, m);
   const film = (nFilm: number, nSubstrate: number) => createPhysicalFilmMaterial({ nFilm, nSubstrate, thicknessMap: null, thicknessMaxNm: 600, mirrorLights: false, unclipped: true, envMap: null, illuminant: 'D65', opdMaxNm: 5000 });
   const m = film(1.33, 1.5), fresh = film(1.5, 2);
   try {
@@ -352,7 +342,7 @@ export function renderPhysicalFilmIndexInPlace(): { sameTextures: boolean; newPr
     checkGlError(c);
     return { sameTextures, newPrograms, maxDiff, changed, maxValue, errors: [...c.errors] };
   } finally {
-    m.dispose(); fresh.dispose(); geo.dispose(); rt.dispose();
+    m.dispose(); fresh.dispose(); sphere.dispose();
   }
 }
 
