@@ -24,7 +24,7 @@ export {
 export { createThinFilmMaterial, setFilmIndex, filmScaleNm, createCompactDiscMaterial, type FilmOptions, type DiscOptions } from './structures.js';
 export {
   createPhysicalFilmMaterial, createPhysicalFilmTransmissionMaterial, setPhysicalFilmThickness, setPhysicalFilmIndices, physicalThicknessMap,
-  createPhysicalMultilayerMaterial, MULTILAYER_SCALE_MAX,
+  createPhysicalMultilayerMaterial, setPhysicalMultilayerStack, MULTILAYER_SCALE_MAX,
   type PhysicalFilmOptions, type PhysicalFilmIndices, type PhysicalMultilayerOptions,
 } from './physical-structures.js';
 

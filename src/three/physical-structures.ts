@@ -272,11 +272,42 @@ export function createPhysicalMultilayerMaterial(o: PhysicalMultilayerOptions): 
   checkStack(o.stack, 'stack.'); // validates the stack before a material exists (its table is built for the chosen light only)
   return new StructuralColorMaterial({
     components: [{ tables: buildConstantOpdTables(0.5, 0.5), scaleNm: s, axis: 'tangent', waves: 1, useGlobalMap: false }],
-    reflectanceSource: (illuminant) => physicalMultilayerTexture(o.stack, illuminant),
+    reflectanceSource: multilayerSource(o.stack),
     amplitudes: 'physical',
     lightPath: o.lightPath ?? 'exact',
     illuminant: o.illuminant ?? 'D65',
     shading: o.shading, envMap: o.envMap, envIntensity: o.envIntensity, strength: o.strength, shininess: o.shininess,
     opacity: o.opacity, transparent: o.transparent, side: o.side, mirrorLights: o.mirrorLights, unclipped: o.unclipped,
   });
+}
+
+/** The reflectance sources of physical multilayer materials (a material's clone() and copy() share its source). */
+const multilayerSources = new WeakSet<ReflectanceSource>();
+
+function multilayerSource(stack: MultilayerStack): ReflectanceSource {
+  const source: ReflectanceSource = (illuminant) => physicalMultilayerTexture(stack, illuminant);
+  multilayerSources.add(source);
+  return source;
+}
+
+/**
+ * Changes a physical multilayer's stack in place (a layer's thickness or index, the repeat
+ * count, the substrate), on materials from createPhysicalMultilayerMaterial (the presets built
+ * on it included) or their clones: the table R(s, cosθi) for the material's light (~30 ms, a
+ * dispersive stack ~0.5 s) is rebuilt and re-uploaded into the same GPU texture. No new
+ * material, no recompile: what a slider drag needs. The stack is validated first (ParameterError
+ * naming stack.…, and no material changes). The thickness scale s stays the material's.
+ */
+export function setPhysicalMultilayerStack(materials: StructuralColorMaterial[], stack: MultilayerStack): void {
+  if (!Array.isArray(materials)) throw new ParameterError('materials', 'must be an array of physical multilayer materials');
+  if (!stack || typeof stack !== 'object') throw new ParameterError('stack', 'must be a multilayer stack {layers: [{n, thicknessNm}, …], repeat, nSubstrate, nOutside}');
+  if (!Array.isArray(stack.layers)) throw new ParameterError('stack.layers', `must be an array of layers {n, thicknessNm}, got ${String(stack.layers)}`);
+  checkStack(stack, 'stack.');
+  materials.forEach((m, i) => {
+    if (!(m instanceof StructuralColorMaterial && m.reflectanceSource && multilayerSources.has(m.reflectanceSource))) {
+      throw new ParameterError(`materials[${i}]`, 'must be a physical multilayer material (createPhysicalMultilayerMaterial or a clone of one)');
+    }
+  });
+  const source = multilayerSource(stack);
+  for (const m of materials) m.setReflectanceSource(source);
 }

@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import {
   createDielectricMirrorMaterial, createHolographicFoilMaterial, createJewelBeetleMaterial, createMorphoWingMaterial, createOilSlickMaterial,
   createPhysicalFilmMaterial, createPhysicalFilmTransmissionMaterial, createPhysicalMultilayerMaterial, createThinFilmMaterial, StructuralPhysicalMaterial, toDataTexture3D,
-  setPhysicalFilmIndices, setPhysicalFilmThickness,
+  setPhysicalFilmIndices, setPhysicalFilmThickness, setPhysicalMultilayerStack,
 } from '../../src/three/index.js';
 import { ParameterError } from '../../src/core/index.js';
 import type * as THREE from 'three';
@@ -146,4 +146,22 @@ test('setReflectanceSource: a function giving textures of the material\'s row ki
   fixed.setReflectanceTexture(fixed.reflectanceTexture);
   refuses(() => fixed.setReflectanceSource(m.reflectanceSource!), 'reflectanceSource');
   for (const x of [m, paper, fixed]) x.dispose();
+});
+
+test('setPhysicalMultilayerStack: the new stack\'s table in the same GPU texture, the scale kept; a bad stack or another material refused naming it, changing nothing', () => {
+  const stack = { nOutside: 1, layers: [{ n: 1.55, thicknessNm: 90 }, { n: 1.68, thicknessNm: 78 }], repeat: 6, nSubstrate: 1.55 };
+  const m = createPhysicalMultilayerMaterial({ stack, thicknessScale: 1.2, illuminant: 'D65' });
+  const gpu = m.uniforms.uReflectance.value as THREE.Texture, version = gpu.version;
+  const next = { ...stack, layers: [{ n: 1.55, thicknessNm: 100 }, stack.layers[1]] };
+  const want = createPhysicalMultilayerMaterial({ stack: next, illuminant: 'D65' });
+  setPhysicalMultilayerStack([m], next);
+  assert.equal(m.reflectanceTexture, want.reflectanceTexture);
+  assert.equal(m.uniforms.uReflectance.value, gpu, 'the same GPU texture');
+  assert.ok(gpu.version > version, 'its new texels are uploaded');
+  assert.equal(m.components[0].scaleNm, 1.2);
+  const before = m.reflectanceTexture;
+  refuses(() => setPhysicalMultilayerStack([m], { ...stack, layers: [{ n: 1.55, thicknessNm: -1 }] }), 'stack.layers[0].thicknessNm');
+  refuses(() => setPhysicalMultilayerStack([m, createPhysicalFilmMaterial()], stack), 'materials[1]');
+  assert.equal(m.reflectanceTexture, before, 'nothing changed');
+  m.dispose(); want.dispose();
 });

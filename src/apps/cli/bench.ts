@@ -102,7 +102,7 @@ export function registerBench(program: Command): void {
       if (sliders.length) {
         process.stdout.write(`live sliders (client scene ${sizes[0]}², one step per frame): case   steps   frame median ms   max ms   max × previous   change median / max ms   still frame ms\n`);
         for (const r of sliders) process.stdout.write(`${r.case.padEnd(42)} ${String(r.steps).padStart(5)} ${r.median_ms.toFixed(1).padStart(10)} ${r.max_ms.toFixed(1).padStart(9)} ${r.max_ratio_to_previous.toFixed(2).padStart(9)} ${`${r.change_median_ms.toFixed(1)} / ${r.change_max_ms.toFixed(1)}`.padStart(16)} ${r.still_median_ms.toFixed(1).padStart(10)}\n`);
-        process.stdout.write('(a frame = the change (texture rebuild and upload; the multilayer: a new material) + the draw; every step in --json)\n\n');
+        process.stdout.write('(a frame = the change (texture rebuild, in place) + its upload and the draw; every step in --json)\n\n');
       }
       if (rows.length) process.stdout.write('soap bubble: mode                   size   median ms   × three-physical\n');
       for (const r of rows) process.stdout.write(`${r.mode.padEnd(36)} ${String(r.size).padStart(5)} ${r.median_ms.toFixed(2).padStart(11)} ${r.ratio_to_three_physical.toFixed(2).padStart(18)}\n`);

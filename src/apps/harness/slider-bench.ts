@@ -1,19 +1,20 @@
 /**
  * Live-slider benchmark: a scripted drag of one parameter, one step per frame, on the client
- * bench's torus knot (client-bench.ts). Each frame's time includes the change (texture rebuild,
- * upload, new material) and the draw; the figure of merit is the largest ratio of a frame to
+ * bench's torus knot (client-bench.ts). Each frame's time includes the change (texture rebuild
+ * and upload, in place: the same material) and the draw; the figure of merit is the largest ratio of a frame to
  * the frame before it (the first step is compared with an unchanged frame); the change's own
  * time (before the draw) is reported too, as it does not depend on the rasteriser's load.
  * Cases: the blackbody temperature on the exact light path (R(Δ, m) rebuilt per step), the
  * film index and the substrate index of a physical film (R(Δ, cosθi) and its footprint levels
  * rebuilt and re-uploaded in place, setPhysicalFilmIndices),
- * one layer's thickness of a physical multilayer (R(s, cosθi) rebuilt, new material).
+ * one layer's thickness of a physical multilayer (R(s, cosθi) rebuilt and re-uploaded in place,
+ * setPhysicalMultilayerStack).
  */
 import * as THREE from 'three';
 import { checkInteger, type MultilayerStack } from '../../core/index.js';
 import { clientBenchScene } from './client-bench.js';
 import { renderContext, frameSync } from './harness.js';
-import { createPhysicalFilmMaterial, createPhysicalMultilayerMaterial, setPhysicalFilmIndices, type PhysicalFilmIndices } from '../../three/index.js';
+import { createPhysicalFilmMaterial, createPhysicalMultilayerMaterial, setPhysicalFilmIndices, setPhysicalMultilayerStack, type PhysicalFilmIndices } from '../../three/index.js';
 import { thicknessMapData } from '../scenes/index.js';
 import type { StructuralColorMaterial } from '../../three/index.js';
 import { createThinFilmMaterial } from '../../three/index.js';
@@ -27,7 +28,7 @@ export interface SliderBenchResult {
   max_ms: number;
   /** Largest frame time / previous frame time over the drag. */
   max_ratio_to_previous: number;
-  /** Median and largest time of the change itself (rebuild, upload, new material), before the draw, ms. */
+  /** Median and largest time of the change itself (the rebuild, before the draw; the upload is in the draw), ms. */
   change_median_ms: number;
   change_max_ms: number;
   /** Median frame without a change (same material, before the drag), ms. */
@@ -41,8 +42,8 @@ interface SliderCase {
   name: string;
   /** The material before the drag. */
   start(): THREE.Material;
-  /** Applies step i (0 … steps − 1); returns the material to draw (the same or a new one). */
-  step(m: THREE.Material, i: number): THREE.Material;
+  /** Applies step i (0 … steps − 1) to the material, in place. */
+  step(m: THREE.Material, i: number): void;
 }
 
 function median(a: number[]): number {
@@ -62,24 +63,20 @@ export async function runSliderBench(options: { size?: number; steps?: number } 
   const { scene, camera, mesh } = clientBenchScene(ctx);
   const map = thicknessMapData('drainage');
   const physical = (nFilm: number, nSubstrate: number) => createPhysicalFilmMaterial({ nFilm, nSubstrate, thicknessMap: map, thicknessMaxNm: 1400, opdMaxNm: 5000, illuminant: 'D65', envMap: ctx.envMap });
-  // the replaced material is disposed after the new one's first draw: disposing it first would
-  // release the shared shader program, and the new material would compile it again
-  let retired: THREE.Material | null = null;
-  const swap = (m: THREE.Material, next: THREE.Material) => { if (next !== m) retired = m; return next; };
   // a film's index change in place (the viewer's way): same material, same GPU textures
-  const inPlace = (m: THREE.Material, indices: PhysicalFilmIndices) => { setPhysicalFilmIndices([m as StructuralColorMaterial], indices); return m; };
+  const inPlace = (m: THREE.Material, indices: PhysicalFilmIndices) => setPhysicalFilmIndices([m as StructuralColorMaterial], indices);
   const cases: SliderCase[] = [
     {
       name: 'blackbody temperature, film exact light',
       start: () => { const m = createThinFilmMaterial({ thicknessMap: map, envMap: ctx.envMap, illuminant: 'blackbody:2000' }); m.lightPath = 'exact'; return m; },
-      step: (m, i) => { (m as StructuralColorMaterial).illuminant = `blackbody:${2000 + 137 * (i + 1)}`; return m; },
+      step: (m, i) => { (m as StructuralColorMaterial).illuminant = `blackbody:${2000 + 137 * (i + 1)}`; },
     },
     { name: 'n_film, physical film on 1.5', start: () => physical(1.33, 1.5), step: (m, i) => inPlace(m, { nFilm: 1.33 + 0.013 * (i + 1) }) },
     { name: 'n_substrate, physical film 1.33', start: () => physical(1.33, 1.5), step: (m, i) => inPlace(m, { nSubstrate: 1.5 + 0.07 * (i + 1) }) },
     {
       name: 'layer thickness, physical multilayer',
       start: () => createPhysicalMultilayerMaterial({ stack: BEETLE, envMap: ctx.envMap, illuminant: 'D65' }),
-      step: (m, i) => swap(m, createPhysicalMultilayerMaterial({ stack: { ...BEETLE, layers: [{ n: 1.55, thicknessNm: 90 + 1.5 * (i + 1) }, BEETLE.layers[1]] }, envMap: ctx.envMap, illuminant: 'D65' })),
+      step: (m, i) => setPhysicalMultilayerStack([m as StructuralColorMaterial], { ...BEETLE, layers: [{ n: 1.55, thicknessNm: 90 + 1.5 * (i + 1) }, BEETLE.layers[1]] }),
     },
   ];
   const keep = mesh.material;
@@ -87,7 +84,7 @@ export async function runSliderBench(options: { size?: number; steps?: number } 
   r.setSize(size, size, false);
   try {
     for (const c of cases) {
-      let m = c.start();
+      const m = c.start();
       mesh.material = m;
       r.compile(scene, camera);
       for (let i = 0; i < 2; i++) { r.render(scene, camera); sync(); }
@@ -99,12 +96,10 @@ export async function runSliderBench(options: { size?: number; steps?: number } 
       let maxRatio = 0;
       for (let i = 0; i < steps; i++) {
         t0 = performance.now();
-        m = c.step(m, i);
+        c.step(m, i);
         changes.push(performance.now() - t0);
-        mesh.material = m;
         r.render(scene, camera); sync();
         const t = performance.now() - t0;
-        if (retired) { (retired as THREE.Material).dispose(); retired = null; }
         maxRatio = Math.max(maxRatio, t / prev);
         times.push(t); prev = t;
         await new Promise((res) => setTimeout(res, 0));
