@@ -879,7 +879,13 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     if (rowsAreWaves !== (this._axis === 'paper')) throw new ParameterError('reflectanceSource', `must give rows of ${this._axis === 'paper' ? 'waves m' : 'cosθi'} for this material, got ${t.vAxis.quantity}`);
     if (rowsAreWaves) this._components.forEach((c, i) => { if (c.waves > t.height) throw new ParameterError('reflectanceSource', `gives ${t.height} rows, component ${i} uses m = ${c.waves}`); });
     this.checkAllFit(t);
-    for (const old of this._reflectanceGpu.keys()) if (old !== t) this._retiredGpu.add(old);
+    // every cached copy may take the new texels, the bound one first: it is on the GPU (a copy
+    // cached for another light may never have been drawn, and would be allocated on upload)
+    const retired = new Set<TextureData>();
+    if (this._reflectanceGpu.has(this._reflectance)) retired.add(this._reflectance);
+    for (const old of [...this._retiredGpu, ...this._reflectanceGpu.keys()]) retired.add(old);
+    retired.delete(t);
+    this._retiredGpu = retired;
     this._source = source;
     this.uploadLight();
   }

@@ -161,6 +161,26 @@ test('slider moves do not grow GPU memory (old textures are disposed) and never 
   assert.equal(afterInfo.programs, before.programs, 'uniform and texture changes compile no new program');
 });
 
+test("the physical bubble's n_film slider: its films' textures are reused (no growth), no program compiles, and back at the start the same pixels", async () => {
+  const at = (nFilm: number) => render({ scene: 'soap-bubble', width: 48, height: 48, params: { amplitudes: 'physical', nFilm } });
+  const first = await at(1.33);
+  // after one move: the paper film (not drawn meanwhile) has then dropped its drawn micro table for one not yet uploaded
+  await at(1.36);
+  const before = await call<{ textures: number; programs: number }>(s, 'memoryInfo');
+  let moved = 0;
+  for (let i = 2; i <= 8; i++) {
+    const img = await at(1.33 + 0.03 * i);
+    for (let k = 0; k < img.data.length; k++) moved = Math.max(moved, Math.abs(img.data[k] - first.data[k]));
+  }
+  const back = await at(1.33);
+  const afterInfo = await call<{ textures: number; programs: number }>(s, 'memoryInfo');
+  console.log(`# n_film 1.33 → 1.57: largest 8-bit change ${moved}`);
+  assert.equal(afterInfo.textures, before.textures, 'the films reuse their GPU textures');
+  assert.equal(afterInfo.programs, before.programs, 'an index change compiles no program');
+  assert.ok(moved > 100, `n_film moves the picture (largest 8-bit change ${moved})`);
+  assert.deepEqual(Array.from(back.data), Array.from(first.data), 'back at 1.33: the same pixels');
+});
+
 test('WebGL context loss: restore rebuilds the textures and the frame comes back', async () => {
   const req = { scene: 'soap-bubble', width: 64, height: 64 };
   const ref = await render(req);
