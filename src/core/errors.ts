@@ -48,6 +48,12 @@ export function checkInteger(parameter: string, value: unknown, min: number, max
   return value;
 }
 
+/** A boolean option or setter value: true or false. */
+export function checkBoolean(parameter: string, value: unknown): boolean {
+  if (typeof value !== 'boolean') throw new ParameterError(parameter, `must be true or false, got ${describe(value)}`);
+  return value;
+}
+
 /** One of a fixed set of strings. */
 export function checkChoice<T extends string>(parameter: string, value: unknown, choices: readonly T[]): T {
   if (typeof value !== 'string' || !(choices as readonly string[]).includes(value)) {

@@ -8,7 +8,7 @@
  */
 
 // ── Errors and validation ───────────────────────────────────────────────────────────────────
-export { ParameterError, checkNumber, checkInteger, checkChoice, checkAngleDeg } from './errors.js';
+export { ParameterError, checkNumber, checkInteger, checkChoice, checkBoolean, checkAngleDeg } from './errors.js';
 
 // ── Vocabulary shared by the API, the CLI and the viewer ────────────────────────────────────
 export {

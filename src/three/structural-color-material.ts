@@ -34,7 +34,7 @@
  */
 import * as THREE from 'three';
 import {
-  buildPrefilteredReflectanceTexture, firstFilterFootprintNm, prefilterLevelCount, buildThinFilmOpdTables, intensityFormula, microOpdFormula, type MicroOpdFormula, checkChoice, checkInteger, checkNumber, illuminantToLinearSRGB, parseIlluminant, ParameterError,
+  buildPrefilteredReflectanceTexture, firstFilterFootprintNm, prefilterLevelCount, buildThinFilmOpdTables, intensityFormula, microOpdFormula, type MicroOpdFormula, checkBoolean, checkChoice, checkInteger, checkNumber, illuminantToLinearSRGB, parseIlluminant, ParameterError,
   AMPLITUDE_MODELS, COLOUR_MODES, LIGHT_PATHS, SHADING_MODES,
   type AmplitudeModel, type ColourMode, type LightPath, type MicroOpdTables, type ShadingMode, type TextureData,
 } from '../core/index.js';
@@ -190,12 +190,6 @@ function checkComponent(c: StructureComponent, i: number, maxWaves: number): Che
 /** The structure `new StructuralColorMaterial()` draws: a soap film (n 1.33 in air), 1400 nm at global value 1, m = 2. */
 function defaultComponents(): StructureComponent[] {
   return [{ tables: buildThinFilmOpdTables(1.33, 1), scaleNm: 1400, axis: 'tangent', waves: 2, useGlobalMap: true }];
-}
-
-/** A boolean option or setter value; ParameterError otherwise. */
-function checkBoolean(name: string, v: unknown): boolean {
-  if (typeof v !== 'boolean') throw new ParameterError(name, `must be true or false, got ${String(v)}`);
-  return v;
 }
 
 const factorCache = new WeakMap<TextureData, number>();

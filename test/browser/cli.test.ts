@@ -121,6 +121,7 @@ test('bench --json --only textures,startup,client,breakdown,sliders,living: text
   assert.ok(j.textures.length >= 10 && j.textures.every((t) => t.median_ms > 0));
   assert.ok(j.textures.some((t) => t.target_ms === null && t.reference), 'the exact reference builds are listed');
   assert.ok(j.textures.some((t) => /^footprint levels/.test(t.texture) && !t.reference), 'the footprint levels a physical material binds are timed');
+  assert.ok(j.textures.some((t) => /dispersive .*float64/.test(t.texture) && t.target_ms === null), 'the dispersive film\'s float64 build is timed beside its SIMD build');
   assert.ok(j.startup.some((s) => /page load → first frame/.test(s.what)) && j.startup.some((s) => /command → PNG/.test(s.what)));
   assert.ok(j.startup.every((s) => s.ms >= 0));
   for (const family of ['baseline', 'three-iridescence', 'film', 'film-mirror-lights', 'multilayer', 'disc', 'grating', 'reference']) assert.ok(j.client.some((c) => c.family === family), family);

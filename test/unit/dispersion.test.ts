@@ -145,7 +145,8 @@ test('a dispersive index that is constant reproduces the constant-index results 
   const stackD = { layers: [{ n: constantDispersiveIndex('h', 2.3), thicknessNm: 60 }, { n: 1.38, thicknessNm: 100 }], repeat: 3, nSubstrate: sub };
   const stackC = { layers: [{ n: 2.3, thicknessNm: 60 }, { n: 1.38, thicknessNm: 100 }], repeat: 3, nSubstrate: { re: 0.96, im: 6.69 } };
   assert.deepEqual(buildMultilayerReflectanceTexture({ stack: stackD, scaleSamples: 8, cosSamples: 4 }).data, buildMultilayerReflectanceTexture({ stack: stackC, scaleSamples: 8, cosSamples: 4 }).data);
-  const fd = buildFresnelFilmReflectanceTexture({ nFilm: n, nSubstrate: sub, opdSamples: 32, cosSamples: 5 }).data;
+  // the dispersive table in float64 (simd: false): the float32 SIMD sum is tested in texture-build-accuracy.test.ts
+  const fd = buildFresnelFilmReflectanceTexture({ nFilm: n, nSubstrate: sub, opdSamples: 32, cosSamples: 5, simd: false }).data;
   const fc = buildFresnelFilmReflectanceTexture({ nFilm: 1.45, nSubstrate: { re: 0.96, im: 6.69 }, opdSamples: 32, cosSamples: 5 }).data;
   for (let i = 0; i < fd.length; i++) close(fd[i], fc[i], 1e-6 * Math.max(1, Math.abs(fc[i])), `texel ${i}`);
 });
@@ -200,7 +201,8 @@ test('the dispersive film table equals the direct Airy colour at its texels (d =
     { nFilm: material('water'), nSubstrate: 1 }, // soap film
   ];
   for (const { nFilm, nSubstrate } of cases) {
-    const opt = { nFilm, nSubstrate, opdSamples: 9, cosSamples: 4, opdMaxNm: 2400, illuminant: D65 };
+    // float64 (simd: false): this compares the table's physics with the direct Airy sum to 2e-6
+    const opt = { nFilm, nSubstrate, opdSamples: 9, cosSamples: 4, opdMaxNm: 2400, illuminant: D65, simd: false };
     const tex = buildFresnelFilmReflectanceTexture(opt);
     const nRef = nFilm.at(550).re;
     assert.equal(tex.meta?.nFilm, nRef);

@@ -3,8 +3,8 @@
 // at every texel, in
 // ΔE2000 relative to the light’s white. The brief allows 0.05; the measured maximum over the
 // film and R(Δ, m) cases is ≈ 0.004 (assertion 0.01), multilayers up to 0.010 (Morpho; 0.03).
-// The dispersive film build (Airy sum with the phase by recurrence) gives the float32 texels of
-// its per-texel exact build; the multilayer TMM sweep (phases by recurrence, the period's power by
+// The dispersive film build (Airy sum with the phase by recurrence) gives, in float64, the float32
+// texels of its per-texel exact build, and in float32 SIMD (the default) texels within 5e-5; the multilayer TMM sweep (phases by recurrence, the period's power by
 // squaring) matches the layer-by-layer matrix product to ≤ 1.3e-12 in R.
 // Timings are in `bench` (not asserted here).
 import test from 'node:test';
@@ -21,9 +21,12 @@ import { checkStack, stackAngle, tmmPowerRaw, tmmReflectanceSweep } from '../../
 import { parseIlluminant } from '../../src/core/colour/illuminants.js';
 import { buildReflectanceTexture, buildReflectanceTextureExact, type ReflectanceTextureOptions } from '../../src/core/textures/reflectance-texture.js';
 import { SAMPLE_COUNT } from '../../src/core/colour/spectral-grid.js';
+import { airySimdKernel } from '../../src/core/textures/airy-row-sums-simd.js';
 import type { TextureData } from '../../src/core/textures/texture-data.js';
 
 const LIMIT = 0.01;
+/** A film that absorbs below 500 nm (κ > 0 at 140 of the 471 wavelengths). */
+const BLUE_ABSORBER = dispersiveIndex('test-blue-absorber', 'test film, κ > 0 below 500 nm', 300, 900, (l) => ({ re: 2.3 + 2e4 / (l * l), im: l < 500 ? (0.05 * (500 - l)) / 140 : 0 }));
 
 function maxTexelDeltaE(fast: TextureData, exact: TextureData, illuminant: string): { max: number; at: number } {
   assert.equal(fast.width, exact.width); assert.equal(fast.height, exact.height);
@@ -92,11 +95,11 @@ test('multilayer R(s, cosθi): the phase-function build matches the TMM at every
   }
 });
 
-test('dispersive films: the phase-recurrence build matches the exact build (Math.cos/sin/exp per texel) at every texel', () => {
+test('dispersive films: the float64 phase-recurrence build matches the exact build (Math.cos/sin/exp per texel) at every texel', () => {
   // Default size (1024 Δ samples: the recurrence is re-seeded once per row and wavelength), both quantities.
   // Measured: identical float32 texels for both; allowed: one float32 rounding step at 1.
   for (const quantity of ['reflectance', 'transmittance'] as const) {
-    const o = { nFilm: material('tio2'), nSubstrate: material('titanium'), illuminant: 'D65', quantity };
+    const o = { nFilm: material('tio2'), nSubstrate: material('titanium'), illuminant: 'D65', quantity, simd: false };
     const fast = buildFresnelFilmReflectanceTexture(o), exact = buildFresnelFilmReflectanceTextureExact(o);
     assert.equal(fast.width, 1024);
     let maxDiff = 0;
@@ -107,12 +110,42 @@ test('dispersive films: the phase-recurrence build matches the exact build (Math
     assert.deepEqual(fast.meta, exact.meta);
   }
   // A film that absorbs below 500 nm (|e^{iφ}| falls along Δ at 140 of the 471 wavelengths), on glass.
-  const blueAbsorber = dispersiveIndex('test-blue-absorber', 'test film, κ > 0 below 500 nm', 300, 900, (l) => ({ re: 2.3 + 2e4 / (l * l), im: l < 500 ? (0.05 * (500 - l)) / 140 : 0 }));
-  const o = { nFilm: blueAbsorber, nSubstrate: 1.5, opdSamples: 600, cosSamples: 12, illuminant: 'A' };
+  const o = { nFilm: BLUE_ABSORBER, nSubstrate: 1.5, opdSamples: 600, cosSamples: 12, illuminant: 'A', simd: false };
   const fast = buildFresnelFilmReflectanceTexture(o), exact = buildFresnelFilmReflectanceTextureExact(o);
   let maxDiff = 0;
   for (let q = 0; q < exact.data.length; q++) maxDiff = Math.max(maxDiff, Math.abs(fast.data[q] - exact.data[q]));
   assert.ok(maxDiff <= 1.2e-7, `absorbing film: largest texel difference ${maxDiff}`);
+});
+
+test('dispersive films, float32 SIMD (the default where WebAssembly SIMD runs, as in Node 20): within 5e-5 and ΔE2000 0.015 of the exact build at every texel', () => {
+  assert.notEqual(airySimdKernel(), null, 'Node 20 runs WebAssembly SIMD: the float32 path is the one measured');
+  // Measured: largest texel difference 7.1e-6 (TiO2 on titanium), 1.8e-5 (on silver, whose first
+  // two rows, |g| 0.96 and 0.93, stay float64), 3.0e-6 (absorbing film on glass); ΔE2000 0.0006 on
+  // titanium, at most 0.0067 (dark 1 − R of TiO2 on silver near grazing, under F11).
+  const cases: [string, FresnelFilmTextureOptions][] = [
+    ['TiO2 on titanium', { nFilm: material('tio2'), nSubstrate: material('titanium'), illuminant: 'D65' }],
+    ['TiO2 on titanium, transmittance', { nFilm: material('tio2'), nSubstrate: material('titanium'), illuminant: 'D65', quantity: 'transmittance' }],
+    ['TiO2 on silver', { nFilm: material('tio2'), nSubstrate: material('silver'), illuminant: 'D65' }],
+    // the largest errors of a sweep over substrates and lights: dark 1 − R near grazing on a good mirror
+    ['TiO2 on silver, transmittance, F11', { nFilm: material('tio2'), nSubstrate: material('silver'), illuminant: 'F11', quantity: 'transmittance' }],
+    ['water on aluminium, transmittance', { nFilm: material('water'), nSubstrate: material('aluminium'), illuminant: 'D65', quantity: 'transmittance' }],
+    ['absorbing film on glass', { nFilm: BLUE_ABSORBER, nSubstrate: 1.5, opdSamples: 600, cosSamples: 12, illuminant: 'A' }],
+  ];
+  let worstDiff = 0, worstDe = 0;
+  for (const [name, o] of cases) {
+    const simd = buildFresnelFilmReflectanceTexture(o), exact = buildFresnelFilmReflectanceTextureExact(o);
+    let maxDiff = 0;
+    for (let q = 0; q < exact.data.length; q++) maxDiff = Math.max(maxDiff, Math.abs(simd.data[q] - exact.data[q]));
+    const { max } = maxTexelDeltaE(simd, exact, String(o.illuminant));
+    assert.ok(maxDiff > 0, `${name}: the float32 path ran (its texels differ from the float64 ones)`);
+    assert.ok(maxDiff <= 5e-5, `${name}: largest texel difference ${maxDiff}`);
+    console.log(`# ${name}: largest texel difference ${maxDiff.toExponential(2)}, ΔE2000 ${max.toFixed(4)}`);
+    assert.ok(max <= 0.015, `${name}: ΔE2000 ${max}`);
+    assert.deepEqual(simd.meta, exact.meta);
+    worstDiff = Math.max(worstDiff, maxDiff); worstDe = Math.max(worstDe, max);
+  }
+  console.log(`# float32 SIMD dispersive films: largest texel difference ${worstDiff.toExponential(2)}, ΔE2000 ${worstDe.toFixed(4)}`);
+  assert.throws(() => buildFresnelFilmReflectanceTexture({ nFilm: material('tio2'), simd: 1 as never }), (e: unknown) => e instanceof Error && (e as { parameter?: string }).parameter === 'simd');
 });
 
 test('periodic stacks: the phase sweep and the binary power of the period match the layer-by-layer product', () => {

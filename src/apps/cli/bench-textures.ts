@@ -70,6 +70,8 @@ export function benchTextureBuilds(runs = 9, referenceRuns = 1): TextureBuildRow
   for (const f of films) add(`Fresnel film ${f.label}, D65`, () => buildFresnelFilmReflectanceTexture({ ...f.o, illuminant: 'D65' }), 20);
   add('Fresnel film soap, D65, exact reference', () => buildFresnelFilmReflectanceTextureExact({ nFilm: 1.33, illuminant: 'D65' }), null, referenceRuns);
   add('Fresnel film dispersive TiO2 on titanium (exact path)', () => buildFresnelFilmReflectanceTexture({ nFilm: material('tio2'), nSubstrate: material('titanium'), illuminant: 'D65' }), 20);
+  // the same table summed in float64 throughout (what runs where WebAssembly SIMD does not): the SIMD path's baseline, no target
+  add('Fresnel film dispersive TiO2 on titanium, float64 (simd: false)', () => buildFresnelFilmReflectanceTexture({ nFilm: material('tio2'), nSubstrate: material('titanium'), illuminant: 'D65', simd: false }), null, runs, false);
   // the renderer's multilayer table size (physical-structures.ts: 129 × 128)
   add('multilayer jewel beetle, 129×128 (renderer)', () => buildMultilayerReflectanceTexture({ stack: JEWEL_BEETLE_STACK, scaleMax: 2, scaleSamples: 129, cosSamples: 128, illuminant: 'D65' }), 50);
   add('multilayer Morpho, 129×128', () => buildMultilayerReflectanceTexture({ stack: MORPHO_STACK, scaleMax: 2, scaleSamples: 129, cosSamples: 128, illuminant: 'D65' }), 50);

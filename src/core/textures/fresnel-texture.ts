@@ -38,11 +38,12 @@ import { linearSRGBToXYZ, spectrumToXYZ, XYZ_TO_LINEAR_SRGB, xyzToLinearSRGB, xy
 import { deltaE2000, xyzToLab } from '../colour/colour-difference.js';
 import { formatComplexIndex, type Complex } from '../optics/complex.js';
 import {
-  checkIndexOrMaterial, DISPERSION_REFERENCE_WAVELENGTH_NM, indexAtGridSample, indexAtReference, indexLabel, isDispersive,
+  checkIndexOrMaterial, DISPERSION_REFERENCE_WAVELENGTH_NM, indexAtReference, indexLabel, isDispersive,
   type DispersiveIndex, type IndexOrMaterial,
 } from '../optics/dispersion.js';
-import { checkChoice, checkInteger, checkNumber, ParameterError } from '../errors.js';
-import { interfaceAmplitudes, nCosTheta } from '../optics/fresnel.js';
+import { checkBoolean, checkChoice, checkInteger, checkNumber, ParameterError } from '../errors.js';
+import { addAiryRowSumsSimd, airySimdKernel, SIMD_MAX_GAIN, SIMD_WEIGHT_FLOOR } from './airy-row-sums-simd.js';
+import { interfaceAmplitudes } from '../optics/fresnel.js';
 import { parseIlluminant, type Illuminant } from '../colour/illuminants.js';
 import { checkStack, stackAngle, tmmPowerRaw, tmmReflectanceFast, tmmReflectanceSweep, type MultilayerStack } from '../optics/multilayer.js';
 import { tabulateSpectralExponential } from '../colour/spectral-fourier.js';
@@ -93,6 +94,13 @@ export interface FresnelFilmTextureOptions {
   illuminant?: Illuminant | string;
   /** 'reflectance' (default) or 'transmittance' (the colour of 1 − R). */
   quantity?: TextureQuantity;
+  /**
+   * A dispersive film's rows summed in float32 WebAssembly SIMD where the film is transparent
+   * and the runtime has it (airy-row-sums-simd.ts: about 4× faster; an approximation, texels
+   * within 1.8e-5 and ΔE2000 0.0067 of the float64 sum as measured), or every wavelength in
+   * float64 (false: the exact build's texels). Default true.
+   */
+  simd?: boolean;
 }
 
 function resolveIlluminant(i: Illuminant | string | undefined): Illuminant {
@@ -105,6 +113,8 @@ interface CheckedFilmTexture {
   /** Substrate (for a dispersive one: its value at the reference wavelength). */
   nSubstrate: Complex; opdMaxNm: number; width: number; height: number; illuminant: Illuminant; quantity: TextureQuantity;
   nFilmD?: DispersiveIndex; nSubstrateD?: DispersiveIndex;
+  /** Dispersive rows in float32 SIMD where possible (FresnelFilmTextureOptions.simd). */
+  simd: boolean;
 }
 
 function checkFilmTextureOptions(o: FresnelFilmTextureOptions): CheckedFilmTexture {
@@ -126,6 +136,7 @@ function checkFilmTextureOptions(o: FresnelFilmTextureOptions): CheckedFilmTextu
     height: checkInteger('cosSamples', o.cosSamples ?? DEFAULT_FRESNEL_COS_SAMPLES, 2, 1024),
     illuminant: resolveIlluminant(o.illuminant),
     quantity: checkChoice('quantity', o.quantity ?? 'reflectance', TEXTURE_QUANTITIES),
+    simd: o.simd === undefined ? true : checkBoolean('simd', o.simd),
   };
 }
 
@@ -279,7 +290,8 @@ export function airyFourierCoefficients(r12s: Complex, r23s: Complex, r12p: Comp
 /** One row j > 0 of the constant-index film table by the exact Airy sum (rows where the series is too long): airyRowSums. */
 function exactFilmRow(c: CheckedFilmTexture, j: number, wx: Float64Array, wy: Float64Array, wz: Float64Array, data: Float32Array): void {
   const X = new Float64Array(c.width), Y = new Float64Array(c.width), Z = new Float64Array(c.width);
-  airyRowSums(c, j, newAiryRowConstants(), wx, wy, wz, X, Y, Z);
+  // float64: a constant-index table takes the exact sum only in rows of large |g| (long series)
+  airyRowSums({ ...c, simd: false }, j, newAiryRowConstants(), wx, wy, wz, X, Y, Z);
   writeFilmRow(c, j, wx, wy, wz, X, Y, Z, data);
 }
 
@@ -359,35 +371,74 @@ function newAiryRowConstants(): AiryRowConstants {
 }
 
 /** The expanded Airy quotient constants of one polarisation at sample k (AiryRowConstants). */
-function expandAiryQuotient(r12: Complex, r23: Complex, k: number, n0: Float64Array, n1: Float64Array, nzR: Float64Array, nzI: Float64Array, d1: Float64Array, dzR: Float64Array, dzI: Float64Array): void {
-  const gR = r12.re * r23.re - r12.im * r23.im, gI = r12.re * r23.im + r12.im * r23.re;
-  n0[k] = r12.re * r12.re + r12.im * r12.im; n1[k] = r23.re * r23.re + r23.im * r23.im;
-  nzR[k] = 2 * (r12.re * r23.re + r12.im * r23.im); nzI[k] = 2 * (r12.re * r23.im - r12.im * r23.re);
+function expandAiryQuotient(r12R: number, r12I: number, r23R: number, r23I: number, k: number, n0: Float64Array, n1: Float64Array, nzR: Float64Array, nzI: Float64Array, d1: Float64Array, dzR: Float64Array, dzI: Float64Array): void {
+  const gR = r12R * r23R - r12I * r23I, gI = r12R * r23I + r12I * r23R;
+  n0[k] = r12R * r12R + r12I * r12I; n1[k] = r23R * r23R + r23I * r23I;
+  nzR[k] = 2 * (r12R * r23R + r12I * r23I); nzI[k] = 2 * (r12R * r23I - r12I * r23R);
   d1[k] = gR * gR + gI * gI; dzR[k] = 2 * gR; dzI[k] = 2 * gI;
 }
 
 /** Fills `row` for Snell's invariant nSin = n₀ sinθi (row j > 0); returns whether the film absorbs at any λ. */
 function fillAiryRowConstants(c: CheckedFilmTexture, nSin: number, row: AiryRowConstants): boolean {
-  const n0: Complex = { re: c.nOutside, im: 0 };
-  const nfConst: Complex = { re: c.nFilm, im: 0 };
+  const n0 = c.nOutside, s2 = nSin * nSin;
   // q_f,ref = n_ref cosθ_f,ref, real and > 0 for j > 0 (n_ref ≥ n₀).
-  const qRef = Math.sqrt(Math.max(0, c.nFilm * c.nFilm - nSin * nSin));
+  const qRef = Math.sqrt(Math.max(0, c.nFilm * c.nFilm - s2));
+  // q₀ = n₀ cosθ₀ in the (transparent) outside medium
+  const q0 = Math.sqrt(Math.max(0, n0 * n0 - s2)), n02 = n0 * n0;
+  const fR = c.nFilmD?.nOnGrid, fI = c.nFilmD?.kappaOnGrid, sR = c.nSubstrateD?.nOnGrid, sI = c.nSubstrateD?.kappaOnGrid;
+  const z = AMPLITUDE_SCRATCH;
   let absorbs = false;
-  const q0 = nCosTheta(n0, nSin);
   for (let k = 0; k < SAMPLE_COUNT; k++) {
-    const nf = c.nFilmD ? indexAtGridSample(c.nFilmD, k) : nfConst;
-    const ns = c.nSubstrateD ? indexAtGridSample(c.nSubstrateD, k) : c.nSubstrate;
-    const q = nCosTheta(nf, nSin); // q_f = N_f cosθ_f, shared by both interfaces and the phase rate
-    const i12 = interfaceAmplitudes(n0, nf, nSin, q0, q), i23 = interfaceAmplitudes(nf, ns, nSin, q);
-    row.r12sR[k] = i12.rs.re; row.r12sI[k] = i12.rs.im; row.r12pR[k] = i12.rp.re; row.r12pI[k] = i12.rp.im;
-    row.r23sR[k] = i23.rs.re; row.r23sI[k] = i23.rs.im; row.r23pR[k] = i23.rp.re; row.r23pI[k] = i23.rp.im;
-    expandAiryQuotient(i12.rs, i23.rs, k, row.n0s, row.n1s, row.nzsR, row.nzsI, row.d1s, row.dzsR, row.dzsI);
-    expandAiryQuotient(i12.rp, i23.rp, k, row.n0p, row.n1p, row.nzpR, row.nzpI, row.d1p, row.dzpR, row.dzpI);
+    const nfR = fR ? fR[k] : c.nFilm, nfI = fI ? fI[k] : 0;
+    const nsR = sR ? sR[k] : c.nSubstrate.re, nsI = sI ? sI[k] : c.nSubstrate.im;
+    // N² and q = N cosθ = √(N² − n₀² sin²θ₀) (decaying branch) of the film and the substrate
+    const f2R = nfR * nfR - nfI * nfI, f2I = 2 * nfR * nfI, ss2R = nsR * nsR - nsI * nsI, ss2I = 2 * nsR * nsI;
+    sqrtUpperInto(f2R - s2, f2I, z); const qR = z[0], qI = z[1];
+    sqrtUpperInto(ss2R - s2, ss2I, z); const qsR = z[0], qsI = z[1];
+    // r₁₂ (outside → film) and r₂₃ (film → substrate), Born & Wolf §1.5.2 in terms of q:
+    // r_s = (q₁ − q₂)/(q₁ + q₂), r_p = (N₁² q₂ − N₂² q₁)/(N₁² q₂ + N₂² q₁); 0 between equal media
+    let r12sR = 0, r12sI = 0, r12pR = 0, r12pI = 0;
+    if (nfR !== n0 || nfI !== 0) {
+      divInto(q0 - qR, -qI, q0 + qR, qI, z); r12sR = z[0]; r12sI = z[1];
+      const aR = n02 * qR, aI = n02 * qI, bR = f2R * q0, bI = f2I * q0;
+      divInto(aR - bR, aI - bI, aR + bR, aI + bI, z); r12pR = z[0]; r12pI = z[1];
+    }
+    let r23sR = 0, r23sI = 0, r23pR = 0, r23pI = 0;
+    if (nfR !== nsR || nfI !== nsI) {
+      divInto(qR - qsR, qI - qsI, qR + qsR, qI + qsI, z); r23sR = z[0]; r23sI = z[1];
+      const aR = f2R * qsR - f2I * qsI, aI = f2R * qsI + f2I * qsR, bR = ss2R * qR - ss2I * qI, bI = ss2R * qI + ss2I * qR;
+      divInto(aR - bR, aI - bI, aR + bR, aI + bI, z); r23pR = z[0]; r23pI = z[1];
+    }
+    row.r12sR[k] = r12sR; row.r12sI[k] = r12sI; row.r12pR[k] = r12pR; row.r12pI[k] = r12pI;
+    row.r23sR[k] = r23sR; row.r23sI[k] = r23sI; row.r23pR[k] = r23pR; row.r23pI[k] = r23pI;
+    expandAiryQuotient(r12sR, r12sI, r23sR, r23sI, k, row.n0s, row.n1s, row.nzsR, row.nzsI, row.d1s, row.dzsR, row.dzsI);
+    expandAiryQuotient(r12pR, r12pI, r23pR, r23pI, k, row.n0p, row.n1p, row.nzpR, row.nzpI, row.d1p, row.dzpR, row.dzpI);
     const w = (2 * Math.PI) / (WAVELENGTHS_NM[k] * qRef);
-    row.rateR[k] = q.re * w; row.rateI[k] = q.im * w;
-    if (q.im !== 0) absorbs = true;
+    row.rateR[k] = qR * w; row.rateI[k] = qI * w;
+    if (qI !== 0) absorbs = true;
   }
   return absorbs;
+}
+
+/** Scratch of the row constants' complex arithmetic (re, im). */
+const AMPLITUDE_SCRATCH = new Float64Array(2);
+/** out = √(re + i im) on the branch with Im ≥ 0 (as complex.ts cSqrtUpper). */
+function sqrtUpperInto(re: number, im: number, out: Float64Array): void {
+  const r = Math.sqrt(re * re + im * im);
+  let a = Math.sqrt(Math.max(0, (r + re) / 2)), b = Math.sqrt(Math.max(0, (r - re) / 2));
+  if (im < 0) a = -a;
+  if (b < 0 || (b === 0 && a < 0)) { a = -a; b = -b; }
+  out[0] = a; out[1] = b;
+}
+/** out = (aR + i aI) / (bR + i bI) (Smith's algorithm, as complex.ts cDiv). */
+function divInto(aR: number, aI: number, bR: number, bI: number, out: Float64Array): void {
+  if (Math.abs(bR) >= Math.abs(bI)) {
+    const q = bI / bR, den = bR + bI * q;
+    out[0] = (aR + aI * q) / den; out[1] = (aI - aR * q) / den;
+  } else {
+    const q = bR / bI, den = bR * q + bI;
+    out[0] = (aR * q + aI) / den; out[1] = (aI * q - aR) / den;
+  }
 }
 
 /**
@@ -473,7 +524,9 @@ function sum(w: Float64Array): number {
  * with one division, R = (Ns Dp + Np Ds) / (2 Ds Dp). Rounding: the expanded |1 + g z|² ≥
  * (1 − |g|)² carries an absolute error of a few 1e-16, so R's relative error is ≈ 1e-16 / (1 − |g|)²,
  * below 1e-8 for |g| ≤ 0.9999 (test/texture-build-accuracy.test.ts compares with the per-texel
- * quotient of the exact builds).
+ * quotient of the exact builds). With c.simd, the wavelengths where the film is transparent go
+ * to the float32 SIMD kernel (airy-row-sums-simd.ts) in rows whose |g| ≤ SIMD_MAX_GAIN; the
+ * film's absorbing wavelengths and every other row stay in float64.
  */
 function airyRowSums(c: CheckedFilmTexture, j: number, row: AiryRowConstants, wx: Float64Array, wy: Float64Array, wz: Float64Array, X: Float64Array, Y: Float64Array, Z: Float64Array): void {
   const cosThetaI = j / (c.height - 1);
@@ -481,7 +534,33 @@ function airyRowSums(c: CheckedFilmTexture, j: number, row: AiryRowConstants, wx
   const { rateR, rateI, n0s, n1s, nzsR, nzsI, d1s, dzsR, dzsI, n0p, n1p, nzpR, nzpI, d1p, dzpR, dzpI } = row;
   const width = c.width, stepNm = c.opdMaxNm / (width - 1);
   X.fill(0); Y.fill(0); Z.fill(0);
+  // float32 SIMD for the wavelengths where the film is transparent, when the row's |g| allows it
+  const kernel = c.simd ? airySimdKernel() : null;
+  let simdDone: Uint8Array | null = null;
+  if (kernel) {
+    const ks: number[] = [];
+    let g2 = 0, wMax = 0;
+    for (let k = 0; k < SAMPLE_COUNT; k++) wMax = Math.max(wMax, wx[k], wy[k], wz[k]);
+    // approximation (labelled): wavelengths whose weights are all below SIMD_WEIGHT_FLOOR of the
+    // largest (the ends of the CIE functions) are left out of the float32 sum, taken as R = 0 for
+    // a reflectance table and as R = 1 for a transmittance table (1 − R = 0), so that the error
+    // is that fraction of the table's own quantity, also where it is dark
+    const floor = SIMD_WEIGHT_FLOOR * wMax, complement = c.quantity === 'transmittance';
+    let dropX = 0, dropY = 0, dropZ = 0;
+    simdDone = new Uint8Array(SAMPLE_COUNT);
+    for (let k = 0; k < SAMPLE_COUNT; k++) {
+      if (rateI[k] !== 0) continue;
+      simdDone[k] = 1;
+      if (wx[k] < floor && wy[k] < floor && wz[k] < floor) { dropX += wx[k]; dropY += wy[k]; dropZ += wz[k]; continue; }
+      ks.push(k); g2 = Math.max(g2, d1s[k], d1p[k]);
+    }
+    if (ks.length > 0 && g2 <= SIMD_MAX_GAIN * SIMD_MAX_GAIN) {
+      addAiryRowSumsSimd(kernel, ks, row, wx, wy, wz, stepNm, width, X, Y, Z, complement);
+      if (complement) for (let i = 0; i < width; i++) { X[i] += dropX; Y[i] += dropY; Z[i] += dropZ; }
+    } else simdDone = null;
+  }
   for (let k = 0; k < SAMPLE_COUNT; k++) {
+    if (simdDone && simdDone[k]) continue;
     const an0s = n0s[k], an1s = n1s[k], bzsR = nzsR[k], bzsI = nzsI[k], ad1s = d1s[k], czsR = dzsR[k], czsI = dzsI[k];
     const an0p = n0p[k], an1p = n1p[k], bzpR = nzpR[k], bzpI = nzpI[k], ad1p = d1p[k], czpR = dzpR[k], czpI = dzpI[k];
     const wxk = 0.5 * wx[k], wyk = 0.5 * wy[k], wzk = 0.5 * wz[k];
