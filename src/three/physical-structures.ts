@@ -184,13 +184,13 @@ export interface PhysicalFilmIndices {
 /**
  * Changes a physical film's indices in place, on its material(s) from createPhysicalFilmMaterial
  * or createPhysicalFilmTransmissionMaterial (or their clones): the film texture R(Δ, cosθi)
- * (~2 ms, a dispersive one ~80 ms) and its footprint levels (~15 ms) are rebuilt and
+ * (~2 ms, a dispersive one ~17 ms) and its footprint levels (~15 ms) are rebuilt and
  * re-uploaded into the same GPU textures, and with nFilm or nOutside the micro OPD tables
  * (~1.5 ms). No new material, no recompile: what a slider drag needs. The ranges are
  * createPhysicalFilmMaterial's (nFilm ≥ nOutside, …); a Δmax the material was built with
  * (opdMaxNm) must still hold the thickest film's Δ, else the default Δmax is recomputed.
- * Everything is validated first: on a ParameterError no material changes. Materials sharing a
- * source are changed together.
+ * Everything is validated first: on a ParameterError no material changes. Only the materials
+ * given change (a clone that is not given keeps its indices).
  */
 export function setPhysicalFilmIndices(materials: StructuralColorMaterial[], indices: PhysicalFilmIndices): void {
   if (!Array.isArray(materials)) throw new ParameterError('materials', 'must be an array of physical film materials');
