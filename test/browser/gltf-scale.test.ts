@@ -28,5 +28,11 @@ test('343 iridescent materials: programs, textures and GPU bytes bounded by the 
   // stack and its 3D view both uploaded) or a table per material would pass 1 GiB.
   assert.equal(ours.tables, r.asset.distinct_pairs);
   assert.ok(ours.texture_bytes <= 600 * 2 ** 20, `GPU texture bytes: ${mib(ours.texture_bytes)} MiB for ${r.asset.distinct_pairs} distinct pairs`);
+  // the load's time inside WebGL's upload and program calls: a part of the total, and ours
+  // (516 MiB of tables and levels) spends more in uploads than three.js's (one 0.25 MiB target)
+  for (const x of [three, ours]) {
+    assert.ok(x.upload_ms >= 0 && x.program_ms >= 0 && x.upload_ms + x.program_ms <= x.total_ms, `${x.loader}: upload ${x.upload_ms} ms, programs ${x.program_ms} ms of ${x.total_ms} ms`);
+  }
+  assert.ok(ours.upload_ms > 10 * three.upload_ms, `upload: ${ours.upload_ms.toFixed(1)} ms against three.js's ${three.upload_ms.toFixed(1)} ms`);
   assert.deepEqual([...three.errors, ...ours.errors, ...s.pageErrors], []);
 });

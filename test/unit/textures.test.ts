@@ -143,6 +143,12 @@ test('microOpdFormula names the formula of the core\'s own tables, and nothing o
   const edited = buildThinFilmOpdTables(1.33);
   edited.opdIn.data[4 * 77] *= 1.001;
   assert.equal(microOpdFormula(edited), null, 'one texel edited in place');
+  const coupling = buildThinFilmOpdTables(1.33);
+  coupling.opdOut.data[4 * 500 + 1] = 0;
+  assert.equal(microOpdFormula(coupling), null, 'one texel\'s coupling (channel 1) edited in place');
+  const unused = buildThinFilmOpdTables(1.33);
+  unused.opdIn.data[4 * 77 + 2] = 5; unused.opdOut.data[4 * 78 + 3] = -1;
+  assert.deepEqual(microOpdFormula(unused), { kind: 'thin-film', nFilm: 1.33, nOutside: 1 }, 'the unused channels 2 and 3 are not read');
   const meta = buildThinFilmOpdTables(1.33);
   (meta.opdOut.meta as Record<string, unknown>).opdPerNmRange = 2 * Number(meta.opdOut.meta.opdPerNmRange);
   assert.equal(microOpdFormula(meta), null, 'the meta range edited in place');

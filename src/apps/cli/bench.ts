@@ -151,6 +151,8 @@ export function registerBench(program: Command): void {
         const medOf = (v: number[]) => { const x = [...v].sort((a, b) => a - b); return x[(x.length - 1) >> 1]; };
         const tablesMs = medOf(oursRows.map((r) => r.tables_build_ms)), levelsMs = medOf(oursRows.map((r) => r.levels_build_ms));
         const bound = 1.5 * med('three', 'total_ms') + tablesMs + levelsMs;
+        const workOf = (l: string, k: 'upload_ms' | 'program_ms') => medOf(gltf!.rows.filter((r) => r.loader === l).map((r) => r[k]));
+        process.stdout.write(`of the totals, inside WebGL's texture uploads: structural-color ${workOf('structural-color', 'upload_ms').toFixed(0)} ms, three ${workOf('three', 'upload_ms').toFixed(0)} ms; inside its compile, link and program queries: structural-color ${workOf('structural-color', 'program_ms').toFixed(0)} ms, three ${workOf('three', 'program_ms').toFixed(0)} ms\n`);
         process.stdout.write(`GPU texture memory: structural-color ${(oursRows[0].texture_bytes / 2 ** 20).toFixed(1)} MiB (${oursRows[0].tables} distinct tables), three ${(gltf.rows.find((r) => r.loader === 'three')!.texture_bytes / 2 ** 20).toFixed(1)} MiB; the distinct tables built apart: ${tablesMs.toFixed(0)} ms + their footprint levels ${levelsMs.toFixed(0)} ms; structural-color total ${med('structural-color', 'total_ms').toFixed(0)} ms against 1.5 × three + tables = ${bound.toFixed(0)} ms\n`);
       }
       if (scale.length) {

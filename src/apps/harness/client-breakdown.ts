@@ -9,6 +9,7 @@
  * there is reported as zero replacements, and the bench test in test/browser/cli.test.ts fails on it.
  */
 import * as THREE from 'three';
+import { ParameterError } from '../../core/index.js';
 import { createCompactDiscMaterial, createPhysicalFilmMaterial, StructuralPhysicalMaterial, type StructuralColorMaterial } from '../../three/index.js';
 import { CLIENT_BENCH_PHYSICAL_ROWS } from './client-bench-physical.js';
 import { CLIENT_BASELINE_ROW, CLIENT_BENCH_ROWS, paperFilm, physicalFilm, sceneMaterial, timeClientRows, type ClientBenchInputs, type ClientBenchRow } from './client-bench.js';
@@ -111,7 +112,7 @@ const CASES: Case[] = [
     },
   },
   {
-    name: 'physical shading: film physical', physical: true, variants: ['as shipped', 'footprint levels as a 2D stack (two fetches)'],
+    name: 'physical shading: film physical', physical: true, variants: ['as shipped', 'footprint levels as a 2D stack (two fetches)', 'footprint filter off', 'no reflectance / sinc² fetch', 'structure setup replaced by constants'],
     create: CLIENT_BENCH_PHYSICAL_ROWS.find((r) => r.name === 'physical shading: film physical')!.create,
   },
   {
@@ -197,15 +198,19 @@ function applyPatches(src: string, patches: readonly Patch[]): { src: string; re
 export interface BreakdownResult { case: string; variant: string; size: number; median_ms: number; ratio_to_three_physical: number; replaced_lines: number }
 
 /**
- * Times every case × variant (and three.js iridescence for reference) at one size, interleaved
+ * Times every case × variant (or those of the cases named; and three.js iridescence for
+ * reference) at one size, interleaved
  * with plain MeshPhysicalMaterial; replaced_lines is 0 for 'as shipped' and must be > 0 otherwise
  * (a variant that binds another texture counts as one).
  */
-export async function runClientBreakdown(options: { size?: number; frames?: number } = {}): Promise<BreakdownResult[]> {
+export async function runClientBreakdown(options: { size?: number; frames?: number; cases?: string[] } = {}): Promise<BreakdownResult[]> {
   const replaced = new Map<string, number>();
   const labels = new Map<string, { case: string; variant: string }>();
   const rows: ClientBenchRow[] = [CLIENT_BASELINE_ROW, CLIENT_BENCH_ROWS.find((r) => r.name === 'three-iridescence')!];
-  for (const c of CASES) {
+  const names = [...CASES.map((c) => c.name), CODE_SIZE_CASE];
+  for (const n of options.cases ?? []) if (!names.includes(n)) throw new ParameterError('cases', `must name cases of ${names.join(', ')}; got '${n}'`);
+  const wanted = (name: string) => !options.cases || options.cases.includes(name);
+  for (const c of CASES.filter((x) => wanted(x.name))) {
     for (const vName of c.variants) {
       const v = VARIANTS.find((x) => x.name === vName)!;
       const name = `${c.name}: ${v.name}`;
@@ -239,7 +244,7 @@ export async function runClientBreakdown(options: { size?: number; frames?: numb
       });
     }
   }
-  rows.push(...codeSizeRows(replaced, labels));
+  if (wanted(CODE_SIZE_CASE)) rows.push(...codeSizeRows(replaced, labels));
   const size = options.size ?? 512;
   const timed = await timeClientRows(rows, { sizes: [size], frames: options.frames ?? 9 });
   return timed.map((t) => {

@@ -9,7 +9,8 @@
  * and counts the shader programs and GPU textures it added (renderer.info, read before and
  * after; everything is disposed between loads) and the bytes of GPU texture storage it
  * allocated (the WebGL context's texStorage/texImage calls during the load, mip levels
- * included, by the internal format's texel size). After all the loads, the distinct film tables
+ * included, by the internal format's texel size), and how much of the load the page spent
+ * inside WebGL's texture upload calls and its compile, link and program-query calls. After all the loads, the distinct film tables
  * each of our loads bound are built again from their own descriptors (the core's builders, the
  * same sizes, footprint levels as the renderer makes them), timed apart from the loads: the
  * tables' own build time, which a load of the asset cannot avoid. Each of our loads draws under
@@ -78,6 +79,10 @@ export interface GltfScaleRow {
   textures: number;
   /** Bytes of GPU texture storage allocated during the load and first frame (texStorage/texImage, every mip level). */
   texture_bytes: number;
+  /** Of total_ms, the page's time inside WebGL's texture upload calls (texImage, texSubImage, texStorage), ms. */
+  upload_ms: number;
+  /** Of total_ms, the page's time inside WebGL's compile, link and program-query calls, ms. */
+  program_ms: number;
   /** Distinct reflectance tables the loaded materials bind (0 for three.js's loader). */
   tables: number;
   /** Those tables built again from their descriptors, ms, apart from the load (0 for three.js's loader). */
@@ -97,33 +102,49 @@ function texelBytes(gl: WebGL2RenderingContext, internalFormat: number): number 
   return sizes.find(([f]) => f === internalFormat)?.[1] ?? 16;
 }
 
+/** What countTextureWork measured: texture storage bytes, and the page's time inside the upload and program calls. */
+interface TextureWork { bytes: number; uploadMs: number; programMs: number }
+
 /**
- * Counts the bytes of GPU texture storage a WebGL2 context allocates until the returned stop()
- * (texStorage2D/3D: every level, halving; texImage2D/3D: the level given).
+ * Counts, until the returned stop(), the bytes of GPU texture storage a WebGL2 context allocates
+ * (texStorage2D/3D: every level, halving; texImage2D/3D: the level given), and times the calls
+ * that move texels (texImage2D/3D, texSubImage2D/3D, texStorage2D/3D) and those that compile,
+ * link and query programs (compileShader, linkProgram, get*Parameter, get*InfoLog): the page's
+ * side of each call (in Chromium, a program query waits for the compile; an upload copies the
+ * texels to the GPU process, which may finish the upload during a later call).
  */
-function countTextureBytes(gl: WebGL2RenderingContext): () => number {
-  let bytes = 0;
-  const storage2D = gl.texStorage2D, storage3D = gl.texStorage3D, image2D = gl.texImage2D, image3D = gl.texImage3D;
+function countTextureWork(gl: WebGL2RenderingContext): () => TextureWork {
+  const work: TextureWork = { bytes: 0, uploadMs: 0, programMs: 0 };
+  const g = gl as unknown as Record<string, (...a: unknown[]) => unknown>;
+  const originals = new Map<string, (...a: unknown[]) => unknown>();
+  const wrap = (name: string, key: 'uploadMs' | 'programMs', count?: (a: unknown[]) => number) => {
+    const f = g[name];
+    originals.set(name, f);
+    g[name] = function (...a: unknown[]) {
+      if (count) work.bytes += count(a);
+      const t0 = performance.now();
+      try { return f.apply(gl, a); } finally { work[key] += performance.now() - t0; }
+    };
+  };
   const faces = (target: number) => (target === gl.TEXTURE_CUBE_MAP ? 6 : 1);
-  gl.texStorage2D = function (target, levels, internalFormat, width, height) {
-    for (let l = 0; l < levels; l++) bytes += faces(target) * Math.max(1, width >> l) * Math.max(1, height >> l) * texelBytes(gl, internalFormat);
-    return storage2D.call(gl, target, levels, internalFormat, width, height);
-  };
-  gl.texStorage3D = function (target, levels, internalFormat, width, height, depth) {
-    for (let l = 0; l < levels; l++) bytes += Math.max(1, width >> l) * Math.max(1, height >> l) * (target === gl.TEXTURE_3D ? Math.max(1, depth >> l) : depth) * texelBytes(gl, internalFormat);
-    return storage3D.call(gl, target, levels, internalFormat, width, height, depth);
-  };
-  gl.texImage2D = function (this: WebGL2RenderingContext, ...a: unknown[]) {
-    if (a.length >= 8) bytes += Number(a[3]) * Number(a[4]) * texelBytes(gl, Number(a[2]));
-    return (image2D as (...x: unknown[]) => void).apply(gl, a);
-  } as typeof gl.texImage2D;
-  gl.texImage3D = function (this: WebGL2RenderingContext, ...a: unknown[]) {
-    bytes += Number(a[3]) * Number(a[4]) * Number(a[5]) * texelBytes(gl, Number(a[2]));
-    return (image3D as (...x: unknown[]) => void).apply(gl, a);
-  } as typeof gl.texImage3D;
+  wrap('texStorage2D', 'uploadMs', ([target, levels, internalFormat, width, height]) => {
+    let b = 0;
+    for (let l = 0; l < Number(levels); l++) b += faces(Number(target)) * Math.max(1, Number(width) >> l) * Math.max(1, Number(height) >> l) * texelBytes(gl, Number(internalFormat));
+    return b;
+  });
+  wrap('texStorage3D', 'uploadMs', ([target, levels, internalFormat, width, height, depth]) => {
+    let b = 0;
+    for (let l = 0; l < Number(levels); l++) b += Math.max(1, Number(width) >> l) * Math.max(1, Number(height) >> l) * (target === gl.TEXTURE_3D ? Math.max(1, Number(depth) >> l) : Number(depth)) * texelBytes(gl, Number(internalFormat));
+    return b;
+  });
+  wrap('texImage2D', 'uploadMs', (a) => (a.length >= 8 ? Number(a[3]) * Number(a[4]) * texelBytes(gl, Number(a[2])) : 0));
+  wrap('texImage3D', 'uploadMs', (a) => Number(a[3]) * Number(a[4]) * Number(a[5]) * texelBytes(gl, Number(a[2])));
+  wrap('texSubImage2D', 'uploadMs');
+  wrap('texSubImage3D', 'uploadMs');
+  for (const name of ['compileShader', 'linkProgram', 'getProgramParameter', 'getShaderParameter', 'getProgramInfoLog', 'getShaderInfoLog']) wrap(name, 'programMs');
   return () => {
-    gl.texStorage2D = storage2D; gl.texStorage3D = storage3D; gl.texImage2D = image2D; gl.texImage3D = image3D;
-    return bytes;
+    for (const [name, f] of originals) g[name] = f;
+    return work;
   };
 }
 
@@ -159,7 +180,7 @@ async function loadAndDraw(bytes: ArrayBuffer, loaderName: GltfScaleRow['loader'
   const onError = (e: ErrorEvent) => errors.push(e.message);
   window.addEventListener('error', onError);
   const before = { programs: renderer.info.programs?.length ?? 0, textures: renderer.info.memory.textures };
-  const stopCounting = countTextureBytes(renderer.getContext() as WebGL2RenderingContext);
+  const stopCounting = countTextureWork(renderer.getContext() as WebGL2RenderingContext);
   const loader = new GLTFLoader();
   // a light no earlier load on the page used: the load builds its tables cold (the page's table caches key them by light)
   const illuminant = `blackbody:${6500 + ++coldLoads}`;
@@ -182,13 +203,13 @@ async function loadAndDraw(bytes: ArrayBuffer, loaderName: GltfScaleRow['loader'
   renderer.render(scene, camera);
   sync();
   const t2 = performance.now();
-  const textureBytes = stopCounting();
+  const work = stopCounting();
   const materials = new Set<THREE.Material>();
   gltf.scene.traverse((o) => { const m = (o as THREE.Mesh).material; if (m) for (const x of Array.isArray(m) ? m : [m]) materials.add(x); });
   const row: GltfScaleRow = {
     loader: loaderName, materials: materials.size, parse_ms: t1 - t0, first_frame_ms: t2 - t1, total_ms: t2 - t0,
     programs: (renderer.info.programs?.length ?? 0) - before.programs, textures: renderer.info.memory.textures - before.textures,
-    texture_bytes: textureBytes, tables: 0, tables_build_ms: 0, levels_build_ms: 0, errors,
+    texture_bytes: work.bytes, upload_ms: work.uploadMs, program_ms: work.programMs, tables: 0, tables_build_ms: 0, levels_build_ms: 0, errors,
   };
   const tables = [...new Set(structuresUnder(gltf.scene).map((s) => s.reflectanceTexture))]
     .map((t) => ({ meta: t.meta as TableSpec['meta'], width: t.width, height: t.height }));

@@ -130,7 +130,8 @@ export type MicroOpdFormula =
   | { readonly kind: 'constant'; readonly opdPerNmIn: number; readonly opdPerNmOut: number };
 
 /** Fingerprint of a table's texels and meta: edits in place after building change it. */
-const tableFingerprint = (t: TextureData) => textureFingerprint(t, ['opdPerNmOffset', 'opdPerNmRange']);
+/** The texels a renderer reads (channels 0 and 1: the normalised Δ/scale and its coupling; 2 and 3 are unused) and the normalisation. */
+const tableFingerprint = (t: TextureData) => textureFingerprint(t, ['opdPerNmOffset', 'opdPerNmRange'], 2);
 
 const formulas = new WeakMap<TextureData, { formula: MicroOpdFormula; fingerprint: number }>();
 
@@ -142,7 +143,8 @@ function registerFormula(formula: MicroOpdFormula, tables: MicroOpdTables): Micr
 /**
  * The formula behind tables built by buildThinFilmOpdTables, buildGratingOpdTables or
  * buildConstantOpdTables, or null for any other tables, including those edited in place since
- * (texels or meta), loaded from files or read from textures. Cost: one pass over the texels.
+ * (the channels a renderer reads, 0 and 1, or the meta), loaded from files or read from
+ * textures. Cost: one pass over those channels.
  */
 export function microOpdFormula(tables: MicroOpdTables): MicroOpdFormula | null {
   const a = formulas.get(tables.opdIn), b = formulas.get(tables.opdOut);

@@ -66,16 +66,27 @@ export function sampleBilinear(tex: TextureData, x: number, y: number): [number,
  * give equal numbers): lets a builder recognise its own output unchanged later, after edits in
  * place would have changed it. Not a cryptographic hash: two FNV-1a-style lanes over the
  * texels' float32 bit patterns (each step is a bijection of the lane's state, so changing any
- * one texel always changes the result). One pass, about 1 ns per value.
+ * one value hashed always changes the result). `channels` (1–4, default 4) hashes each texel's
+ * first channels only: the ones a reader uses. One pass, about 1 ns per value.
  */
-export function textureFingerprint(t: TextureData, metaKeys: readonly string[] = []): number {
+export function textureFingerprint(t: TextureData, metaKeys: readonly string[] = [], channels: 1 | 2 | 3 | 4 = 4): number {
   const d = t.data;
   const bits = new Uint32Array(d.buffer, d.byteOffset, d.length);
   let a = (0x811c9dc5 ^ t.width) | 0, b = (0x9747b28c ^ t.height) | 0;
-  for (let k = 0; k < bits.length; k++) {
-    const v = bits[k];
-    a = Math.imul(a ^ v, 16777619);
-    b = Math.imul(b ^ v, 0x5bd1e995) ^ k;
+  if (channels === 4) {
+    for (let k = 0; k < bits.length; k++) {
+      const v = bits[k];
+      a = Math.imul(a ^ v, 16777619);
+      b = Math.imul(b ^ v, 0x5bd1e995) ^ k;
+    }
+  } else {
+    for (let i = 0; i < bits.length; i += 4) {
+      for (let c = 0; c < channels; c++) {
+        const k = i + c, v = bits[k];
+        a = Math.imul(a ^ v, 16777619);
+        b = Math.imul(b ^ v, 0x5bd1e995) ^ k;
+      }
+    }
   }
   const meta = new Float64Array(1), metaBits = new Uint32Array(meta.buffer);
   for (const key of metaKeys) {
