@@ -126,7 +126,7 @@ export {
 } from './textures/texture-folder.js';
 export { buildDefaultTextures, buildLiveTextures, type DefaultTextureSet } from './textures/textures.js';
 export {
-  buildReflectanceIntegralTexture, buildPrefilteredReflectanceTexture, firstFilterFootprintNm, prefilterLevelCount,
+  buildReflectanceIntegralTexture, buildPrefilteredReflectanceTexture, firstFilterFootprintNm, prefilterLevelCount, type PrefilterLayout,
 } from './textures/reflectance-prefilter.js';
 export {
   TEXTURE_QUANTITIES, FRESNEL_FILM_REFERENCE_WAVELENGTH_NM, DEFAULT_FRESNEL_OPD_MAX_NM, DEFAULT_FRESNEL_OPD_SAMPLES, DEFAULT_FRESNEL_COS_SAMPLES,

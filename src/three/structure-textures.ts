@@ -59,8 +59,8 @@ function floatTexture(T: ThreeRuntime, data: Float32Array, width: number, height
  * texture is width × (height / depth) × depth. Linear filtering on all three axes (one
  * trilinear fetch blends two neighbouring rows within a slice and two neighbouring slices),
  * clamp to edge on all three, no mipmaps, no colour space, no flip. A physical-amplitude
- * table's footprint levels (core buildPrefilteredReflectanceTexture) are such a stack: one
- * slice per cosθi row, one row per level.
+ * table's footprint levels (core buildPrefilteredReflectanceTexture, level-major) are such a
+ * stack: one slice per level, one row per cosθi row.
  */
 export function dataTexture3DOf(T: ThreeRuntime, tex: TextureData, depth: number): THREE.Data3DTexture {
   checkInteger('depth', depth, 1, tex.height);

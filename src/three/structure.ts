@@ -36,7 +36,7 @@
  */
 import type * as THREE from 'three';
 import {
-  buildPrefilteredReflectanceTexture, firstFilterFootprintNm, prefilterLevelCount, buildThinFilmOpdTables, intensityFormula, microOpdFormula, type MicroOpdFormula,
+  buildPrefilteredReflectanceTexture, firstFilterFootprintNm, prefilterLevelCount, type PrefilterLayout, buildThinFilmOpdTables, intensityFormula, microOpdFormula, type MicroOpdFormula,
   checkBoolean, checkChoice, checkInteger, checkNumber, illuminantToLinearSRGB, parseIlluminant, ParameterError,
   AMPLITUDE_MODELS, COLOR_MODES, LIGHT_PATHS, STRUCTURE_AXES, STRUCTURE_DIRECTIONS,
   type AmplitudeModel, type ColorMode, type LightPath, type StructureAxis, type StructureDirection, type MicroOpdTables, type TextureData,
@@ -198,7 +198,7 @@ function mapMax(t: TextureData): number {
   if (m === undefined) { m = 0; for (let i = 0; i < t.width * t.height; i++) m = Math.max(m, t.data[4 * i]); mapMaxCache.set(t, m); }
   return m;
 }
-const prefilteredCache = new WeakMap<TextureData, TextureData>();
+const prefilteredCache = { 'row-major': new WeakMap<TextureData, TextureData>(), 'level-major': new WeakMap<TextureData, TextureData>() };
 /** Footprint levels exist for an OPD axis from 0 (every reflectance texture the renderer builds). */
 function hasFootprintLevels(t: TextureData): boolean {
   return t.uAxis.quantity === 'opd_nm' && t.uAxis.min === 0;
@@ -230,13 +230,20 @@ function opdPoolKey(tables: MicroOpdTables, f: MicroOpdFormula | null): object |
   const a = tables.opdIn, b = tables.opdOut;
   return `opd:${JSON.stringify(f)}:${a.width}x${a.height}:${a.uAxis.min},${a.uAxis.max},${a.vAxis.min},${a.vAxis.max}:${a.meta.opdPerNmOffset},${a.meta.opdPerNmRange},${b.meta.opdPerNmOffset},${b.meta.opdPerNmRange}`;
 }
-/** The footprint levels of a physical-amplitude table R(Δ, cosθi): every row's first width is 2 texels. */
-function prefilteredOf(t: TextureData): TextureData {
-  let p = prefilteredCache.get(t);
+/**
+ * The footprint levels of a reflectance table whose rows are not the paper's waves, every row's
+ * first width 2 texels. A physical-amplitude table R(Δ, cosθi) is stacked level-major (the shader
+ * reads it so, reflectance-lookup.glsl): one bilinear fetch blends two cosθi rows of a level, and
+ * level 0 is the table itself, where the shader reads the bare base (bare-reflectance.glsl)
+ * without a copy of the table on the GPU. Any other such table row-major.
+ */
+function prefilteredOf(t: TextureData, physical: boolean): TextureData {
+  const layout: PrefilterLayout = physical ? 'level-major' : 'row-major';
+  let p = prefilteredCache[layout].get(t);
   if (!p) {
     const w1 = firstFilterFootprintNm((t.uAxis.max - t.uAxis.min) / (t.width - 1));
-    p = buildPrefilteredReflectanceTexture(t, new Array<number>(t.height).fill(w1), prefilterLevelCount(t.uAxis.max, w1));
-    prefilteredCache.set(t, p);
+    p = buildPrefilteredReflectanceTexture(t, new Array<number>(t.height).fill(w1), prefilterLevelCount(t.uAxis.max, w1), layout);
+    prefilteredCache[layout].set(t, p);
   }
   return p;
 }
@@ -597,8 +604,8 @@ export class Structure {
     if (t.vAxis.quantity === 'waves' && t.uAxis.quantity === 'opd_nm' && t.uAxis.min === 0) { this.bindReflectanceRows(); return; }
     let g = this._reflectanceGpu.get(t);
     const filtered = hasFootprintLevels(t);
-    const p = filtered ? prefilteredOf(t) : null;
     const physical = this._amplitudes === 'physical';
+    const p = filtered ? prefilteredOf(t, physical) : null;
     const variant = reflectanceVariant(p !== null, p !== null && physical);
     if (g) this._retiredGpu.delete(t);
     // another structure already shows this table: share its GPU copies
@@ -631,7 +638,7 @@ export class Structure {
       // the 3D view shares the 2D stack's texels; a texture reaches the GPU only if a shader reads it
       g = acquireShared<ReflectanceGpu>(T, t, variant, () => {
         const r = dataTextureOf(T, t);
-        return { r, f: p === null ? r : dataTextureOf(T, p), f3: p !== null && physical ? dataTexture3DOf(T, p, t.height) : null };
+        return { r, f: p === null ? r : dataTextureOf(T, p), f3: p !== null && physical ? dataTexture3DOf(T, p, Number(p.meta.levels)) : null };
       }, disposeGpu);
       this._reflectanceGpu.set(t, g);
     }
@@ -774,7 +781,7 @@ export class Structure {
   footprintLevelsFit3D(max3DTextureSize: number): boolean {
     const t = this._reflectance;
     if (!t || this._amplitudes !== 'physical' || !this._filterOpd || !hasFootprintLevels(t)) return false;
-    return Math.max(t.width, Number(prefilteredOf(t).meta.levels), t.height) <= max3DTextureSize;
+    return Math.max(t.width, Number(prefilteredOf(t, true).meta.levels), t.height) <= max3DTextureSize;
   }
 
   // ---- parameters (uniforms: no recompilation) --------------------------------------------

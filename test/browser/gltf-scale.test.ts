@@ -20,14 +20,16 @@ test('343 iridescent materials: programs, textures and GPU bytes bounded by the 
   t.diagnostic(`three: ${three.programs} programs, ${three.textures} textures, ${mib(three.texture_bytes)} MiB; structural-color: ${ours.programs} programs, ${ours.textures} textures, ${mib(ours.texture_bytes)} MiB, ${ours.tables} tables (${r.asset.materials} materials, ${r.asset.distinct_pairs} film/base pairs)`);
   assert.equal(ours.materials, 343);
   assert.ok(ours.programs <= three.programs + 4, `programs: ${ours.programs} against three.js's ${three.programs}`);
-  // per distinct film/base pair one table (2D and 3D footprint levels and the table: 3 textures), plus a few shared ones
-  assert.ok(ours.textures <= 3 * r.asset.distinct_pairs + 8, `textures: ${ours.textures} for ${r.asset.distinct_pairs} distinct pairs`);
-  // one film table per pair, each uploaded once: the table (1024 × 32 RGBA float, 0.5 MiB) and one
-  // copy of its footprint levels (20 levels, 10 MiB), plus one micro OPD texture per film index
-  // (0.25 MiB) and the render target. Measured 516.5 MiB; a second copy of the levels (the 2D
-  // stack and its 3D view both uploaded) or a table per material would pass 1 GiB.
+  // per distinct film/base pair one GPU texture, its footprint levels (level 0 is the table
+  // itself: the table has no copy of its own), plus one micro OPD texture per film index (7) and
+  // the render target. Measured 57.
+  assert.ok(ours.textures <= r.asset.distinct_pairs + 8, `textures: ${ours.textures} for ${r.asset.distinct_pairs} distinct pairs`);
+  // one film table per pair, uploaded once as its footprint levels (20 levels of 1024 × 32 RGBA
+  // float, 10 MiB), plus one micro OPD texture per film index (0.25 MiB). Measured 491.8 MiB; a
+  // copy of each table beside its levels would make it 516.3, a second copy of the levels (the 2D
+  // stack and its 3D view both uploaded) or a table per material would pass 980.
   assert.equal(ours.tables, r.asset.distinct_pairs);
-  assert.ok(ours.texture_bytes <= 600 * 2 ** 20, `GPU texture bytes: ${mib(ours.texture_bytes)} MiB for ${r.asset.distinct_pairs} distinct pairs`);
+  assert.ok(ours.texture_bytes <= 505 * 2 ** 20, `GPU texture bytes: ${mib(ours.texture_bytes)} MiB for ${r.asset.distinct_pairs} distinct pairs`);
   // the load's time inside WebGL's upload and program calls: a part of the total, and ours
   // (516 MiB of tables and levels) spends more in uploads than three.js's (one 0.25 MiB target)
   for (const x of [three, ours]) {

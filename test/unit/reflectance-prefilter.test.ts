@@ -160,3 +160,32 @@ test('prefiltered texture: the WebAssembly kernel and the JavaScript loops give 
     setPrefilterKernelEnabled(true);
   }
 });
+
+test('prefiltered texture, level-major: the same texels as row-major, row l · height + j for row j\'s level l, in both paths; level 0 is the table', () => {
+  const film = buildFresnelFilmReflectanceTexture({ nFilm: 1.4, nSubstrate: 1.5 });
+  const filmW1 = firstFilterFootprintNm((film.uAxis.max - film.uAxis.min) / (film.width - 1));
+  const n = prefilterLevelCount(film.uAxis.max, filmW1), h = film.height, row = film.width * 4;
+  const widths = new Array<number>(h).fill(filmW1);
+  try {
+    for (const kernel of [true, false]) {
+      setPrefilterKernelEnabled(kernel);
+      const byRow = buildPrefilteredReflectanceTexture(film, widths, n);
+      const byLevel = buildPrefilteredReflectanceTexture(film, widths, n, 'level-major');
+      assert.equal(byLevel.meta.layout, 'level-major');
+      assert.equal(byRow.meta.layout, 'row-major');
+      assert.equal(byLevel.data.length, byRow.data.length);
+      let differing = 0;
+      for (let j = 0; j < h; j++) {
+        for (let l = 0; l < n; l++) {
+          const a = (j * n + l) * row, b = (l * h + j) * row;
+          for (let i = 0; i < row; i++) if (!Object.is(byRow.data[a + i], byLevel.data[b + i])) differing++;
+        }
+      }
+      assert.equal(differing, 0, `kernel ${kernel}: ${differing} texels differ`);
+      assert.deepEqual(byLevel.data.subarray(0, h * row), film.data, 'level 0 is the table, row for row');
+    }
+  } finally {
+    setPrefilterKernelEnabled(true);
+  }
+  assert.throws(() => buildPrefilteredReflectanceTexture(film, widths, n, 'column-major' as never), (e: unknown) => e instanceof ParameterError && /layout/.test(e.message));
+});

@@ -19,12 +19,12 @@ type Patch = readonly [line: string, replacement: string];
 
 const ENV_FETCH: Patch = ['return textureLod( uEnvMap, w, 0.0 ).rgb;', 'return abs( w );'];
 const R_FETCH: Patch = ['return texture( uReflectance, vec2( x, y ) ).rgb;', 'return vec3( x, y, 0.5 );'];
-const PREFILTERED_3D_FETCH = 'return texture( uReflectancePrefiltered3D, vec3( x, ( level + 0.5 ) / levels, ( r + 0.5 ) / uReflectanceMeta.z ) ).rgb;';
+const PREFILTERED_3D_FETCH = 'return texture( uReflectancePrefiltered3D, vec3( x, ( r + 0.5 ) / uReflectanceMeta.z, ( level + 0.5 ) / levels ) ).rgb;';
 const PREFILTERED_FETCHES: Patch[] = [
   [PREFILTERED_3D_FETCH, 'return vec3( x, level, r );'],
   ['return texture( uReflectancePrefiltered, vec2( x, ( ( v - 1.0 ) * levels + level + 0.5 ) / texelsY ) ).rgb;', 'return vec3( x, level, 0.5 );'],
-  ['vec3 c0 = texture( uReflectancePrefiltered, vec2( x, ( r0 * levels + level + 0.5 ) / texelsY ) ).rgb;', 'vec3 c0 = vec3( x, level, r0 );'],
-  ['vec3 c1 = texture( uReflectancePrefiltered, vec2( x, ( ( r0 + 1.0 ) * levels + level + 0.5 ) / texelsY ) ).rgb;', 'vec3 c1 = vec3( level, x, r0 );'],
+  ['vec3 c0 = texture( uReflectancePrefiltered, vec2( x, ( l0 * uReflectanceMeta.z + r + 0.5 ) / texelsY ) ).rgb;', 'vec3 c0 = vec3( x, level, l0 );'],
+  ['vec3 c1 = texture( uReflectancePrefiltered, vec2( x, ( ( l0 + 1.0 ) * uReflectanceMeta.z + r + 0.5 ) / texelsY ) ).rgb;', 'vec3 c1 = vec3( level, x, l0 );'],
 ];
 const SINC_FETCH: Patch = ['return texture( uIntensity, vec2( ( a / uIntensityMeta.x * ( n - 1.0 ) + 0.5 ) / n, 0.5 ) ).r;', 'return a;'];
 const GLOBAL_FETCH: Patch = ['return textureLod( uGlobalMap, uv, 0.0 ).r;', 'return 0.5 + 0.25 * uv.x;'];
@@ -37,20 +37,21 @@ const PBR_SETUP: Patch = ['structuralSetup( normal, geometryViewDir, - vViewPosi
 
 const STRUCTURE_FETCHES = [R_FETCH, ...PREFILTERED_FETCHES, SINC_FETCH];
 /**
- * A physical-amplitude lookup from the footprint levels as a 2D stack (row j · levels + level l,
+ * A physical-amplitude lookup from the footprint levels as a 2D stack (row level l · rows + j,
  * the layout of a renderer whose 3D textures are too small): two bilinear fetches, one per
- * cosθi row, blended in the shader, instead of one trilinear fetch of the 3D texture.
+ * level, each blending two cosθi rows, mixed in the shader, instead of one trilinear fetch of
+ * the 3D texture.
  */
 const LEVELS_AS_2D_STACK: Patch[] = [
-  [PREFILTERED_3D_FETCH, `float r0 = min( floor( r ), uReflectanceMeta.z - 2.0 );
+  [PREFILTERED_3D_FETCH, `float l0 = min( floor( level ), levels - 2.0 );
 	float stackRows = uReflectanceMeta.z * levels;
-	vec3 c0 = texture( uReflectancePrefiltered, vec2( x, ( r0 * levels + level + 0.5 ) / stackRows ) ).rgb;
-	vec3 c1 = texture( uReflectancePrefiltered, vec2( x, ( ( r0 + 1.0 ) * levels + level + 0.5 ) / stackRows ) ).rgb;
-	return mix( c0, c1, r - r0 );`],
+	vec3 c0 = texture( uReflectancePrefiltered, vec2( x, ( l0 * uReflectanceMeta.z + r + 0.5 ) / stackRows ) ).rgb;
+	vec3 c1 = texture( uReflectancePrefiltered, vec2( x, ( ( l0 + 1.0 ) * uReflectanceMeta.z + r + 0.5 ) / stackRows ) ).rgb;
+	return mix( c0, c1, level - l0 );`],
 ];
 /** The reverse, where the shipped shader reads the 2D stack: one trilinear fetch of the same texels as a 3D texture (the material binds both; the second row's lines after the return are dead code). */
 const LEVELS_AS_3D: Patch[] = [
-  [PREFILTERED_FETCHES[2][0], `vec3 c0 = texture( uReflectancePrefiltered3D, vec3( x, ( level + 0.5 ) / levels, ( r + 0.5 ) / uReflectanceMeta.z ) ).rgb;
+  [PREFILTERED_FETCHES[2][0], `vec3 c0 = texture( uReflectancePrefiltered3D, vec3( x, ( r + 0.5 ) / uReflectanceMeta.z, ( level + 0.5 ) / levels ) ).rgb;
 	return c0;`],
   ['uniform sampler2D uReflectancePrefiltered;', 'uniform highp sampler3D uReflectancePrefiltered3D;\nuniform sampler2D uReflectancePrefiltered;'],
 ];

@@ -168,8 +168,17 @@ function boxMeans(out: Float32Array, upper: Float64Array, I: Float32Array, d0: n
 }
 
 /**
+ * How buildPrefilteredReflectanceTexture stacks its rows: 'row-major', row j·levels + l (a
+ * source row's levels together: a bilinear fetch blends two neighbouring levels of one row);
+ * 'level-major', row l·height + j (a level's source rows together: a bilinear fetch blends two
+ * neighbouring source rows, e.g. cosθi, of one level, and level 0 is the source table itself).
+ */
+export type PrefilterLayout = 'row-major' | 'level-major';
+
+/**
  * The box-filtered reflectance at footprint levels, for a one-fetch filtered lookup. Row j of
- * the source becomes `levels` rows j·levels + l: l = 0 is R itself, l ≥ 1 the box mean
+ * the source becomes `levels` rows, at j·levels + l ('row-major', the default) or l·height + j
+ * ('level-major', see PrefilterLayout): l = 0 is R itself, l ≥ 1 the box mean
  * R̄(Δ, w_l) = (I(Δ + w_l/2) − I(Δ − w_l/2)) / w_l of the running integral (I odd in Δ, linear
  * between texels, held beyond Δmax: the two-lookup filter's values at the texels), with
  * w_l = prefilterLevelWidthNm(firstFootprintNm[j], l). The shader reads level prefilterLevel(w)
@@ -184,11 +193,14 @@ function boxMeans(out: Float32Array, upper: Float64Array, I: Float32Array, d0: n
  * order, so the same texels bit for bit), or by the JavaScript loops below where WebAssembly
  * SIMD is missing or a page's policy forbids compiling it.
  */
-export function buildPrefilteredReflectanceTexture(reflectance: TextureData, firstFootprintNm: readonly number[], levels: number): TextureData {
+export function buildPrefilteredReflectanceTexture(reflectance: TextureData, firstFootprintNm: readonly number[], levels: number, layout: PrefilterLayout = 'row-major'): TextureData {
   const integral = buildReflectanceIntegralTexture(reflectance);
   const { width: n, height: h } = reflectance;
   if (firstFootprintNm.length !== h) throw new ParameterError('firstFootprintNm', `must have one width per row (${h}), got ${firstFootprintNm.length}`);
   if (!Number.isInteger(levels) || levels < 2 || levels > 64) throw new ParameterError('levels', `must be a whole number in [2, 64], got ${levels}`);
+  if (layout !== 'row-major' && layout !== 'level-major') throw new ParameterError('layout', `must be 'row-major' or 'level-major', got ${String(layout)}`);
+  // the output row of source row j's level l
+  const rowOf = layout === 'row-major' ? (j: number, l: number) => j * levels + l : (j: number, l: number) => l * h + j;
   const stepNm = (reflectance.uAxis.max - reflectance.uAxis.min) / (n - 1);
   const src = reflectance.data, I = integral.data;
   const data = new Float32Array(n * h * levels * 4);
@@ -207,7 +219,8 @@ export function buildPrefilteredReflectanceTexture(reflectance: TextureData, fir
         const kH = Math.floor(half), kL = Math.ceil(half);
         kernel.boxLevelRow(0, (outFloat + l * levelFloats) * 4, n, Math.min(kH, 0x3fffffff), half - kH, Math.min(kL, 0x3fffffff), kL - half, 1 / wNm);
       }
-      data.set(f.subarray(outFloat, outFloat + levels * levelFloats), j * levels * levelFloats);
+      if (layout === 'row-major') data.set(f.subarray(outFloat, outFloat + levels * levelFloats), j * levels * levelFloats);
+      else for (let l = 0; l < levels; l++) data.set(f.subarray(outFloat + l * levelFloats, outFloat + (l + 1) * levelFloats), rowOf(j, l) * levelFloats);
     }
   } else {
     // I(Δ + w/2) of one level's row, in double: the box mean is a difference of two values near
@@ -216,11 +229,11 @@ export function buildPrefilteredReflectanceTexture(reflectance: TextureData, fir
     for (let j = 0; j < h; j++) {
       const w1 = firstFootprintNm[j];
       if (!(w1 > 0)) throw new ParameterError('firstFootprintNm', `must be positive widths in nm, got ${w1}`);
-      data.set(src.subarray(j * n * 4, (j + 1) * n * 4), j * levels * n * 4);
+      data.set(src.subarray(j * n * 4, (j + 1) * n * 4), rowOf(j, 0) * n * 4);
       const row = j * n * 4, last = row + (n - 1) * 4;
       for (let l = 1; l < levels; l++) {
         const wNm = prefilterLevelWidthNm(w1, l), half = (0.5 * wNm) / stepNm, inv = 1 / wNm;
-        const o = (j * levels + l) * n * 4;
+        const o = rowOf(j, l) * n * 4;
         // I at i ± half texels, linear between texels, held beyond the last, odd below 0. The
         // fractions are the same for every texel of a level: i + half lies kH texels past i at
         // fraction fH; i − half ≥ 0 lies kL texels before i at fraction fL; i − half < 0 mirrors
@@ -256,7 +269,7 @@ export function buildPrefilteredReflectanceTexture(reflectance: TextureData, fir
     description: `${reflectance.name} box-filtered along Δ at ${levels} footprint levels per row`,
     height: h * levels,
     data,
-    vAxis: { quantity: 'row', unit: '1', min: 0, max: h * levels - 1, samples: h * levels, label: `row j · ${levels} + footprint level l` },
-    meta: { ...reflectance.meta, prefilteredOf: reflectance.name, levels, firstFootprintNm: firstFootprintNm.join(','), levelsPerOctave: PREFILTER_LEVELS_PER_OCTAVE },
+    vAxis: { quantity: 'row', unit: '1', min: 0, max: h * levels - 1, samples: h * levels, label: layout === 'row-major' ? `row j · ${levels} + footprint level l` : `footprint level l · ${h} + row j` },
+    meta: { ...reflectance.meta, prefilteredOf: reflectance.name, levels, firstFootprintNm: firstFootprintNm.join(','), levelsPerOctave: PREFILTER_LEVELS_PER_OCTAVE, layout },
   };
 }

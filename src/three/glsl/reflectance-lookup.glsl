@@ -6,11 +6,13 @@
 // time that Δ stays within the texture's Δmax, so the clamp below only guards rounding.
 // FILTER_OPD (anti-aliasing): the mean of R over the pixel's Δ footprint w (nm) from the
 // prefiltered texture (core buildPrefilteredReflectanceTexture) at level footprintLevel(w, w₁),
-// w₁ = firstFootprintNm the component's narrowest filtered width, with the GPU's bilinear filter
-// blending the two nearest levels: one fetch. Physical rows (cosθi) add a third continuous axis:
-// with PREFILTERED_3D the levels are read as a 3D texture (Δ, level, cosθi row) and the GPU's
-// trilinear filter blends all three in one fetch; without it (a renderer whose 3D textures are
-// too small, or a shader that measured faster so) two fetches, one per cosθi row, blended here.
+// w₁ = firstFootprintNm the component's narrowest filtered width. Paper rows are stacked
+// row-major (row (v − 1) · levels + level): the GPU's bilinear filter blends the two nearest
+// levels, one fetch. Physical rows (cosθi) add a third continuous axis and are stacked
+// level-major (row level · rows + r): with PREFILTERED_3D the levels are read as a 3D texture
+// (Δ, cosθi row, level) and the GPU's trilinear filter blends all three in one fetch; without it
+// (a renderer whose 3D textures are too small, or a shader that measured faster so) two fetches,
+// one per level, each blending two cosθi rows, mixed here.
 // Approximation (labelled): between levels the linear blend of the neighbouring widths' means.
 #ifndef SPECTRAL_REFERENCE
 #include "footprint-level.glsl"
@@ -23,13 +25,13 @@ vec3 reflectanceLookup( float opdNm, float v, float firstFootprintNm, float foot
 	float texelsY = uReflectanceMeta.z * levels;
 #if defined( PHYSICAL_AMPLITUDES ) && defined( PREFILTERED_3D )
 	float r = clamp( v, 0.0, 1.0 ) * ( uReflectanceMeta.z - 1.0 );
-	return texture( uReflectancePrefiltered3D, vec3( x, ( level + 0.5 ) / levels, ( r + 0.5 ) / uReflectanceMeta.z ) ).rgb;
+	return texture( uReflectancePrefiltered3D, vec3( x, ( r + 0.5 ) / uReflectanceMeta.z, ( level + 0.5 ) / levels ) ).rgb;
 #elif defined( PHYSICAL_AMPLITUDES )
 	float r = clamp( v, 0.0, 1.0 ) * ( uReflectanceMeta.z - 1.0 );
-	float r0 = min( floor( r ), uReflectanceMeta.z - 2.0 );
-	vec3 c0 = texture( uReflectancePrefiltered, vec2( x, ( r0 * levels + level + 0.5 ) / texelsY ) ).rgb;
-	vec3 c1 = texture( uReflectancePrefiltered, vec2( x, ( ( r0 + 1.0 ) * levels + level + 0.5 ) / texelsY ) ).rgb;
-	return mix( c0, c1, r - r0 );
+	float l0 = min( floor( level ), levels - 2.0 );
+	vec3 c0 = texture( uReflectancePrefiltered, vec2( x, ( l0 * uReflectanceMeta.z + r + 0.5 ) / texelsY ) ).rgb;
+	vec3 c1 = texture( uReflectancePrefiltered, vec2( x, ( ( l0 + 1.0 ) * uReflectanceMeta.z + r + 0.5 ) / texelsY ) ).rgb;
+	return mix( c0, c1, level - l0 );
 #else
 	return texture( uReflectancePrefiltered, vec2( x, ( ( v - 1.0 ) * levels + level + 0.5 ) / texelsY ) ).rgb;
 #endif

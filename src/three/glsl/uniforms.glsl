@@ -41,9 +41,9 @@ uniform sampler2D uReflectance; // R(Δ, m) (paper amplitudes: only the componen
 uniform vec4 uReflectanceMeta;  // (opdMax nm, opd samples, rows (m or cosθi), unused)
 uniform vec4 uPrefilterMeta;    // (footprint levels, first footprint of component 0 nm, of component 1 nm, unused)
 #ifdef FILTER_OPD
-uniform sampler2D uReflectancePrefiltered; // R box-filtered along Δ: row j · levels + footprint level l (core buildPrefilteredReflectanceTexture)
+uniform sampler2D uReflectancePrefiltered; // R box-filtered along Δ (core buildPrefilteredReflectanceTexture): paper rows j at row j · levels + footprint level l, physical rows (cosθi) j at row l · rows + j
 #ifdef PREFILTERED_3D
-uniform highp sampler3D uReflectancePrefiltered3D; // the same texels as a 3D texture (Δ, footprint level l, cosθi row j), physical rows
+uniform highp sampler3D uReflectancePrefiltered3D; // the same texels as a 3D texture (Δ, cosθi row j, footprint level l), physical rows
 #endif
 #endif
 #endif

@@ -3,10 +3,11 @@
  * (paper §3.2, Fig. 7), linear sRGB. v is the row: paper amplitudes v = k + 1 for component k
  * (the row's centre), PHYSICAL_AMPLITUDES v = cosθi ∈ [0, 1] (rows interpolated). FILTER_OPD:
  * the mean of R over the pixel's Δ footprint w (nm) from the prefiltered texture at level
- * footprintLevel(w, w₁), the bilinear filter blending the two nearest levels; physical rows
- * read as two fetches (one per cosθi row) blended here: the node materials use the 2D stack of
- * levels, not its 3D copy. Approximation (labelled): between levels the linear blend of the
- * neighbouring widths' means.
+ * footprintLevel(w, w₁): paper rows stacked row-major, the bilinear filter blending the two
+ * nearest levels; physical rows stacked level-major, read as two fetches (one per level, each
+ * blending two cosθi rows) mixed here: the node materials use the 2D stack of levels, not its 3D
+ * copy. Approximation (labelled): between levels the linear blend of the neighbouring widths'
+ * means.
  */
 import { tsl } from './tsl.js';
 import { footprintLevel } from './footprint-level.js';
@@ -24,10 +25,10 @@ export function reflectanceLookup(s: StructureNodes, opdNm: TslNode, v: TslNode,
     const texelsY = rows.mul(levels);
     if (s.physical) {
       const r = clamp(v, 0, 1).mul(rows.sub(1));
-      const r0 = min(floor(r), rows.sub(2));
-      const c0 = s.texel('uReflectancePrefiltered', vec2(x, r0.mul(levels).add(level).add(0.5).div(texelsY))).rgb;
-      const c1 = s.texel('uReflectancePrefiltered', vec2(x, r0.add(1).mul(levels).add(level).add(0.5).div(texelsY))).rgb;
-      return mix(c0, c1, r.sub(r0));
+      const l0 = min(floor(level), levels.sub(2));
+      const c0 = s.texel('uReflectancePrefiltered', vec2(x, l0.mul(rows).add(r).add(0.5).div(texelsY))).rgb;
+      const c1 = s.texel('uReflectancePrefiltered', vec2(x, l0.add(1).mul(rows).add(r).add(0.5).div(texelsY))).rgb;
+      return mix(c0, c1, level.sub(l0));
     }
     return s.texel('uReflectancePrefiltered', vec2(x, v.sub(1).mul(levels).add(level).add(0.5).div(texelsY))).rgb;
   }
