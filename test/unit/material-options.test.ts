@@ -51,15 +51,17 @@ test('a multilayer without a layer array is refused naming stack.layers', () => 
   refuses(() => createPhysicalMultilayerMaterial({ stack: 'bragg' as never }), 'stack');
 });
 
-test("a physical film's footprint levels are also a 3D texture (Δ × level × cosθi row) of the 2D stack's own texels, read with PREFILTERED_3D; a paper film has none", () => {
+test("a physical film's footprint levels are also a 3D texture (Δ × cosθi row × level) of the 2D stack's own texels, read with PREFILTERED_3D, level 0 the table itself; a paper film has none", () => {
   const m = createPhysicalFilmMaterial({ nFilm: 1.5, nSubstrate: 1.33, envMap: null });
   const t = m.uniforms.uReflectancePrefiltered3D.value as THREE.Data3DTexture;
   const stack = m.uniforms.uReflectancePrefiltered.value as THREE.DataTexture;
   const table = m.reflectanceTexture, levels = m.uniforms.uPrefilterMeta.value.x;
   assert.equal(t.isData3DTexture, true);
-  assert.deepEqual([t.image.width, t.image.height, t.image.depth], [table.width, levels, table.height]);
+  assert.deepEqual([t.image.width, t.image.height, t.image.depth], [table.width, table.height, levels]);
   assert.deepEqual([stack.image.width, stack.image.height], [table.width, levels * table.height]);
   assert.equal(t.image.data, stack.image.data);
+  // stacked level by level: the first slice is the table, texel for texel (the shader reads the bare base there)
+  assert.deepEqual((stack.image.data as Float32Array).subarray(0, table.data.length), table.data);
   assert.ok('PREFILTERED_3D' in m.defines && 'FILTER_OPD' in m.defines && m.structure.footprintLevelsFit3D(2048));
   m.filterOpd = false;
   assert.ok(!('PREFILTERED_3D' in m.defines) && !m.structure.footprintLevelsFit3D(2048));
