@@ -189,3 +189,38 @@ test('prefiltered texture, level-major: the same texels as row-major, row l · h
   }
   assert.throws(() => buildPrefilteredReflectanceTexture(film, widths, n, 'column-major' as never), (e: unknown) => e instanceof ParameterError && /layout/.test(e.message));
 });
+
+test('prefiltered physical film, level-major: the blend between levels against the exact box mean over Δ, cosθi row and width', () => {
+  // the default physical film table (1024 × 32 over 5000 nm, D65), the layout glTF films use
+  const film = buildFresnelFilmReflectanceTexture({ nFilm: 1.33, nSubstrate: 1.5, illuminant: 'D65' });
+  const n = film.width, h = film.height, step = film.uAxis.max / (n - 1);
+  const filmW1 = firstFilterFootprintNm(step);
+  const count = prefilterLevelCount(film.uAxis.max, filmW1);
+  const stack = buildPrefilteredReflectanceTexture(film, new Array<number>(h).fill(filmW1), count, 'level-major');
+  const I = buildReflectanceIntegralTexture(film);
+  /** Linear along Δ at texel coordinate x of row `row` (what the GPU's filter gives on one row). */
+  const along = (d: Float32Array, row: number, x: number, c: number) => {
+    const xc = Math.min(Math.max(x, 0), n - 1), i = Math.min(Math.floor(xc), n - 2), f = xc - i;
+    return d[(row * n + i) * 4 + c] * (1 - f) + d[(row * n + i + 1) * 4 + c] * f;
+  };
+  let seed = 7;
+  const random = () => (seed = (seed * 16807) % 2147483647) / 2147483647;
+  const errors: number[] = [];
+  for (let s = 0; s < 4000; s++) {
+    // a texel row (cosθi), Δ in [0, 4000] nm, a width log-uniform in [w₁, 2000 nm]
+    const j = Math.floor(random() * h), opdNm = random() * 4000, w = filmW1 * Math.exp(random() * Math.log(2000 / filmW1));
+    const l = prefilterLevel(w, filmW1, count), l0 = Math.min(Math.floor(l), count - 2), f = l - l0;
+    const got = [0, 1, 2].map((c) => along(stack.data, l0 * h + j, opdNm / step, c) * (1 - f) + along(stack.data, (l0 + 1) * h + j, opdNm / step, c) * f);
+    const exact = [0, 1, 2].map((c) => filteredReflectance((x) => along(I.data, j, x / step, c), opdNm, w));
+    errors.push(deltaE(got, exact));
+  }
+  errors.sort((a, b) => a - b);
+  const at = (p: number) => errors[Math.min(errors.length - 1, Math.floor(p * errors.length))];
+  console.log(`# physical film, blend between footprint levels vs the exact box: ΔE2000 median ${at(0.5).toFixed(4)}, p99 ${at(0.99).toFixed(3)}, max ${at(1).toFixed(3)} (${errors.length} lookups, ${count} levels)`);
+  // measured: median 0.0076, p99 1.38, max 2.06. With one level per octave instead of two (11
+  // levels, about half the bytes) the same lookups measured median 0.022, p99 2.61, max 3.54:
+  // these bounds fail it.
+  assert.ok(at(0.5) < 0.015, `median ${at(0.5)}`);
+  assert.ok(at(0.99) < 2.0, `p99 ${at(0.99)}`);
+  assert.ok(at(1) < 3.5, `max ${at(1)}`);
+});
