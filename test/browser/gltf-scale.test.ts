@@ -8,13 +8,13 @@
 import { test, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { session } from './helpers.js';
-import type { GltfScaleRow } from '../../src/apps/harness/gltf-scale-bench.js';
+import type { FreshMemoryCost, GltfScaleRow } from '../../src/apps/harness/gltf-scale-bench.js';
 
 const s = await session();
 after(() => s.close());
 
 test('343 iridescent materials: programs, textures and GPU bytes bounded by the distinct structures, no console error', async (t) => {
-  const r = await s.page.evaluate(() => (window as unknown as { structuralColor: { runGltfScaleBench(o: unknown): Promise<{ asset: { materials: number; distinct_pairs: number }; rows: GltfScaleRow[] }> } }).structuralColor.runGltfScaleBench({ size: 64, rounds: 1 }));
+  const r = await s.page.evaluate(() => (window as unknown as { structuralColor: { runGltfScaleBench(o: unknown): Promise<{ asset: { materials: number; distinct_pairs: number }; rows: GltfScaleRow[]; fresh_memory: FreshMemoryCost }> } }).structuralColor.runGltfScaleBench({ size: 64, rounds: 1 }));
   const three = r.rows.find((x) => x.loader === 'three')!, ours = r.rows.find((x) => x.loader === 'structural-color')!;
   const mib = (b: number) => (b / 2 ** 20).toFixed(1);
   t.diagnostic(`three: ${three.programs} programs, ${three.textures} textures, ${mib(three.texture_bytes)} MiB; structural-color: ${ours.programs} programs, ${ours.textures} textures, ${mib(ours.texture_bytes)} MiB, ${ours.tables} tables (${r.asset.materials} materials, ${r.asset.distinct_pairs} film/base pairs)`);
@@ -36,5 +36,12 @@ test('343 iridescent materials: programs, textures and GPU bytes bounded by the 
     assert.ok(x.upload_ms >= 0 && x.program_ms >= 0 && x.upload_ms + x.program_ms <= x.total_ms, `${x.loader}: upload ${x.upload_ms} ms, programs ${x.program_ms} ms of ${x.total_ms} ms`);
   }
   assert.ok(ours.upload_ms > 10 * three.upload_ms, `upload: ${ours.upload_ms.toFixed(1)} ms against three.js's ${three.upload_ms.toFixed(1)} ms`);
+  // what fresh memory costs here, for one table's levels: four positive times, and writing an
+  // array again is not slower than writing it new (its pages are already there)
+  const f = r.fresh_memory;
+  t.diagnostic(`fresh memory per ${f.mib} MiB: write new ${f.write_new_ms.toFixed(1)} ms, again ${f.write_again_ms.toFixed(1)} ms; upload new ${f.upload_new_ms.toFixed(1)} ms, again ${f.upload_again_ms.toFixed(1)} ms`);
+  assert.equal(f.mib, 10);
+  for (const v of [f.write_new_ms, f.write_again_ms, f.upload_new_ms, f.upload_again_ms]) assert.ok(Number.isFinite(v) && v > 0, JSON.stringify(f));
+  assert.ok(f.write_again_ms <= f.write_new_ms * 1.5, JSON.stringify(f));
   assert.deepEqual([...three.errors, ...ours.errors, ...s.pageErrors], []);
 });

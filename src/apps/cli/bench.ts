@@ -7,7 +7,7 @@
  */
 import type { Command } from 'commander';
 import type { SliderBenchResult } from '../harness/slider-bench.js';
-import type { GltfScaleRow } from '../harness/gltf-scale-bench.js';
+import type { FreshMemoryCost, GltfScaleRow } from '../harness/gltf-scale-bench.js';
 import type { ScaleBenchRow } from '../harness/scale-bench.js';
 import type { WebgpuBenchRow } from '../harness/webgpu-bench.js';
 import { checkInteger } from '../../core/index.js';
@@ -56,7 +56,7 @@ export function registerBench(program: Command): void {
       let breakdown: BreakdownRow[] = [];
       let sliders: SliderRow[] = [];
       let living: LivingRow[] = [];
-      let gltf: { asset: { materials: number; distinct_pairs: number; bytes: number }; rows: GltfScaleRow[] } | null = null;
+      let gltf: { asset: { materials: number; distinct_pairs: number; bytes: number }; rows: GltfScaleRow[]; fresh_memory: FreshMemoryCost } | null = null;
       let scale: ScaleBenchRow[] = [];
       let cost: ShaderCostRow[] = [];
       let discs: { discs: OrdinaryDiscRow[]; furnace: FurnaceRow[] } = { discs: [], furnace: [] };
@@ -154,6 +154,8 @@ export function registerBench(program: Command): void {
         const workOf = (l: string, k: 'upload_ms' | 'program_ms') => medOf(gltf!.rows.filter((r) => r.loader === l).map((r) => r[k]));
         process.stdout.write(`of the totals, inside WebGL's texture uploads: structural-color ${workOf('structural-color', 'upload_ms').toFixed(0)} ms, three ${workOf('three', 'upload_ms').toFixed(0)} ms; inside its compile, link and program queries: structural-color ${workOf('structural-color', 'program_ms').toFixed(0)} ms, three ${workOf('three', 'program_ms').toFixed(0)} ms\n`);
         process.stdout.write(`GPU texture memory: structural-color ${(oursRows[0].texture_bytes / 2 ** 20).toFixed(1)} MiB (${oursRows[0].tables} distinct tables), three ${(gltf.rows.find((r) => r.loader === 'three')!.texture_bytes / 2 ** 20).toFixed(1)} MiB; the distinct tables built apart: ${tablesMs.toFixed(0)} ms + their footprint levels ${levelsMs.toFixed(0)} ms; structural-color total ${med('structural-color', 'total_ms').toFixed(0)} ms against 1.5 × three + tables = ${bound.toFixed(0)} ms\n`);
+        const f = gltf.fresh_memory;
+        process.stdout.write(`fresh memory on this machine, per ${f.mib.toFixed(0)} MiB (one table's levels; medians of 9): writing a new array ${f.write_new_ms.toFixed(1)} ms, the same again ${f.write_again_ms.toFixed(1)} ms; uploading into a new texture ${f.upload_new_ms.toFixed(1)} ms, into the same again ${f.upload_again_ms.toFixed(1)} ms\n`);
       }
       if (scale.length) {
         process.stdout.write('\nscale with the scene (spheres on a grid, 1 directional + 2 point lights, RoomEnvironment, 256²): kind   layout   N   first frame ms   median ms   × three-physical   programs   textures   heap MB\n');

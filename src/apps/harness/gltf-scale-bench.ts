@@ -16,6 +16,8 @@
  * tables' own build time, which a load of the asset cannot avoid. Each of our loads draws under
  * a light no earlier load used (a blackbody of 6501 K, 6502 K, …; D65 costs the same to build),
  * so that it finds no table of an earlier load in the page's caches: every load is a first load.
+ * Last, it times what fresh memory costs on this machine for one level texture's bytes
+ * (measureFreshMemory): a table's levels and their GPU texture are both new memory in every load.
  */
 import * as THREE from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
@@ -169,6 +171,56 @@ function rebuildTables(tables: readonly TableSpec[]): { tablesMs: number; levels
   return { tablesMs, levelsMs };
 }
 
+/**
+ * What fresh memory costs here, for the bytes of one film table's footprint levels (1024 × 640
+ * RGBA float, 10 MiB), medians of `rounds`, ms: writing a new Float32Array (as the level build
+ * writes its output) against writing the same array again, and uploading into a new texture
+ * (texStorage2D, then texSubImage2D, as three.js uploads a DataTexture) against uploading into
+ * it again. The differences are the first touch of new pages, in the page's process and in the
+ * GPU process.
+ */
+export interface FreshMemoryCost { mib: number; write_new_ms: number; write_again_ms: number; upload_new_ms: number; upload_again_ms: number }
+function measureFreshMemory(gl: WebGL2RenderingContext, rounds: number): FreshMemoryCost {
+  const width = 1024, height = 640, floats = width * height * 4;
+  const source = new Float32Array(floats);
+  for (let i = 0; i < floats; i++) source[i] = (i % 251) / 251;
+  const px = new Uint8Array(4);
+  const sync = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  const times: Record<'writeNew' | 'writeAgain' | 'uploadNew' | 'uploadAgain', number[]> = { writeNew: [], writeAgain: [], uploadNew: [], uploadAgain: [] };
+  const previous = gl.getParameter(gl.TEXTURE_BINDING_2D) as WebGLTexture | null;
+  // every array and texture stays alive until the end, as a load's levels do: freed memory
+  // that an allocator hands out again would not be new
+  const arrays: Float32Array[] = [], textures: WebGLTexture[] = [];
+  for (let r = 0; r < rounds; r++) {
+    let t0 = performance.now();
+    const a = new Float32Array(floats);
+    arrays.push(a);
+    a.set(source);
+    times.writeNew.push(performance.now() - t0);
+    t0 = performance.now();
+    a.set(source);
+    times.writeAgain.push(performance.now() - t0);
+    const tex = gl.createTexture();
+    textures.push(tex);
+    gl.bindTexture(gl.TEXTURE_2D, tex);
+    sync();
+    t0 = performance.now();
+    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, width, height);
+    gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, width, height, gl.RGBA, gl.FLOAT, a);
+    sync();
+    times.uploadNew.push(performance.now() - t0);
+    t0 = performance.now();
+    gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, width, height, gl.RGBA, gl.FLOAT, a);
+    sync();
+    times.uploadAgain.push(performance.now() - t0);
+  }
+  for (const tex of textures) gl.deleteTexture(tex);
+  arrays.length = 0;
+  gl.bindTexture(gl.TEXTURE_2D, previous);
+  const median = (v: number[]) => [...v].sort((x, y) => x - y)[(v.length - 1) >> 1];
+  return { mib: (floats * 4) / 2 ** 20, write_new_ms: median(times.writeNew), write_again_ms: median(times.writeAgain), upload_new_ms: median(times.uploadNew), upload_again_ms: median(times.uploadAgain) };
+}
+
 /** Loads of ours so far on the page (each under a light of its own). */
 let coldLoads = 0;
 
@@ -246,7 +298,7 @@ export function gltfScaleRebuildTables(): { tables_build_ms: number; levels_buil
  * Both loaders on the 343-sphere asset, `rounds` times each, interleaved (three first in odd
  * rounds, ours first in even ones). Returns every round's rows; the CLI reports medians.
  */
-export async function runGltfScaleBench(o: { size?: number; rounds?: number } = {}): Promise<{ asset: { materials: number; distinct_pairs: number; bytes: number }; rows: GltfScaleRow[] }> {
+export async function runGltfScaleBench(o: { size?: number; rounds?: number } = {}): Promise<{ asset: { materials: number; distinct_pairs: number; bytes: number }; rows: GltfScaleRow[]; fresh_memory: FreshMemoryCost }> {
   const size = checkInteger('size', o.size ?? 256, 16, 2048);
   const rounds = checkInteger('rounds', o.rounds ?? 1, 1, 20);
   const asset = await buildIridescentSpheresGlb();
@@ -261,5 +313,6 @@ export async function runGltfScaleBench(o: { size?: number; rounds?: number } = 
     Object.assign(row, { tables_build_ms: tablesMs, levels_build_ms: levelsMs });
   }
   const rows = loads.map((l) => l.row);
-  return { asset: { materials: asset.materials, distinct_pairs: asset.distinctPairs, bytes: asset.bytes.byteLength }, rows };
+  const freshMemory = measureFreshMemory(renderContext().renderer.getContext() as WebGL2RenderingContext, 9);
+  return { asset: { materials: asset.materials, distinct_pairs: asset.distinctPairs, bytes: asset.bytes.byteLength }, rows, fresh_memory: freshMemory };
 }
