@@ -65,7 +65,13 @@ function floatTexture(T: ThreeRuntime, data: Float32Array, width: number, height
 export function dataTexture3DOf(T: ThreeRuntime, tex: TextureData, depth: number): THREE.Data3DTexture {
   checkInteger('depth', depth, 1, tex.height);
   if (tex.height % depth !== 0) throw new ParameterError('depth', `must divide the texture's ${tex.height} rows, got ${depth}`);
-  const t = new T.Data3DTexture(tex.data, tex.width, tex.height / depth, depth);
+  const t = floatTexture3D(T, new T.Data3DTexture(tex.data, tex.width, tex.height / depth, depth), tex.name);
+  t.needsUpdate = true;
+  return t;
+}
+
+/** The module's 3D settings: 32-bit float RGBA, linear on all three axes, clamp to edge, no mipmaps, no colour space, no flip. */
+function floatTexture3D(T: ThreeRuntime, t: THREE.Data3DTexture, name: string): THREE.Data3DTexture {
   t.format = T.RGBAFormat;
   t.type = T.FloatType;
   t.magFilter = T.LinearFilter;
@@ -75,11 +81,31 @@ export function dataTexture3DOf(T: ThreeRuntime, tex: TextureData, depth: number
   t.colorSpace = T.NoColorSpace;
   t.flipY = false;
   t.unpackAlignment = 1;
-  t.name = tex.name;
-  t.needsUpdate = true;
+  t.name = name;
   return t;
 }
 
+/**
+ * A Data3DTexture as dataTexture3DOf's, width × rowsPerSlice × depth, whose texels are built
+ * by `build` when three.js first reads them (its upload, when a shader samples the texture):
+ * a view no shader reads costs no memory. setLazyTexels gives it new texels the same way.
+ */
+export function lazyDataTexture3D(T: ThreeRuntime, width: number, rowsPerSlice: number, depth: number, name: string, build: () => Float32Array): THREE.Data3DTexture {
+  const t = floatTexture3D(T, new T.Data3DTexture(null, width, rowsPerSlice, depth), name);
+  setLazyTexels(t, build);
+  return t;
+}
+
+/** Gives a lazyDataTexture3D (or any Data3DTexture) texels that `build` makes on their first read, and marks it for upload. */
+export function setLazyTexels(t: THREE.Data3DTexture, build: () => Float32Array): void {
+  let data: Float32Array | null = null;
+  Object.defineProperty(t.image, 'data', {
+    configurable: true, enumerable: true,
+    get: () => (data ??= build()),
+    set: (v: Float32Array) => { data = v; },
+  });
+  t.needsUpdate = true;
+}
 
 /**
  * Packs a component's two micro OPD tables into one RGBA float texture, (in R, in couples,

@@ -13,7 +13,7 @@
  * (Record<name, string | number>) that switch the chunks' features from the data:
  * NUM_COMPONENTS, SPECTRAL_SAMPLES, OPD_FORMULA0/1, SPECTRAL_REFERENCE, USE_GLOBAL_MAP,
  * USE_INTENSITY, INTENSITY_FORMULA, ISOTROPIC_STRUCTURE, PHYSICAL_AMPLITUDES, FILTER_OPD,
- * TRANSMISSION_PASS, DOMAIN_TILT. `version` counts the changes of `defines`: a material that
+ * TRANSMISSION_PASS, DOMAIN_TILT, FOOTPRINT_LEVEL_ATLAS. `version` counts the changes of `defines`: a material that
  * binds the structure compares it before a draw and recompiles on a change. Uniform changes
  * never recompile: every material reads the same uniform objects.
  *
@@ -36,7 +36,7 @@
  */
 import type * as THREE from 'three';
 import {
-  buildPrefilteredReflectanceTexture, firstFilterFootprintNm, prefilterLevelCount, type PrefilterLayout, buildThinFilmOpdTables, intensityFormula, microOpdFormula, type MicroOpdFormula,
+  buildFootprintLevelAtlas, buildPrefilteredReflectanceTexture, firstFilterFootprintNm, fitsFootprintLevelAtlas, footprintLevelAtlasShelves, prefilterLevelCount, type PrefilterLayout, buildThinFilmOpdTables, intensityFormula, microOpdFormula, type MicroOpdFormula,
   checkBoolean, checkChoice, checkInteger, checkNumber, illuminantToLinearSRGB, parseIlluminant, ParameterError,
   AMPLITUDE_MODELS, COLOR_MODES, LIGHT_PATHS, STRUCTURE_AXES, STRUCTURE_DIRECTIONS,
   type AmplitudeModel, type ColorMode, type LightPath, type StructureAxis, type StructureDirection, type MicroOpdTables, type TextureData,
@@ -45,7 +45,7 @@ import { globalMapFrom, globalMapFromTexture, microOpdTablesFrom, textureImageRe
 import { cropReflectanceRows } from './reflectance-rows.js';
 import { acquireShared, rekeyShared, releaseShared, sharedRefs } from './gpu-texture-pool.js';
 import {
-  constantTexture, dataTexture3DOf, dataTextureOf, illuminantRatio, isIsotropic, opdTableMeta, packedOpdTexture, sharedReflectanceFor, spectralWeightsTexture, type ThreeRuntime,
+  constantTexture, dataTexture3DOf, dataTextureOf, illuminantRatio, lazyDataTexture3D, setLazyTexels, isIsotropic, opdTableMeta, packedOpdTexture, sharedReflectanceFor, spectralWeightsTexture, type ThreeRuntime,
 } from './structure-textures.js';
 
 export type { ThreeRuntime };
@@ -203,12 +203,17 @@ const prefilteredCache = { 'row-major': new WeakMap<TextureData, TextureData>(),
 function hasFootprintLevels(t: TextureData): boolean {
   return t.uAxis.quantity === 'opd_nm' && t.uAxis.min === 0;
 }
-/** A reflectance table's GPU copies: the table, its footprint levels as a 2D stack (r itself when it has none), and a physical table's levels as a 3D texture (the same texels). */
+/**
+ * A reflectance table's GPU copies: the table, its footprint levels in 2D (r itself when it has
+ * none; a physical table's packed atlas where it fits, else the level-major stack), and a
+ * physical table's full level-major stack as a 3D texture (the 2D stack's texels, or built on
+ * its first upload beside an atlas).
+ */
 interface ReflectanceGpu { r: THREE.DataTexture; f: THREE.DataTexture; f3: THREE.Data3DTexture | null }
-/** Whether a cached GPU copy can take a table's new texels in place (same level count and texel count, a 3D view for a physical table). */
-function sameLayout(g: ReflectanceGpu, p: TextureData | null, physical: boolean): boolean {
-  if (p === null) return g.f === g.r;
-  return g.f !== g.r && g.f.image.height === p.height && (g.f.image.data as Float32Array).length === p.data.length && (g.f3 !== null) === physical;
+/** Whether a cached GPU copy can take a table's new texels in place (the same 2D levels' size, a 3D view for a physical table). */
+function sameLayout(g: ReflectanceGpu, flat: TextureData | null, physical: boolean): boolean {
+  if (flat === null) return g.f === g.r;
+  return g.f !== g.r && g.f.image.width === flat.width && g.f.image.height === flat.height && (g.f3 !== null) === physical;
 }
 function disposeGpu(g: ReflectanceGpu): void {
   g.r.dispose();
@@ -230,6 +235,11 @@ function opdPoolKey(tables: MicroOpdTables, f: MicroOpdFormula | null): object |
   const a = tables.opdIn, b = tables.opdOut;
   return `opd:${JSON.stringify(f)}:${a.width}x${a.height}:${a.uAxis.min},${a.uAxis.max},${a.vAxis.min},${a.vAxis.max}:${a.meta.opdPerNmOffset},${a.meta.opdPerNmRange},${b.meta.opdPerNmOffset},${b.meta.opdPerNmRange}`;
 }
+/** A table's footprint levels: every row's first width (2 texels, nm) and the level count. */
+function footprintLevelsOf(t: TextureData): { w1: number; levels: number } {
+  const w1 = firstFilterFootprintNm((t.uAxis.max - t.uAxis.min) / (t.width - 1));
+  return { w1, levels: prefilterLevelCount(t.uAxis.max, w1) };
+}
 /**
  * The footprint levels of a reflectance table whose rows are not the paper's waves, every row's
  * first width 2 texels. A physical-amplitude table R(Δ, cosθi) is stacked level-major (the shader
@@ -241,11 +251,26 @@ function prefilteredOf(t: TextureData, physical: boolean): TextureData {
   const layout: PrefilterLayout = physical ? 'level-major' : 'row-major';
   let p = prefilteredCache[layout].get(t);
   if (!p) {
-    const w1 = firstFilterFootprintNm((t.uAxis.max - t.uAxis.min) / (t.width - 1));
-    p = buildPrefilteredReflectanceTexture(t, new Array<number>(t.height).fill(w1), prefilterLevelCount(t.uAxis.max, w1), layout);
+    const { w1, levels } = footprintLevelsOf(t);
+    p = buildPrefilteredReflectanceTexture(t, new Array<number>(t.height).fill(w1), levels, layout);
     prefilteredCache[layout].set(t, p);
   }
   return p;
+}
+const atlasCache = new WeakMap<TextureData, TextureData>();
+/** Whether a physical-amplitude table's 2D footprint levels are the packed atlas (core footprint-level-atlas.ts): a power-of-two Δ width. */
+function usesLevelAtlas(t: TextureData): boolean {
+  return hasFootprintLevels(t) && fitsFootprintLevelAtlas(t.width, footprintLevelsOf(t).levels);
+}
+/** A physical-amplitude table's footprint levels packed into the atlas (level 0, the table, included), cached per table. */
+function levelAtlasOf(t: TextureData): TextureData {
+  let a = atlasCache.get(t);
+  if (!a) {
+    const { w1, levels } = footprintLevelsOf(t);
+    a = buildFootprintLevelAtlas(t, w1, levels);
+    atlasCache.set(t, a);
+  }
+  return a;
 }
 function checkVector(name: string, v: unknown, nonZero: boolean): Vector3Like {
   const x = v as Vector3Like;
@@ -605,8 +630,14 @@ export class Structure {
     let g = this._reflectanceGpu.get(t);
     const filtered = hasFootprintLevels(t);
     const physical = this._amplitudes === 'physical';
-    const p = filtered ? prefilteredOf(t, physical) : null;
-    const variant = reflectanceVariant(p !== null, p !== null && physical);
+    // the 2D levels: a physical table's atlas where it fits, else the full stack; a physical
+    // table's 3D view holds the full level-major stack, built only when uploaded beside an atlas
+    const atlas = filtered && physical && usesLevelAtlas(t) ? levelAtlasOf(t) : null;
+    const p = filtered && !atlas ? prefilteredOf(t, physical) : null;
+    const flat = atlas ?? p;
+    const levels = filtered ? footprintLevelsOf(t).levels : 0;
+    const stack3D = () => prefilteredOf(t, true).data;
+    const variant = reflectanceVariant(flat !== null, flat !== null && physical);
     if (g) this._retiredGpu.delete(t);
     // another structure already shows this table: share its GPU copies
     if (!g && sharedRefs(T, t, variant) > 0) {
@@ -622,23 +653,28 @@ export class Structure {
         const copy = this._reflectanceGpu.get(old);
         if (!copy || old === t) continue;
         if (!this._retiredGpu.has(old) && this._reflectanceGpu.size < REFLECTANCE_GPU_CACHE) break;
-        if (old.width !== t.width || old.height !== t.height || !sameLayout(copy, p, physical)) continue;
+        if (old.width !== t.width || old.height !== t.height || !sameLayout(copy, flat, physical)) continue;
         if (!rekeyShared(T, old, t, variant)) continue;
         this._reflectanceGpu.delete(old);
         this._retiredGpu.delete(old);
         copy.r.image.data = t.data; copy.r.needsUpdate = true;
-        if (p) { copy.f.image.data = p.data; copy.f.needsUpdate = true; }
-        if (p && copy.f3) { copy.f3.image.data = p.data; copy.f3.needsUpdate = true; }
+        if (flat) { copy.f.image.data = flat.data; copy.f.needsUpdate = true; }
+        if (flat && copy.f3) {
+          if (atlas) setLazyTexels(copy.f3, stack3D);
+          else { copy.f3.image.data = flat.data; copy.f3.needsUpdate = true; }
+        }
         g = copy;
         this._reflectanceGpu.set(t, g);
         break;
       }
     }
     if (!g) {
-      // the 3D view shares the 2D stack's texels; a texture reaches the GPU only if a shader reads it
+      // a texture reaches the GPU only if a shader reads it
       g = acquireShared<ReflectanceGpu>(T, t, variant, () => {
         const r = dataTextureOf(T, t);
-        return { r, f: p === null ? r : dataTextureOf(T, p), f3: p !== null && physical ? dataTexture3DOf(T, p, Number(p.meta.levels)) : null };
+        const f = flat === null ? r : dataTextureOf(T, flat);
+        const f3 = flat === null || !physical ? null : atlas ? lazyDataTexture3D(T, t.width, t.height, levels, `${t.name}-prefiltered`, stack3D) : dataTexture3DOf(T, flat, levels);
+        return { r, f, f3 };
       }, disposeGpu);
       this._reflectanceGpu.set(t, g);
     }
@@ -651,9 +687,10 @@ export class Structure {
     u.uReflectancePrefiltered.value = g.f;
     u.uReflectancePrefiltered3D.value = g.f3;
     (u.uReflectanceMeta.value as THREE.Vector4).set(t.uAxis.max, t.width, t.height, 0);
-    if (p) {
-      const w1 = Number(String(p.meta.firstFootprintNm).split(',')[0]);
-      (u.uPrefilterMeta.value as THREE.Vector4).set(Number(p.meta.levels), w1, w1, 0);
+    if (flat) {
+      // w: the 2D levels' row blocks of `rows` texel rows (the atlas's shelves, or one per level)
+      const { w1 } = footprintLevelsOf(t);
+      (u.uPrefilterMeta.value as THREE.Vector4).set(levels, w1, w1, atlas ? footprintLevelAtlasShelves(levels) : levels);
     }
   }
 
@@ -760,6 +797,7 @@ export class Structure {
       ISOTROPIC_STRUCTURE: this._components.every((c, i) => ISOTROPIC_FORMULAS.includes(this._formulaOf[i]?.kind ?? '') || (isIsotropic(c.tables.opdIn) && isIsotropic(c.tables.opdOut))),
       PHYSICAL_AMPLITUDES: this._amplitudes === 'physical',
       FILTER_OPD: this._filterOpd && hasFootprintLevels(this._reflectance),
+      FOOTPRINT_LEVEL_ATLAS: this._filterOpd && this._amplitudes === 'physical' && usesLevelAtlas(this._reflectance),
       TRANSMISSION_PASS: this._transmission,
       PHYSICAL_GRATING: this._physicalGrating !== null,
       DOMAIN_TILT: this._domainTilt,
@@ -781,7 +819,7 @@ export class Structure {
   footprintLevelsFit3D(max3DTextureSize: number): boolean {
     const t = this._reflectance;
     if (!t || this._amplitudes !== 'physical' || !this._filterOpd || !hasFootprintLevels(t)) return false;
-    return Math.max(t.width, Number(prefilteredOf(t, true).meta.levels), t.height) <= max3DTextureSize;
+    return Math.max(t.width, footprintLevelsOf(t).levels, t.height) <= max3DTextureSize;
   }
 
   // ---- parameters (uniforms: no recompilation) --------------------------------------------

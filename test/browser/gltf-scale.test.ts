@@ -24,14 +24,14 @@ test('343 iridescent materials: programs, textures and GPU bytes bounded by the 
   // itself: the table has no copy of its own), plus one micro OPD texture per film index (7) and
   // the render target. Measured 57.
   assert.ok(ours.textures <= r.asset.distinct_pairs + 8, `textures: ${ours.textures} for ${r.asset.distinct_pairs} distinct pairs`);
-  // one film table per pair, uploaded once as its footprint levels (20 levels of 1024 × 32 RGBA
-  // float, 10 MiB), plus one micro OPD texture per film index (0.25 MiB). Measured 491.8 MiB; a
-  // copy of each table beside its levels would make it 516.3, a second copy of the levels (the 2D
-  // stack and its 3D view both uploaded) or a table per material would pass 980.
+  // one film table per pair, uploaded once as its footprint levels packed in the atlas (20 levels
+  // of 1024 × 32 RGBA float on 9 shelves, 4.5 MiB; the films' lookups read no 3D view), plus one
+  // micro OPD texture per film index (0.25 MiB). Measured 222.5 MiB; the full level stack instead
+  // of the atlas would make 491.8, both of them 712, a table per material past 1500.
   assert.equal(ours.tables, r.asset.distinct_pairs);
-  assert.ok(ours.texture_bytes <= 505 * 2 ** 20, `GPU texture bytes: ${mib(ours.texture_bytes)} MiB for ${r.asset.distinct_pairs} distinct pairs`);
+  assert.ok(ours.texture_bytes <= 235 * 2 ** 20, `GPU texture bytes: ${mib(ours.texture_bytes)} MiB for ${r.asset.distinct_pairs} distinct pairs`);
   // the load's time inside WebGL's upload and program calls: a part of the total, and ours
-  // (516 MiB of tables and levels) spends more in uploads than three.js's (one 0.25 MiB target)
+  // (222 MiB of levels) spends more in uploads than three.js's (one 0.25 MiB target)
   for (const x of [three, ours]) {
     assert.ok(x.upload_ms >= 0 && x.program_ms >= 0 && x.upload_ms + x.program_ms <= x.total_ms, `${x.loader}: upload ${x.upload_ms} ms, programs ${x.program_ms} ms of ${x.total_ms} ms`);
   }

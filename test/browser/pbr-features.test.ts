@@ -41,3 +41,16 @@ test('every structure goes through the physical shading: films (both amplitude m
     assert.ok(x.meanDiff > 0.01, `${x.name}: the structure shows (${x.meanDiff})`);
   }
 });
+
+test("a physical film's footprint levels: the packed atlas draws as the full stack does, through physical shading", async (t) => {
+  const r = await call<{ maxDiff: number; meanDiff: number; meanFilm: number; atlas: boolean[]; errors: string[] }>(s, 'pbrFilmLevelLayouts', 96);
+  t.diagnostic(`atlas against the full stack: max |Δrgb| ${r.maxDiff.toFixed(4)}, mean ${r.meanDiff.toExponential(2)}; the film against its bare base: mean ${r.meanFilm.toFixed(4)}`);
+  assert.deepEqual(r.errors, []);
+  // the 1024-sample table reads the atlas, the 1023-sample one the full stack
+  assert.deepEqual(r.atlas, [true, false]);
+  assert.ok(r.meanFilm > 0.01, `the film shows: mean |Δrgb| ${r.meanFilm} against the bare base`);
+  // measured: max 0.0028, mean 1.0e-5 (the film against its bare base: 0.017); the 1023-sample
+  // table's own Δ step differs by 0.1 %, part of it
+  assert.ok(r.meanDiff < 3e-5, `mean |Δrgb| ${r.meanDiff} between the layouts, against the film's ${r.meanFilm}`);
+  assert.ok(r.maxDiff < 0.008, `max |Δrgb| ${r.maxDiff}`);
+});

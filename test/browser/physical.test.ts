@@ -193,7 +193,7 @@ test('physical material: bad input throws ParameterError naming the parameter', 
   }
 });
 
-test("a renderer whose 3D textures are too small for a physical table's footprint levels gets the 2D stack: the same picture", async () => {
+test("a renderer whose 3D textures are too small for a physical table's footprint levels gets the 2D levels (the packed atlas): the picture within the atlas's blend", async () => {
   // the page's renderer (MAX_3D_TEXTURE_SIZE 2048) against one reporting 256 (WebGL2's minimum) for a 1024-texel table
   const r = await call<{ as3D: boolean[]; maxDiff: number; maxValue: number; filterDiff: number; errors: string[] }>(s, 'renderPhysicalTableLayouts', 256);
   assert.deepEqual(r.errors, []);
@@ -201,7 +201,9 @@ test("a renderer whose 3D textures are too small for a physical table's footprin
   assert.deepEqual(r.as3D, [true, false]);
   assert.ok(r.maxValue > 0.1, 'the sphere is lit');
   assert.ok(r.filterDiff > 0.005, 'the footprint levels above 0 are read');
-  assert.ok(r.maxDiff < 6e-7, `3D and 2D layouts differ by ${r.maxDiff}`);
+  // the 2D levels of a 1024-sample table are the atlas, whose wide levels have fewer Δ samples:
+  // measured 3.7e-4 (the full stack in 2D measured 1.9e-7)
+  assert.ok(r.maxDiff < 1e-3, `3D and 2D layouts differ by ${r.maxDiff}`);
 });
 
 test('a physical film\'s indices changed in place (three drag steps) draw what a new material of those indices draws, in the same GPU textures and program', async () => {

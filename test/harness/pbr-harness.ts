@@ -10,7 +10,7 @@
 import * as THREE from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
 import { GLTFLoader, type GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
-import { checkInteger, material, thicknessMapFromGrey } from '../../src/core/index.js';
+import { buildFresnelFilmReflectanceTexture, buildThicknessMap, checkInteger, material, thicknessMapFromGrey } from '../../src/core/index.js';
 import { createPhysicalFilmMaterial } from '../../src/three/index.js';
 import { checkGlError } from '../../src/apps/render-context.js';
 import { renderContext } from '../../src/apps/harness/harness.js';
@@ -619,4 +619,60 @@ export function pbrFilmOnMetalBase(bases: number[]): { bases: Array<{ f0: number
     checkGlError(c);
     return { bases: out, changeDiff01: d / m, errors: [...c.errors] };
   } finally { film.dispose(); geo.dispose(); }
+}
+
+/**
+ * A physical film through physical shading (lights sharing the mirror value, the 2D footprint
+ * levels) drawn twice on a sphere, 96², float read-back: from its 1024-sample table, whose levels
+ * are the packed atlas (FOOTPRINT_LEVEL_ATLAS), and from the same film tabulated at 1023
+ * samples, whose levels are the full level-major stack. A thickness map of swirls over 0–1400 nm
+ * gives footprints across the levels. Returns the largest and mean |Δrgb| between the two, the
+ * mean |Δrgb| of the film against the bare base (zero thickness), and the defines each drew with.
+ */
+export function pbrFilmLevelLayouts(size = 96): { maxDiff: number; meanDiff: number; meanFilm: number; atlas: boolean[]; errors: string[] } {
+  const c = renderContext(), r = c.renderer;
+  const options = { nFilm: 1.33, nSubstrate: 1.5, thicknessMap: buildThicknessMap('swirl', { size: 128, thicknessMaxNm: 1400 }), thicknessMaxNm: 1400, illuminant: 'D65' };
+  const packed = createPhysicalFilmMaterial(options);
+  const stacked = createPhysicalFilmMaterial(options);
+  stacked.structure.setReflectanceSource((illuminant) => buildFresnelFilmReflectanceTexture({ nFilm: 1.33, nSubstrate: 1.5, opdSamples: 1023, illuminant }));
+  const bare = createPhysicalFilmMaterial({ ...options, thicknessMap: thicknessMapFromGrey(4, 4, new Array(16).fill(0), 'zeros'), thicknessMinNm: 0 });
+  const geo = new THREE.SphereGeometry(0.9, 64, 32);
+  const params: THREE.MeshPhysicalMaterialParameters = { color: 0xffffff, roughness: 0.2, metalness: 0 };
+  const draw = (structure: StructuralColorMaterial): { px: Float32Array; atlas: boolean } => {
+    const mat = new StructuralPhysicalMaterial({ ...params, structure });
+    const scene = new THREE.Scene();
+    scene.environment = c.envMap;
+    scene.add(new THREE.Mesh(geo, mat));
+    const light = new THREE.DirectionalLight(0xffffff, 2);
+    light.position.set(-1, 2, 3);
+    scene.add(light);
+    const cam = new THREE.PerspectiveCamera(40, 1, 0.1, 10);
+    cam.position.set(0, 0, 3);
+    cam.lookAt(0, 0, 0);
+    const rt = new THREE.WebGLRenderTarget(size, size, { type: THREE.FloatType, format: THREE.RGBAFormat });
+    const px = new Float32Array(size * size * 4);
+    try {
+      r.setRenderTarget(rt); r.clear(); r.render(scene, cam); r.readRenderTargetPixels(rt, 0, 0, size, size, px);
+    } finally { r.setRenderTarget(null); rt.dispose(); }
+    const atlas = 'FOOTPRINT_LEVEL_ATLAS' in (mat.defines ?? {});
+    mat.dispose();
+    return { px, atlas };
+  };
+  try {
+    const a = draw(packed), b = draw(stacked), z = draw(bare);
+    let maxDiff = 0, sum = 0, film = 0, covered = 0;
+    for (let i = 0; i < size * size; i++) {
+      if (a.px[4 * i + 3] <= 0) continue;
+      covered++;
+      for (let k = 0; k < 3; k++) {
+        const d = Math.abs(a.px[4 * i + k] - b.px[4 * i + k]);
+        maxDiff = Math.max(maxDiff, d); sum += d;
+        film += Math.abs(a.px[4 * i + k] - z.px[4 * i + k]);
+      }
+    }
+    checkGlError(c);
+    return { maxDiff, meanDiff: sum / (3 * Math.max(covered, 1)), meanFilm: film / (3 * Math.max(covered, 1)), atlas: [a.atlas, b.atlas], errors: [...c.errors] };
+  } finally {
+    packed.dispose(); stacked.dispose(); bare.dispose(); geo.dispose();
+  }
 }

@@ -8,7 +8,7 @@ import {
   createPhysicalFilmMaterial, createPhysicalFilmTransmissionMaterial, createPhysicalMultilayerMaterial, createThinFilmMaterial, StructuralPhysicalMaterial, toDataTexture3D,
   setPhysicalFilmIndices, setPhysicalFilmThickness, setPhysicalMultilayerStack,
 } from '../../src/three/index.js';
-import { ParameterError } from '../../src/core/index.js';
+import { ATLAS_FULL_LEVELS, ParameterError, buildFresnelFilmReflectanceTexture, footprintLevelAtlasShelves } from '../../src/core/index.js';
 import type * as THREE from 'three';
 
 const refuses = (fn: () => unknown, parameter: string) => assert.throws(fn, (e: unknown) => e instanceof ParameterError && e.parameter === parameter, parameter);
@@ -51,21 +51,39 @@ test('a multilayer without a layer array is refused naming stack.layers', () => 
   refuses(() => createPhysicalMultilayerMaterial({ stack: 'bragg' as never }), 'stack');
 });
 
-test("a physical film's footprint levels are also a 3D texture (Δ × cosθi row × level) of the 2D stack's own texels, read with PREFILTERED_3D, level 0 the table itself; a paper film has none", () => {
+test("a physical film's footprint levels: the packed atlas in 2D, the full level-major stack as a 3D texture (Δ × cosθi row × level) built on its first read, level 0 the table itself in both; a paper film has no 3D levels", () => {
   const m = createPhysicalFilmMaterial({ nFilm: 1.5, nSubstrate: 1.33, envMap: null });
   const t = m.uniforms.uReflectancePrefiltered3D.value as THREE.Data3DTexture;
-  const stack = m.uniforms.uReflectancePrefiltered.value as THREE.DataTexture;
-  const table = m.reflectanceTexture, levels = m.uniforms.uPrefilterMeta.value.x;
+  const atlas = m.uniforms.uReflectancePrefiltered.value as THREE.DataTexture;
+  const table = m.reflectanceTexture, meta = m.uniforms.uPrefilterMeta.value as THREE.Vector4, levels = meta.x;
   assert.equal(t.isData3DTexture, true);
   assert.deepEqual([t.image.width, t.image.height, t.image.depth], [table.width, table.height, levels]);
-  assert.deepEqual([stack.image.width, stack.image.height], [table.width, levels * table.height]);
-  assert.equal(t.image.data, stack.image.data);
-  // stacked level by level: the first slice is the table, texel for texel (the shader reads the bare base there)
-  assert.deepEqual((stack.image.data as Float32Array).subarray(0, table.data.length), table.data);
-  assert.ok('PREFILTERED_3D' in m.defines && 'FILTER_OPD' in m.defines && m.structure.footprintLevelsFit3D(2048));
+  // the atlas: 20 levels on 9 shelves of the table's rows (uPrefilterMeta.w), the table's width
+  assert.deepEqual([levels, meta.w], [20, footprintLevelAtlasShelves(20)]);
+  assert.deepEqual([atlas.image.width, atlas.image.height], [table.width, meta.w * table.height]);
+  assert.ok('FOOTPRINT_LEVEL_ATLAS' in m.defines, 'atlas define');
+  // the 3D view's texels wait for their first read (three.js's upload), then are the full stack
+  assert.equal(typeof Object.getOwnPropertyDescriptor(t.image, 'data')?.get, 'function');
+  const stack = t.image.data as unknown as Float32Array;
+  assert.equal(stack.length, table.data.length * levels);
+  assert.equal(t.image.data, stack, 'built once');
+  // level 0 is the table, texel for texel, in both (the shader reads the bare base there)
+  assert.deepEqual(stack.subarray(0, table.data.length), table.data);
+  assert.deepEqual((atlas.image.data as Float32Array).subarray(0, table.data.length), table.data);
+  // the atlas's full-resolution levels are the stack's, texel for texel
+  assert.deepEqual((atlas.image.data as Float32Array).subarray(0, table.data.length * ATLAS_FULL_LEVELS), stack.subarray(0, table.data.length * ATLAS_FULL_LEVELS));
+  assert.ok('PREFILTERED_3D' in m.defines && 'FILTER_OPD' in m.defines && m.structure.footprintLevelsFit3D(2048), 'filtered: 3D');
   m.filterOpd = false;
-  assert.ok(!('PREFILTERED_3D' in m.defines) && !m.structure.footprintLevelsFit3D(2048));
+  assert.ok(!('PREFILTERED_3D' in m.defines) && !('FOOTPRINT_LEVEL_ATLAS' in m.defines) && !m.structure.footprintLevelsFit3D(2048), `unfiltered: ${JSON.stringify(m.defines)}`);
   m.dispose();
+  // a table whose Δ width is not a power of two: the 2D stack and its 3D view share texels
+  const odd = createPhysicalFilmMaterial({ nFilm: 1.5, nSubstrate: 1.33, envMap: null });
+  odd.structure.setReflectanceSource((illuminant) => buildFresnelFilmReflectanceTexture({ nFilm: 1.5, nSubstrate: 1.33, opdSamples: 1000, illuminant }));
+  const oddLevels = odd.uniforms.uPrefilterMeta.value.x;
+  assert.ok(!('FOOTPRINT_LEVEL_ATLAS' in odd.structure.defines) && 'FILTER_OPD' in odd.structure.defines, 'odd width: no atlas');
+  assert.equal((odd.uniforms.uReflectancePrefiltered3D.value as THREE.Data3DTexture).image.data, (odd.uniforms.uReflectancePrefiltered.value as THREE.DataTexture).image.data);
+  assert.equal(odd.uniforms.uPrefilterMeta.value.w, oddLevels);
+  odd.dispose();
   const paper = createThinFilmMaterial({ amplitudes: 'paper', envMap: null });
   assert.equal(paper.uniforms.uReflectancePrefiltered3D.value, null);
   assert.ok(!('PREFILTERED_3D' in paper.defines) && !paper.structure.footprintLevelsFit3D(2048));

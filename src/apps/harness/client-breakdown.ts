@@ -20,11 +20,15 @@ type Patch = readonly [line: string, replacement: string];
 const ENV_FETCH: Patch = ['return textureLod( uEnvMap, w, 0.0 ).rgb;', 'return abs( w );'];
 const R_FETCH: Patch = ['return texture( uReflectance, vec2( x, y ) ).rgb;', 'return vec3( x, y, 0.5 );'];
 const PREFILTERED_3D_FETCH = 'return texture( uReflectancePrefiltered3D, vec3( x, ( r + 0.5 ) / uReflectanceMeta.z, ( level + 0.5 ) / levels ) ).rgb;';
+/** The footprint level atlas's first fetch (reflectance-lookup.glsl, FOOTPRINT_LEVEL_ATLAS). */
+const ATLAS_FETCH_0 = 'vec3 c0 = texture( uReflectancePrefiltered, vec2( ( a0.x + u * ( a0.y - 1.0 ) + 0.5 ) / n, ( a0.z * uReflectanceMeta.z + r + 0.5 ) / atlasY ) ).rgb;';
 const PREFILTERED_FETCHES: Patch[] = [
   [PREFILTERED_3D_FETCH, 'return vec3( x, level, r );'],
   ['return texture( uReflectancePrefiltered, vec2( x, ( ( v - 1.0 ) * levels + level + 0.5 ) / texelsY ) ).rgb;', 'return vec3( x, level, 0.5 );'],
   ['vec3 c0 = texture( uReflectancePrefiltered, vec2( x, ( l0 * uReflectanceMeta.z + r + 0.5 ) / texelsY ) ).rgb;', 'vec3 c0 = vec3( x, level, l0 );'],
   ['vec3 c1 = texture( uReflectancePrefiltered, vec2( x, ( ( l0 + 1.0 ) * uReflectanceMeta.z + r + 0.5 ) / texelsY ) ).rgb;', 'vec3 c1 = vec3( level, x, l0 );'],
+  [ATLAS_FETCH_0, 'vec3 c0 = vec3( x, level, l0 ) + a0;'],
+  ['vec3 c1 = texture( uReflectancePrefiltered, vec2( ( a1.x + u * ( a1.y - 1.0 ) + 0.5 ) / n, ( a1.z * uReflectanceMeta.z + r + 0.5 ) / atlasY ) ).rgb;', 'vec3 c1 = vec3( level, x, l0 ) + a1;'],
 ];
 const SINC_FETCH: Patch = ['return texture( uIntensity, vec2( ( a / uIntensityMeta.x * ( n - 1.0 ) + 0.5 ) / n, 0.5 ) ).r;', 'return a;'];
 const GLOBAL_FETCH: Patch = ['return textureLod( uGlobalMap, uv, 0.0 ).r;', 'return 0.5 + 0.25 * uv.x;'];
@@ -35,7 +39,7 @@ const PER_LIGHT_LOBE: Patch = ['return max( structureColor( opd, cosI, scFootpri
 /** The bare base (a physical-amplitude table at Δ = 0) from a constant, not a fetch of the levels. */
 const BARE_FETCHES: Patch[] = [
   ['vec3 c = texture( uReflectancePrefiltered3D, vec3( 0.5 / uReflectanceMeta.y, y, 0.5 / uPrefilterMeta.x ) ).rgb;', 'vec3 c = vec3( y, 0.04, 0.04 );'],
-  ['vec3 c = texture( uReflectancePrefiltered, vec2( 0.5 / uReflectanceMeta.y, y / uPrefilterMeta.x ) ).rgb;', 'vec3 c = vec3( y, 0.04, 0.04 );'],
+  ['vec3 c = texture( uReflectancePrefiltered, vec2( 0.5 / uReflectanceMeta.y, y / uPrefilterMeta.w ) ).rgb;', 'vec3 c = vec3( y, 0.04, 0.04 );'],
 ];
 
 /** Inside three.js's physical shading: the per-pixel structure setup replaced by constants (the lights' share stays). */
@@ -55,9 +59,11 @@ const LEVELS_AS_2D_STACK: Patch[] = [
 	vec3 c1 = texture( uReflectancePrefiltered, vec2( x, ( ( l0 + 1.0 ) * uReflectanceMeta.z + r + 0.5 ) / stackRows ) ).rgb;
 	return mix( c0, c1, level - l0 );`],
 ];
-/** The reverse, where the shipped shader reads the 2D stack: one trilinear fetch of the same texels as a 3D texture (the material binds both; the second row's lines after the return are dead code). */
+/** The reverse, where the shipped shader reads the 2D levels (stack or atlas): one trilinear fetch of the full stack as a 3D texture (the material binds both; the lines after the return are dead code). */
 const LEVELS_AS_3D: Patch[] = [
   [PREFILTERED_FETCHES[2][0], `vec3 c0 = texture( uReflectancePrefiltered3D, vec3( x, ( r + 0.5 ) / uReflectanceMeta.z, ( level + 0.5 ) / levels ) ).rgb;
+	return c0;`],
+  [ATLAS_FETCH_0, `vec3 c0 = texture( uReflectancePrefiltered3D, vec3( x, ( r + 0.5 ) / uReflectanceMeta.z, ( level + 0.5 ) / levels ) ).rgb;
 	return c0;`],
   ['uniform sampler2D uReflectancePrefiltered;', 'uniform highp sampler3D uReflectancePrefiltered3D;\nuniform sampler2D uReflectancePrefiltered;'],
 ];

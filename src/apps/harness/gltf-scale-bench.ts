@@ -23,7 +23,7 @@ import * as THREE from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import {
-  buildFresnelFilmReflectanceTexture, buildPrefilteredReflectanceTexture, checkInteger, firstFilterFootprintNm, prefilterLevelCount,
+  buildFootprintLevelAtlas, buildFresnelFilmReflectanceTexture, buildPrefilteredReflectanceTexture, checkInteger, fitsFootprintLevelAtlas, firstFilterFootprintNm, prefilterLevelCount,
   type Complex, type TextureQuantity,
 } from '../../core/index.js';
 import { StructuralColorGLTFPlugin, structuresUnder } from '../../three/index.js';
@@ -155,7 +155,9 @@ interface TableSpec { meta: { nFilm: number; nOutside: number; nSubstrate: Compl
 
 /**
  * Builds film tables again from their specs, then their footprint levels as the renderer makes
- * a physical table's (every row's first width 2 texels, levels to Δmax): the two build times, ms.
+ * a physical table's for the asset's materials (every row's first width 2 texels, levels to
+ * Δmax; the packed atlas where the table fits it, which is what the films' lookups read): the
+ * two build times, ms.
  */
 function rebuildTables(tables: readonly TableSpec[]): { tablesMs: number; levelsMs: number } {
   let tablesMs = 0, levelsMs = 0;
@@ -164,7 +166,9 @@ function rebuildTables(tables: readonly TableSpec[]): { tablesMs: number; levels
     const again = buildFresnelFilmReflectanceTexture({ nFilm: m.nFilm, nOutside: m.nOutside, nSubstrate: m.nSubstrate, opdMaxNm: m.opdMaxNm, illuminant: m.illuminant, quantity: m.quantity, opdSamples: width, cosSamples: height });
     const t1 = performance.now();
     const w1 = firstFilterFootprintNm((again.uAxis.max - again.uAxis.min) / (again.width - 1));
-    buildPrefilteredReflectanceTexture(again, new Array<number>(again.height).fill(w1), prefilterLevelCount(again.uAxis.max, w1));
+    const levels = prefilterLevelCount(again.uAxis.max, w1);
+    if (fitsFootprintLevelAtlas(again.width, levels)) buildFootprintLevelAtlas(again, w1, levels);
+    else buildPrefilteredReflectanceTexture(again, new Array<number>(again.height).fill(w1), levels, 'level-major');
     tablesMs += t1 - t0;
     levelsMs += performance.now() - t1;
   }

@@ -194,6 +194,25 @@ export type PrefilterLayout = 'row-major' | 'level-major';
  * SIMD is missing or a page's policy forbids compiling it.
  */
 export function buildPrefilteredReflectanceTexture(reflectance: TextureData, firstFootprintNm: readonly number[], levels: number, layout: PrefilterLayout = 'row-major'): TextureData {
+  const { data } = prefilteredLevelTexels(reflectance, firstFootprintNm, levels, layout, 0);
+  const h = reflectance.height;
+  return {
+    ...reflectance,
+    name: `${reflectance.name}-prefiltered`,
+    description: `${reflectance.name} box-filtered along Δ at ${levels} footprint levels per row`,
+    height: h * levels,
+    data,
+    vAxis: { quantity: 'row', unit: '1', min: 0, max: h * levels - 1, samples: h * levels, label: layout === 'row-major' ? `row j · ${levels} + footprint level l` : `footprint level l · ${h} + row j` },
+    meta: { ...reflectance.meta, prefilteredOf: reflectance.name, levels, firstFootprintNm: firstFootprintNm.join(','), levelsPerOctave: PREFILTER_LEVELS_PER_OCTAVE, layout },
+  };
+}
+
+/**
+ * Internal (not in the package's exports; for footprint-level-atlas.ts): the texels of
+ * buildPrefilteredReflectanceTexture in a new array with `extraBlocks` more blocks of the
+ * table's rows after them (zero), and the running integral it summed. Same checks, same texels.
+ */
+export function prefilteredLevelTexels(reflectance: TextureData, firstFootprintNm: readonly number[], levels: number, layout: PrefilterLayout, extraBlocks: number): { data: Float32Array; integral: TextureData } {
   const integral = buildReflectanceIntegralTexture(reflectance);
   const { width: n, height: h } = reflectance;
   if (firstFootprintNm.length !== h) throw new ParameterError('firstFootprintNm', `must have one width per row (${h}), got ${firstFootprintNm.length}`);
@@ -203,7 +222,7 @@ export function buildPrefilteredReflectanceTexture(reflectance: TextureData, fir
   const rowOf = layout === 'row-major' ? (j: number, l: number) => j * levels + l : (j: number, l: number) => l * h + j;
   const stepNm = (reflectance.uAxis.max - reflectance.uAxis.min) / (n - 1);
   const src = reflectance.data, I = integral.data;
-  const data = new Float32Array(n * h * levels * 4);
+  const data = new Float32Array(n * h * (levels + extraBlocks) * 4);
   const kernel = n >= 2 ? boxLevelKernel() : null;
   if (kernel) {
     // per source row: its integral at byte 0, its levels after it (bounded memory: one row's levels)
@@ -263,13 +282,5 @@ export function buildPrefilteredReflectanceTexture(reflectance: TextureData, fir
       }
     }
   }
-  return {
-    ...reflectance,
-    name: `${reflectance.name}-prefiltered`,
-    description: `${reflectance.name} box-filtered along Δ at ${levels} footprint levels per row`,
-    height: h * levels,
-    data,
-    vAxis: { quantity: 'row', unit: '1', min: 0, max: h * levels - 1, samples: h * levels, label: layout === 'row-major' ? `row j · ${levels} + footprint level l` : `footprint level l · ${h} + row j` },
-    meta: { ...reflectance.meta, prefilteredOf: reflectance.name, levels, firstFootprintNm: firstFootprintNm.join(','), levelsPerOctave: PREFILTER_LEVELS_PER_OCTAVE, layout },
-  };
+  return { data, integral };
 }

@@ -4,8 +4,9 @@
 // (same row, same Δ), times the slit intensity at u = 0; no footprint filter, since a constant Δ
 // has no footprint (structureColor with a zero footprint takes the same plain lookup, but
 // carries the filter's code). With FILTER_OPD the column is read from level 0 of the footprint
-// levels (the table itself, stacked level-major), the texture the lookups read, so the table
-// needs no GPU copy of its own. Spectral path: structureColor itself.
+// levels (the table itself, stacked level-major; in 2D the first of uPrefilterMeta.w row blocks,
+// one per level or the atlas's shelves), the texture the lookups read, so the table needs no GPU
+// copy of its own. Spectral path: structureColor itself.
 #include "structure-color.glsl"
 vec3 bareReflectance( float cosI ) {
 #if defined( SPECTRAL_REFERENCE ) || ! defined( PHYSICAL_AMPLITUDES )
@@ -15,7 +16,7 @@ vec3 bareReflectance( float cosI ) {
 #if defined( FILTER_OPD ) && defined( PREFILTERED_3D )
 	vec3 c = texture( uReflectancePrefiltered3D, vec3( 0.5 / uReflectanceMeta.y, y, 0.5 / uPrefilterMeta.x ) ).rgb;
 #elif defined( FILTER_OPD )
-	vec3 c = texture( uReflectancePrefiltered, vec2( 0.5 / uReflectanceMeta.y, y / uPrefilterMeta.x ) ).rgb;
+	vec3 c = texture( uReflectancePrefiltered, vec2( 0.5 / uReflectanceMeta.y, y / uPrefilterMeta.w ) ).rgb;
 #else
 	vec3 c = texture( uReflectance, vec2( 0.5 / uReflectanceMeta.y, y ) ).rgb;
 #endif

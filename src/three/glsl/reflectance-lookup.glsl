@@ -12,10 +12,13 @@
 // level-major (row level · rows + r): with PREFILTERED_3D the levels are read as a 3D texture
 // (Δ, cosθi row, level) and the GPU's trilinear filter blends all three in one fetch; without it
 // (a renderer whose 3D textures are too small, or a shader that measured faster so) two fetches,
-// one per level, each blending two cosθi rows, mixed here.
+// one per level, each blending two cosθi rows, mixed here. With FOOTPRINT_LEVEL_ATLAS those two
+// fetches read the packed atlas (core footprint-level-atlas.ts), where a wide level has fewer Δ
+// samples over the same range: each level's Δ coordinate is its own (footprintLevelAtlasPlacement).
 // Approximation (labelled): between levels the linear blend of the neighbouring widths' means.
 #ifndef SPECTRAL_REFERENCE
 #include "footprint-level.glsl"
+#include "footprint-level-atlas.glsl"
 vec3 reflectanceLookup( float opdNm, float v, float firstFootprintNm, float footprintNm ) {
 	float n = uReflectanceMeta.y;
 	float x = ( clamp( abs( opdNm ) / uReflectanceMeta.x, 0.0, 1.0 ) * ( n - 1.0 ) + 0.5 ) / n;
@@ -26,6 +29,15 @@ vec3 reflectanceLookup( float opdNm, float v, float firstFootprintNm, float foot
 #if defined( PHYSICAL_AMPLITUDES ) && defined( PREFILTERED_3D )
 	float r = clamp( v, 0.0, 1.0 ) * ( uReflectanceMeta.z - 1.0 );
 	return texture( uReflectancePrefiltered3D, vec3( x, ( r + 0.5 ) / uReflectanceMeta.z, ( level + 0.5 ) / levels ) ).rgb;
+#elif defined( PHYSICAL_AMPLITUDES ) && defined( FOOTPRINT_LEVEL_ATLAS )
+	float r = clamp( v, 0.0, 1.0 ) * ( uReflectanceMeta.z - 1.0 );
+	float l0 = min( floor( level ), levels - 2.0 );
+	float u = clamp( abs( opdNm ) / uReflectanceMeta.x, 0.0, 1.0 );
+	float atlasY = uReflectanceMeta.z * uPrefilterMeta.w;
+	vec3 a0 = footprintLevelAtlasPlacement( l0, n ), a1 = footprintLevelAtlasPlacement( l0 + 1.0, n );
+	vec3 c0 = texture( uReflectancePrefiltered, vec2( ( a0.x + u * ( a0.y - 1.0 ) + 0.5 ) / n, ( a0.z * uReflectanceMeta.z + r + 0.5 ) / atlasY ) ).rgb;
+	vec3 c1 = texture( uReflectancePrefiltered, vec2( ( a1.x + u * ( a1.y - 1.0 ) + 0.5 ) / n, ( a1.z * uReflectanceMeta.z + r + 0.5 ) / atlasY ) ).rgb;
+	return mix( c0, c1, level - l0 );
 #elif defined( PHYSICAL_AMPLITUDES )
 	float r = clamp( v, 0.0, 1.0 ) * ( uReflectanceMeta.z - 1.0 );
 	float l0 = min( floor( level ), levels - 2.0 );

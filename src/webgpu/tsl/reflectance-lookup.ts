@@ -6,11 +6,13 @@
  * footprintLevel(w, w₁): paper rows stacked row-major, the bilinear filter blending the two
  * nearest levels; physical rows stacked level-major, read as two fetches (one per level, each
  * blending two cosθi rows) mixed here: the node materials use the 2D stack of levels, not its 3D
- * copy. Approximation (labelled): between levels the linear blend of the neighbouring widths'
+ * copy; where the structure's levels are the packed atlas (FOOTPRINT_LEVEL_ATLAS), each level's
+ * Δ coordinate is its own (footprintLevelAtlasPlacement). Approximation (labelled): between levels the linear blend of the neighbouring widths'
  * means.
  */
 import { tsl } from './tsl.js';
 import { footprintLevel } from './footprint-level.js';
+import { footprintLevelAtlasPlacement } from './footprint-level-atlas.js';
 import type { StructureNodes, TslNode } from './structure-nodes.js';
 
 const { abs, clamp, floor, min, mix, vec2 } = tsl;
@@ -23,6 +25,17 @@ export function reflectanceLookup(s: StructureNodes, opdNm: TslNode, v: TslNode,
     const levels = s.u('uPrefilterMeta').x;
     const level = footprintLevel(footprintNm, firstFootprintNm, levels);
     const texelsY = rows.mul(levels);
+    if (s.physical && s.levelAtlas) {
+      const r = clamp(v, 0, 1).mul(rows.sub(1));
+      const l0 = min(floor(level), levels.sub(2));
+      const u = clamp(abs(opdNm).div(meta.x), 0, 1);
+      const atlasY = rows.mul(s.u('uPrefilterMeta').w);
+      const at = (l: TslNode) => {
+        const a = footprintLevelAtlasPlacement(l, n);
+        return s.texel('uReflectancePrefiltered', vec2(a.x.add(u.mul(a.y.sub(1))).add(0.5).div(n), a.z.mul(rows).add(r).add(0.5).div(atlasY))).rgb;
+      };
+      return mix(at(l0), at(l0.add(1)), level.sub(l0));
+    }
     if (s.physical) {
       const r = clamp(v, 0, 1).mul(rows.sub(1));
       const l0 = min(floor(level), levels.sub(2));

@@ -43,6 +43,8 @@ export interface StructureSwitches {
   mirrorLights: boolean;
   /** PHYSICAL_GRATING: a physically based grating (its orders' lobes, uGrating* tables) in place of the OPD path. */
   physicalGrating: boolean;
+  /** FOOTPRINT_LEVEL_ATLAS: a physical table's 2D footprint levels are the packed atlas (core footprint-level-atlas.ts). */
+  levelAtlas: boolean;
 }
 
 export function structureSwitches(d: Readonly<Record<string, string | number>>): StructureSwitches {
@@ -59,6 +61,7 @@ export function structureSwitches(d: Readonly<Record<string, string | number>>):
     domainTilt: 'DOMAIN_TILT' in d,
     mirrorLights: 'MIRROR_LIGHTS' in d,
     physicalGrating: 'PHYSICAL_GRATING' in d,
+    levelAtlas: 'FOOTPRINT_LEVEL_ATLAS' in d,
   };
 }
 
