@@ -96,8 +96,15 @@ export function lazyDataTexture3D(T: ThreeRuntime, width: number, rowsPerSlice: 
   return t;
 }
 
-/** Gives a lazyDataTexture3D (or any Data3DTexture) texels that `build` makes on their first read, and marks it for upload. */
-export function setLazyTexels(t: THREE.Data3DTexture, build: () => Float32Array): void {
+/** A 32-bit float RGBA DataTexture as dataTextureOf's (linear, clamp to edge), width × height, whose texels `build` makes when three.js first reads them. */
+export function lazyDataTexture(T: ThreeRuntime, width: number, height: number, name: string, build: () => Float32Array): THREE.DataTexture {
+  const t = floatTexture(T, null as unknown as Float32Array, width, height, T.RGBAFormat, T.LinearFilter, T.ClampToEdgeWrapping, name);
+  setLazyTexels(t, build);
+  return t;
+}
+
+/** Gives a lazy texture (or any DataTexture or Data3DTexture) texels that `build` makes on their first read, and marks it for upload. */
+export function setLazyTexels(t: THREE.DataTexture | THREE.Data3DTexture, build: () => Float32Array): void {
   let data: Float32Array | null = null;
   Object.defineProperty(t.image, 'data', {
     configurable: true, enumerable: true,

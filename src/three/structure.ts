@@ -45,7 +45,7 @@ import { globalMapFrom, globalMapFromTexture, microOpdTablesFrom, textureImageRe
 import { cropReflectanceRows } from './reflectance-rows.js';
 import { acquireShared, rekeyShared, releaseShared, sharedRefs } from './gpu-texture-pool.js';
 import {
-  constantTexture, dataTexture3DOf, dataTextureOf, illuminantRatio, lazyDataTexture3D, setLazyTexels, isIsotropic, opdTableMeta, packedOpdTexture, sharedReflectanceFor, spectralWeightsTexture, type ThreeRuntime,
+  constantTexture, dataTexture3DOf, dataTextureOf, illuminantRatio, lazyDataTexture, lazyDataTexture3D, setLazyTexels, isIsotropic, opdTableMeta, packedOpdTexture, sharedReflectanceFor, spectralWeightsTexture, type ThreeRuntime,
 } from './structure-textures.js';
 
 export type { ThreeRuntime };
@@ -206,12 +206,12 @@ function hasFootprintLevels(t: TextureData): boolean {
 /**
  * A reflectance table's GPU copies: the table, its footprint levels in 2D (r itself when it has
  * none; a physical table's packed atlas where it fits, else the level-major stack), and a
- * physical table's full level-major stack as a 3D texture (the 2D stack's texels, or built on
- * its first upload beside an atlas).
+ * physical table's full level-major stack as a 3D texture (the 2D stack's texels; beside an
+ * atlas, the atlas and the stack are each built on their first upload).
  */
 interface ReflectanceGpu { r: THREE.DataTexture; f: THREE.DataTexture; f3: THREE.Data3DTexture | null }
 /** Whether a cached GPU copy can take a table's new texels in place (the same 2D levels' size, a 3D view for a physical table). */
-function sameLayout(g: ReflectanceGpu, flat: TextureData | null, physical: boolean): boolean {
+function sameLayout(g: ReflectanceGpu, flat: { width: number; height: number } | null, physical: boolean): boolean {
   if (flat === null) return g.f === g.r;
   return g.f !== g.r && g.f.image.width === flat.width && g.f.image.height === flat.height && (g.f3 !== null) === physical;
 }
@@ -631,11 +631,13 @@ export class Structure {
     const filtered = hasFootprintLevels(t);
     const physical = this._amplitudes === 'physical';
     // the 2D levels: a physical table's atlas where it fits, else the full stack; a physical
-    // table's 3D view holds the full level-major stack, built only when uploaded beside an atlas
-    const atlas = filtered && physical && usesLevelAtlas(t) ? levelAtlasOf(t) : null;
+    // table's 3D view holds the full level-major stack. Beside an atlas both are built when
+    // three.js first uploads them (a shader reads them), each for its own readers.
+    const atlas = filtered && physical && usesLevelAtlas(t);
     const p = filtered && !atlas ? prefilteredOf(t, physical) : null;
-    const flat = atlas ?? p;
     const levels = filtered ? footprintLevelsOf(t).levels : 0;
+    const flat = atlas ? { width: t.width, height: t.height * footprintLevelAtlasShelves(levels) } : p;
+    const atlasTexels = () => levelAtlasOf(t).data;
     const stack3D = () => prefilteredOf(t, true).data;
     const variant = reflectanceVariant(flat !== null, flat !== null && physical);
     if (g) this._retiredGpu.delete(t);
@@ -658,10 +660,12 @@ export class Structure {
         this._reflectanceGpu.delete(old);
         this._retiredGpu.delete(old);
         copy.r.image.data = t.data; copy.r.needsUpdate = true;
-        if (flat) { copy.f.image.data = flat.data; copy.f.needsUpdate = true; }
-        if (flat && copy.f3) {
-          if (atlas) setLazyTexels(copy.f3, stack3D);
-          else { copy.f3.image.data = flat.data; copy.f3.needsUpdate = true; }
+        if (atlas) {
+          setLazyTexels(copy.f, atlasTexels);
+          if (copy.f3) setLazyTexels(copy.f3, stack3D);
+        } else if (p) {
+          copy.f.image.data = p.data; copy.f.needsUpdate = true;
+          if (copy.f3) { copy.f3.image.data = p.data; copy.f3.needsUpdate = true; }
         }
         g = copy;
         this._reflectanceGpu.set(t, g);
@@ -672,8 +676,8 @@ export class Structure {
       // a texture reaches the GPU only if a shader reads it
       g = acquireShared<ReflectanceGpu>(T, t, variant, () => {
         const r = dataTextureOf(T, t);
-        const f = flat === null ? r : dataTextureOf(T, flat);
-        const f3 = flat === null || !physical ? null : atlas ? lazyDataTexture3D(T, t.width, t.height, levels, `${t.name}-prefiltered`, stack3D) : dataTexture3DOf(T, flat, levels);
+        const f = atlas ? lazyDataTexture(T, t.width, flat!.height, `${t.name}-level-atlas`, atlasTexels) : p === null ? r : dataTextureOf(T, p);
+        const f3 = atlas ? lazyDataTexture3D(T, t.width, t.height, levels, `${t.name}-prefiltered`, stack3D) : p === null || !physical ? null : dataTexture3DOf(T, p, levels);
         return { r, f, f3 };
       }, disposeGpu);
       this._reflectanceGpu.set(t, g);

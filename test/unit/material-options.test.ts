@@ -51,7 +51,7 @@ test('a multilayer without a layer array is refused naming stack.layers', () => 
   refuses(() => createPhysicalMultilayerMaterial({ stack: 'bragg' as never }), 'stack');
 });
 
-test("a physical film's footprint levels: the packed atlas in 2D, the full level-major stack as a 3D texture (Δ × cosθi row × level) built on its first read, level 0 the table itself in both; a paper film has no 3D levels", () => {
+test("a physical film's footprint levels: the packed atlas in 2D, the full level-major stack as a 3D texture (Δ × cosθi row × level), each built on its first read, level 0 the table itself in both; a paper film has no 3D levels", () => {
   const m = createPhysicalFilmMaterial({ nFilm: 1.5, nSubstrate: 1.33, envMap: null });
   const t = m.uniforms.uReflectancePrefiltered3D.value as THREE.Data3DTexture;
   const atlas = m.uniforms.uReflectancePrefiltered.value as THREE.DataTexture;
@@ -62,8 +62,10 @@ test("a physical film's footprint levels: the packed atlas in 2D, the full level
   assert.deepEqual([levels, meta.w], [20, footprintLevelAtlasShelves(20)]);
   assert.deepEqual([atlas.image.width, atlas.image.height], [table.width, meta.w * table.height]);
   assert.ok('FOOTPRINT_LEVEL_ATLAS' in m.defines, 'atlas define');
-  // the 3D view's texels wait for their first read (three.js's upload), then are the full stack
+  // both wait for their first read (three.js's upload, when a shader samples them): the 3D view's
+  // texels are then the full stack, the 2D texture's the atlas
   assert.equal(typeof Object.getOwnPropertyDescriptor(t.image, 'data')?.get, 'function');
+  assert.equal(typeof Object.getOwnPropertyDescriptor(atlas.image, 'data')?.get, 'function');
   const stack = t.image.data as unknown as Float32Array;
   assert.equal(stack.length, table.data.length * levels);
   assert.equal(t.image.data, stack, 'built once');
