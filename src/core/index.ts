@@ -131,6 +131,7 @@ export {
 export {
   ATLAS_FULL_LEVELS, buildFootprintLevelAtlas, fitsFootprintLevelAtlas, footprintLevelAtlasPlacement, footprintLevelAtlasShelves, type AtlasPlacement,
 } from './textures/footprint-level-atlas.js';
+export { reflectanceChangeFromBare } from './textures/reflectance-change.js';
 export {
   TEXTURE_QUANTITIES, FRESNEL_FILM_REFERENCE_WAVELENGTH_NM, DEFAULT_FRESNEL_OPD_MAX_NM, DEFAULT_FRESNEL_OPD_SAMPLES, DEFAULT_FRESNEL_COS_SAMPLES,
   DEFAULT_MULTILAYER_SCALE_MAX, DEFAULT_MULTILAYER_SCALE_SAMPLES, DEFAULT_MULTILAYER_COS_SAMPLES,

@@ -4,7 +4,8 @@
  * structure's reflectance entering where three.js's iridescence enters:
  *  - per light, the F of BRDF_GGX (lights_physical_pars_fragment) becomes, with physical
  *    amplitudes, F_Schlick + strength · (R_structure − R_bare base) (zero thickness: three.js's
- *    own F), with the paper's equal waves mix(F_Schlick, R_structure, strength); for a structure that depends on the light's
+ *    own F; a one-component structure reads R_structure − R_bare base from one table, the change
+ *    from the bare base, REFLECTANCE_CHANGE: structure.ts readsReflectanceChange), with the paper's equal waves mix(F_Schlick, R_structure, strength); for a structure that depends on the light's
  *    direction across the surface (a grating, STRUCTURE_OWN_LOBE) the specular BRDF itself
  *    becomes mix(F·D·V, R_structure(L, V), strength): a grating's colour lies in its diffraction
  *    orders, which the microfacet lobe around the mirror direction would hide (R × light ×
@@ -52,7 +53,7 @@ import { checkChoice, checkNumber, ParameterError } from '../core/index.js';
 import { assembleShader } from './shader-assembly.js';
 import type { StructuralColorMaterial } from './structural-color-material.js';
 import { structureOf } from './structure-build.js';
-import { Structure, STRUCTURE_DIRECTIONS, STRUCTURE_UNIFORM_NAMES, type StructureDirection } from './structure.js';
+import { changeUniformName, readsReflectanceChange, Structure, STRUCTURE_DIRECTIONS, STRUCTURE_UNIFORM_NAMES, type StructureDirection } from './structure.js';
 import { max3DTextureSize } from './gpu-textures.js';
 import { MIRRORED_STRUCTURE_PROPERTIES, mirrorStructureProperties } from './structure-properties.js';
 
@@ -218,6 +219,8 @@ export class StructuralPhysicalMaterial extends THREE.MeshPhysicalMaterial {
   };
   /** The structure's uniforms as this material binds them: each reads the structure's own object (so a new structure needs no recompile). */
   private readonly _structureUniforms: Record<string, THREE.IUniform> = {};
+  /** The compiled defines hold REFLECTANCE_CHANGE: the levels uniforms read the structure's change from the bare base. */
+  private _readsChange = false;
 
   constructor(parameters: StructuralPhysicalParameters = {}) {
     super();
@@ -232,7 +235,7 @@ export class StructuralPhysicalMaterial extends THREE.MeshPhysicalMaterial {
     for (const name of STRUCTURE_UNIFORM_NAMES) {
       const material = this;
       this._structureUniforms[name] = {
-        get value() { return material._structure?.uniforms[name].value ?? null; },
+        get value() { return material._structure?.uniforms[material._readsChange ? changeUniformName(name) : name].value ?? null; },
         set value(v: unknown) { if (material._structure) material._structure.uniforms[name].value = v; },
       };
     }
@@ -354,6 +357,8 @@ export class StructuralPhysicalMaterial extends THREE.MeshPhysicalMaterial {
     if (!isotropic) out[direction === 'uv' ? 'STRUCTURE_DIR_UV' : direction === 'circular' ? 'STRUCTURE_DIR_CIRCULAR' : 'STRUCTURE_DIR_TANGENT'] = '';
     if (this.structuralUniforms.uStructureStrengthMap.value) out.USE_STRUCTURE_STRENGTH_MAP = '';
     if (direction === 'uv' && this.structuralUniforms.uStructureDirectionMap.value) out.USE_STRUCTURE_DIRECTION_MAP = '';
+    // a film or multilayer: its lookups read R − R_bare from one table, no bare base fetch
+    if (readsReflectanceChange(s, 'STRUCTURE_OWN_LOBE' in out)) out.REFLECTANCE_CHANGE = '';
     return out;
   }
 
@@ -365,6 +370,7 @@ export class StructuralPhysicalMaterial extends THREE.MeshPhysicalMaterial {
     const key = JSON.stringify(want);
     if (key === this._defineKey) return;
     this._defineKey = key;
+    this._readsChange = 'REFLECTANCE_CHANGE' in want;
     const d = (this.defines ??= {}) as Record<string, unknown>;
     for (const k of this._addedDefines) delete d[k];
     Object.assign(d, want);

@@ -36,7 +36,7 @@
  */
 import type * as THREE from 'three';
 import {
-  buildFootprintLevelAtlas, buildPrefilteredReflectanceTexture, firstFilterFootprintNm, fitsFootprintLevelAtlas, footprintLevelAtlasShelves, prefilterLevelCount, type PrefilterLayout, buildThinFilmOpdTables, intensityFormula, microOpdFormula, type MicroOpdFormula,
+  buildFootprintLevelAtlas, buildPrefilteredReflectanceTexture, reflectanceChangeFromBare, firstFilterFootprintNm, fitsFootprintLevelAtlas, footprintLevelAtlasShelves, prefilterLevelCount, type PrefilterLayout, buildThinFilmOpdTables, intensityFormula, microOpdFormula, type MicroOpdFormula,
   checkBoolean, checkChoice, checkInteger, checkNumber, illuminantToLinearSRGB, parseIlluminant, ParameterError,
   AMPLITUDE_MODELS, COLOR_MODES, LIGHT_PATHS, STRUCTURE_AXES, STRUCTURE_DIRECTIONS,
   type AmplitudeModel, type ColorMode, type LightPath, type StructureAxis, type StructureDirection, type MicroOpdTables, type TextureData,
@@ -209,7 +209,15 @@ function hasFootprintLevels(t: TextureData): boolean {
  * physical table's full level-major stack as a 3D texture (the 2D stack's texels; beside an
  * atlas, the atlas and the stack are each built on their first upload).
  */
-interface ReflectanceGpu { r: THREE.DataTexture; f: THREE.DataTexture; f3: THREE.Data3DTexture | null }
+interface ReflectanceGpu {
+  r: THREE.DataTexture; f: THREE.DataTexture; f3: THREE.Data3DTexture | null;
+  /**
+   * A physical table's change from its bare base (core reflectance-change.ts), read by three.js's
+   * physical shading in place of r, f and f3 (each built on its first upload): c0 the table, c and
+   * c3 its footprint levels as f's and f3's.
+   */
+  c0: THREE.DataTexture | null; c: THREE.DataTexture | null; c3: THREE.Data3DTexture | null;
+}
 /** Whether a cached GPU copy can take a table's new texels in place (the same 2D levels' size, a 3D view for a physical table). */
 function sameLayout(g: ReflectanceGpu, flat: { width: number; height: number } | null, physical: boolean): boolean {
   if (flat === null) return g.f === g.r;
@@ -219,6 +227,9 @@ function disposeGpu(g: ReflectanceGpu): void {
   g.r.dispose();
   g.f.dispose();
   g.f3?.dispose();
+  g.c0?.dispose();
+  g.c?.dispose();
+  g.c3?.dispose();
 }
 /** The pool variant of a table's GPU copies (gpu-texture-pool.ts): no levels, 2D levels, or 2D and 3D levels. */
 function reflectanceVariant(levels: boolean, physical: boolean): string {
@@ -257,6 +268,17 @@ function prefilteredOf(t: TextureData, physical: boolean): TextureData {
   }
   return p;
 }
+/** Whether a physical-amplitude table's first column is its bare base (core reflectanceChangeFromBare: Δ or the thickness scale from 0). */
+function hasBareBase(t: TextureData): boolean {
+  return (t.uAxis.quantity === 'opd_nm' || t.uAxis.quantity === 'thickness_scale') && t.uAxis.min === 0 && t.vAxis.quantity === 'cos_theta_i';
+}
+const changeCache = new WeakMap<TextureData, TextureData>();
+/** A physical-amplitude table's change from its bare base (core reflectanceChangeFromBare), cached per table. */
+function changeOf(t: TextureData): TextureData {
+  let c = changeCache.get(t);
+  if (!c) { c = reflectanceChangeFromBare(t); changeCache.set(t, c); }
+  return c;
+}
 const atlasCache = new WeakMap<TextureData, TextureData>();
 /** Whether a physical-amplitude table's 2D footprint levels are the packed atlas (core footprint-level-atlas.ts): a power-of-two Δ width. */
 function usesLevelAtlas(t: TextureData): boolean {
@@ -282,11 +304,38 @@ function checkVector(name: string, v: unknown, nonZero: boolean): Vector3Like {
 /** Every uniform a structure holds (the names the GLSL chunks read). */
 export const STRUCTURE_UNIFORM_NAMES: readonly string[] = [
   'uLightRatio', 'uWhiteInv', 'uReflectance', 'uReflectanceMeta', 'uReflectancePrefiltered', 'uReflectancePrefiltered3D', 'uPrefilterMeta',
+  // a physical table's change from its bare base, read in place of uReflectance, uReflectancePrefiltered(3D) (REFLECTANCE_CHANGE)
+  'uReflectanceChange', 'uReflectanceChangePrefiltered', 'uReflectanceChangePrefiltered3D',
   'uSpectralWeights', 'uGlobalMap', 'uIntensity', 'uIntensityMeta', 'uIntensityComponent', 'uStructureCenter', 'uStructureAxis', 'uStructureRotation',
   ...[0, 1].flatMap((i) => [`uOpd${i}`, `uOpdFormula${i}`, `uOpdInMeta${i}`, `uOpdOutMeta${i}`, `uScale${i}`, `uAxis${i}`, `uWaves${i}`, `uGlobal${i}`]),
   // a physically based grating's (physical-grating.ts; glsl/physical-grating-uniforms.glsl)
   'uGratingOrders', 'uGratingZero', 'uGratingBands', 'uGratingBandNm', 'uGratingOrdersMeta', 'uGratingPitchNm', 'uGratingRoughness', 'uGratingAxis',
 ];
+
+/**
+ * Whether three.js's physical shading of a structure reads the change from its bare base (core
+ * reflectance-change.ts; define REFLECTANCE_CHANGE): a physical-amplitude table whose first
+ * column is the bare base (`s.uniforms.uReflectanceChange` set: Δ or the thickness scale from
+ * 0), one component, no slit intensity, drawn as a change to three.js's Fresnel (not the
+ * structure's own lobe). Its lookups then read uReflectanceChange, uReflectanceChangePrefiltered
+ * and uReflectanceChangePrefiltered3D in place of uReflectance, uReflectancePrefiltered and
+ * uReflectancePrefiltered3D (changeUniformName), and it fetches no bare base. Two components or
+ * an intensity multiply reflectances, which a difference does not carry.
+ */
+export function readsReflectanceChange(s: Structure, ownLobe: boolean): boolean {
+  const d = s.defines;
+  return !ownLobe && 'PHYSICAL_AMPLITUDES' in d && Number(d.NUM_COMPONENTS ?? 1) === 1 && !('USE_INTENSITY' in d) && !('SPECTRAL_REFERENCE' in d)
+    && !('PHYSICAL_GRATING' in d) && s.uniforms.uReflectanceChange.value !== null;
+}
+const CHANGE_UNIFORMS: Readonly<Record<string, string>> = {
+  uReflectance: 'uReflectanceChange', uReflectancePrefiltered: 'uReflectanceChangePrefiltered', uReflectancePrefiltered3D: 'uReflectanceChangePrefiltered3D',
+};
+/** The uniforms a material reads the change from the bare base by (readsReflectanceChange): its name for each of the structure's tables. */
+export const REFLECTANCE_CHANGE_UNIFORMS: readonly string[] = Object.keys(CHANGE_UNIFORMS);
+/** The structure uniform a material binds under `name` when it reads the change from the bare base. */
+export function changeUniformName(name: string): string {
+  return CHANGE_UNIFORMS[name] ?? name;
+}
 
 /**
  * A physically based grating a structure draws (physical-grating.ts): its colour tables (core
@@ -426,6 +475,9 @@ export class Structure {
       uReflectanceMeta: { value: new T.Vector4() },
       uReflectancePrefiltered: { value: null },
       uReflectancePrefiltered3D: { value: null },
+      uReflectanceChange: { value: null },
+      uReflectanceChangePrefiltered: { value: null },
+      uReflectanceChangePrefiltered3D: { value: null },
       uPrefilterMeta: { value: new T.Vector4() },
       uSpectralWeights: { value: null },
       uGlobalMap: { value: null },
@@ -639,6 +691,9 @@ export class Structure {
     const flat = atlas ? { width: t.width, height: t.height * footprintLevelAtlasShelves(levels) } : p;
     const atlasTexels = () => levelAtlasOf(t).data;
     const stack3D = () => prefilteredOf(t, true).data;
+    const change = () => changeOf(t).data;
+    const change2D = () => (atlas ? levelAtlasOf(changeOf(t)) : prefilteredOf(changeOf(t), true)).data;
+    const change3D = () => prefilteredOf(changeOf(t), true).data;
     const variant = reflectanceVariant(flat !== null, flat !== null && physical);
     if (g) this._retiredGpu.delete(t);
     // another structure already shows this table: share its GPU copies
@@ -667,6 +722,9 @@ export class Structure {
           copy.f.image.data = p.data; copy.f.needsUpdate = true;
           if (copy.f3) { copy.f3.image.data = p.data; copy.f3.needsUpdate = true; }
         }
+        if (copy.c0) setLazyTexels(copy.c0, change);
+        if (copy.c) setLazyTexels(copy.c, change2D);
+        if (copy.c3) setLazyTexels(copy.c3, change3D);
         g = copy;
         this._reflectanceGpu.set(t, g);
         break;
@@ -678,7 +736,11 @@ export class Structure {
         const r = dataTextureOf(T, t);
         const f = atlas ? lazyDataTexture(T, t.width, flat!.height, `${t.name}-level-atlas`, atlasTexels) : p === null ? r : dataTextureOf(T, p);
         const f3 = atlas ? lazyDataTexture3D(T, t.width, t.height, levels, `${t.name}-prefiltered`, stack3D) : p === null || !physical ? null : dataTexture3DOf(T, p, levels);
-        return { r, f, f3 };
+        const changes = physical && hasBareBase(t), changeLevels = changes && flat !== null;
+        const c0 = changes ? lazyDataTexture(T, t.width, t.height, `${t.name}-change`, change) : null;
+        const c = changeLevels ? lazyDataTexture(T, t.width, flat!.height, `${t.name}-change-levels`, change2D) : null;
+        const c3 = changeLevels ? lazyDataTexture3D(T, t.width, t.height, levels, `${t.name}-change-prefiltered`, change3D) : null;
+        return { r, f, f3, c0, c, c3 };
       }, disposeGpu);
       this._reflectanceGpu.set(t, g);
     }
@@ -690,6 +752,9 @@ export class Structure {
     u.uReflectance.value = g.r;
     u.uReflectancePrefiltered.value = g.f;
     u.uReflectancePrefiltered3D.value = g.f3;
+    u.uReflectanceChange.value = g.c0;
+    u.uReflectanceChangePrefiltered.value = g.c;
+    u.uReflectanceChangePrefiltered3D.value = g.c3;
     (u.uReflectanceMeta.value as THREE.Vector4).set(t.uAxis.max, t.width, t.height, 0);
     if (flat) {
       // w: the 2D levels' row blocks of `rows` texel rows (the atlas's shelves, or one per level)
@@ -723,6 +788,9 @@ export class Structure {
     u.uReflectance.value = this._owned.get('rowsR');
     u.uReflectancePrefiltered.value = this._owned.get('rowsF');
     u.uReflectancePrefiltered3D.value = null;
+    u.uReflectanceChange.value = null;
+    u.uReflectanceChangePrefiltered.value = null;
+    u.uReflectanceChangePrefiltered3D.value = null;
     (u.uReflectanceMeta.value as THREE.Vector4).set(t.uAxis.max, rows.width, rows.height, 0);
     (u.uPrefilterMeta.value as THREE.Vector4).set(levels, w1[0], w1[1] ?? w1[0], 0);
   }

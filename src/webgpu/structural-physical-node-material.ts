@@ -31,6 +31,8 @@ import type { StructureSwitches, TslNode } from './tsl/structure-nodes.js';
 import { StructuralLightingModel } from './structural-lighting-model.js';
 import { buildStructureNodes, checkTexture, directionNodes, switchWatch } from './material-structure.js';
 import { withStructure, type StructureParameters } from './structure-material.js';
+import { structureState } from './structure-state.js';
+import { changeUniformName, readsReflectanceChange, REFLECTANCE_CHANGE_UNIFORMS } from '../three/structure.js';
 
 export { STRUCTURE_DIRECTIONS, type StructureDirection } from './structure-material.js';
 
@@ -56,6 +58,8 @@ export class StructuralPhysicalNodeMaterial extends withStructure(MeshPhysicalNo
   private _strengthMap: Texture | null = null;
   private _perLight: boolean | null = null;
   private _lobe: StructureLobe = 'auto';
+  private _change: { defines: Readonly<Record<string, string | number>>; lobe: StructureLobe; table: unknown; reads: boolean } | null = null;
+  private _changeView: { base: Record<string, { value: unknown }>; uniforms: Record<string, { value: unknown }> } | null = null;
 
   constructor(parameters: StructuralPhysicalNodeParameters = {}) {
     super();
@@ -92,11 +96,35 @@ export class StructuralPhysicalNodeMaterial extends withStructure(MeshPhysicalNo
     return [...super.materialSwitches(sw), this.lobeOptions(sw.isotropic), this._strengthMap !== null];
   }
 
+  /** Whether this material's lookups read the structure's change from its bare base (readsReflectanceChange), for its defines now. */
+  private readsChange(): boolean {
+    const s = this.structure;
+    if (!s) return false;
+    const { defines: d, uniforms: u } = structureState(s);
+    const table = u.uReflectanceChange.value;
+    if (this._change?.defines !== d || this._change.lobe !== this._lobe || this._change.table !== table) {
+      this._change = { defines: d, lobe: this._lobe, table, reads: readsReflectanceChange(s, this.lobeOptions('ISOTROPIC_STRUCTURE' in d).ownLobe) };
+    }
+    return this._change.reads;
+  }
+
+  /** The structure's uniforms (live, through the prototype); reading the change from the bare base, its levels are uReflectanceChange(3D). */
+  override get structureUniforms(): Record<string, { value: unknown }> {
+    const base = super.structureUniforms;
+    if (!this.readsChange()) return base;
+    if (this._changeView?.base !== base) {
+      const view = Object.create(base) as Record<string, { value: unknown }>;
+      for (const name of REFLECTANCE_CHANGE_UNIFORMS) view[name] = base[changeUniformName(name)];
+      this._changeView = { base, uniforms: view };
+    }
+    return this._changeView.uniforms;
+  }
+
   override setupLightingModel(builder?: NodeBuilder): PhysicalLightingModel {
     const base = super.setupLightingModel() as PhysicalLightingModel;
     const s = this.structure;
     if (!s || !builder) return base;
-    const nodes = buildStructureNodes(s, builder);
+    const nodes = { ...buildStructureNodes(s, builder, this.structureUniforms), reflectanceChange: this.readsChange() };
     let strength: TslNode = materialReference('structureStrength', 'float').add(switchWatch());
     if (this._strengthMap) strength = strength.mul(materialReference('structureStrengthMap', 'texture').r);
     const direction = directionNodes(this.structureDirection, this.structureDirectionMap !== null);

@@ -42,6 +42,28 @@ test('every structure goes through the physical shading: films (both amplitude m
   }
 });
 
+test('a film and a multilayer through physical shading: reading R − R_bare from one table draws as reading R and R_bare', async (t) => {
+  const r = await call<{ cases: Array<{ name: string; change: boolean; maxDiff: number; meanDiff: number; meanStructure: number | null }>; errors: string[] }>(s, 'pbrReflectanceChange', 96);
+  assert.deepEqual(r.errors, []);
+  for (const c of r.cases) {
+    t.diagnostic(`${c.name}: max |Δrgb| ${c.maxDiff.toExponential(2)}, mean ${c.meanDiff.toExponential(2)}${c.meanStructure === null ? '' : `; the film against its bare base: mean ${c.meanStructure.toFixed(4)}`}`);
+    assert.ok(c.change, `${c.name}: the shipped shader reads the change`);
+    // the two are different programs: where they agree to the last bit they could be one
+    assert.ok(c.maxDiff > 0, `${c.name}: the two shaders drew the same pixels`);
+  }
+  const [mirror, perLight, beetle] = r.cases;
+  assert.ok(mirror.meanStructure! > 0.01 && perLight.meanStructure! > 0.01, 'the film shows');
+  // measured: the films max 0.0235, mean 8.3e-6, both ways of lighting; the jewel beetle max
+  // 1.9e-6, mean 7.0e-9. The films' few large differences are at grazing pixels whose footprint
+  // box reaches past Δmax, where the change fades to the bare base and R's levels fell to half
+  // (core reflectance-change.ts; the clamp order there differs by at most 1e-3 for this film)
+  for (const c of [mirror, perLight]) {
+    assert.ok(c.meanDiff < 3e-5, `${c.name}: mean |Δrgb| ${c.meanDiff} against the film's ${c.meanStructure}`);
+    assert.ok(c.maxDiff < 0.06, `${c.name}: max |Δrgb| ${c.maxDiff}`);
+  }
+  assert.ok(beetle.meanDiff < 3e-8 && beetle.maxDiff < 5e-6, `jewel beetle: max ${beetle.maxDiff}, mean ${beetle.meanDiff}`);
+});
+
 test("a physical film's footprint levels: the packed atlas draws as the full stack does, through physical shading", async (t) => {
   const r = await call<{ maxDiff: number; meanDiff: number; meanFilm: number; atlas: boolean[]; errors: string[] }>(s, 'pbrFilmLevelLayouts', 96);
   t.diagnostic(`atlas against the full stack: max |Δrgb| ${r.maxDiff.toFixed(4)}, mean ${r.meanDiff.toExponential(2)}; the film against its bare base: mean ${r.meanFilm.toFixed(4)}`);

@@ -16,7 +16,7 @@ import { checkGlError } from '../../src/apps/render-context.js';
 import { renderContext } from '../../src/apps/harness/harness.js';
 import { StructuralColorGLTFPlugin, structuresUnder } from '../../src/three/index.js';
 import { StructuralPhysicalMaterial, type StructureDirection } from '../../src/three/index.js';
-import { createCompactDiscMaterial, createThinFilmMaterial } from '../../src/three/index.js';
+import { createCompactDiscMaterial, createJewelBeetleMaterial, createThinFilmMaterial } from '../../src/three/index.js';
 import type { StructuralColorMaterial } from '../../src/three/index.js';
 import { getScene } from '../../src/apps/harness/harness.js';
 import type { SceneName } from '../../src/apps/scenes/index.js';
@@ -621,6 +621,25 @@ export function pbrFilmOnMetalBase(bases: number[]): { bases: Array<{ f0: number
   } finally { film.dispose(); geo.dispose(); }
 }
 
+/** A mesh of `geo` drawn with `mat` under the environment, a directional light from (−1, 2, 3) and `lights`, seen from (0, 0, 3): float RGBA pixels, size². */
+function renderLitSphere(r: THREE.WebGLRenderer, env: THREE.Texture | null, geo: THREE.BufferGeometry, mat: THREE.Material, size: number, lights: THREE.Light[]): Float32Array {
+  const scene = new THREE.Scene();
+  scene.environment = env;
+  scene.add(new THREE.Mesh(geo, mat));
+  const light = new THREE.DirectionalLight(0xffffff, 2);
+  light.position.set(-1, 2, 3);
+  scene.add(light, ...lights);
+  const cam = new THREE.PerspectiveCamera(40, 1, 0.1, 10);
+  cam.position.set(0, 0, 3);
+  cam.lookAt(0, 0, 0);
+  const rt = new THREE.WebGLRenderTarget(size, size, { type: THREE.FloatType, format: THREE.RGBAFormat });
+  const px = new Float32Array(size * size * 4);
+  try {
+    r.setRenderTarget(rt); r.clear(); r.render(scene, cam); r.readRenderTargetPixels(rt, 0, 0, size, size, px);
+  } finally { r.setRenderTarget(null); rt.dispose(); }
+  return px;
+}
+
 /**
  * A physical film through physical shading (lights sharing the mirror value, the 2D footprint
  * levels) drawn twice on a sphere, 96², float read-back: from its 1024-sample table, whose levels
@@ -640,20 +659,7 @@ export function pbrFilmLevelLayouts(size = 96): { maxDiff: number; meanDiff: num
   const params: THREE.MeshPhysicalMaterialParameters = { color: 0xffffff, roughness: 0.2, metalness: 0 };
   const draw = (structure: StructuralColorMaterial): { px: Float32Array; atlas: boolean } => {
     const mat = new StructuralPhysicalMaterial({ ...params, structure });
-    const scene = new THREE.Scene();
-    scene.environment = c.envMap;
-    scene.add(new THREE.Mesh(geo, mat));
-    const light = new THREE.DirectionalLight(0xffffff, 2);
-    light.position.set(-1, 2, 3);
-    scene.add(light);
-    const cam = new THREE.PerspectiveCamera(40, 1, 0.1, 10);
-    cam.position.set(0, 0, 3);
-    cam.lookAt(0, 0, 0);
-    const rt = new THREE.WebGLRenderTarget(size, size, { type: THREE.FloatType, format: THREE.RGBAFormat });
-    const px = new Float32Array(size * size * 4);
-    try {
-      r.setRenderTarget(rt); r.clear(); r.render(scene, cam); r.readRenderTargetPixels(rt, 0, 0, size, size, px);
-    } finally { r.setRenderTarget(null); rt.dispose(); }
+    const px = renderLitSphere(r, c.envMap, geo, mat, size, []);
     const atlas = 'FOOTPRINT_LEVEL_ATLAS' in (mat.defines ?? {});
     mat.dispose();
     return { px, atlas };
@@ -674,5 +680,64 @@ export function pbrFilmLevelLayouts(size = 96): { maxDiff: number; meanDiff: num
     return { maxDiff, meanDiff: sum / (3 * Math.max(covered, 1)), meanFilm: film / (3 * Math.max(covered, 1)), atlas: [a.atlas, b.atlas], errors: [...c.errors] };
   } finally {
     packed.dispose(); stacked.dispose(); bare.dispose(); geo.dispose();
+  }
+}
+
+/**
+ * A physical-amplitude structure through physical shading as shipped, reading its change from
+ * the bare base (REFLECTANCE_CHANGE: R − R_bare from one table), against the same material whose
+ * shader reads R and R_bare from the table itself (the define taken out and the table's own
+ * uniforms bound, in a program of its own): a film with the lights sharing the mirror value, the
+ * film with each light's OPD, and the jewel beetle's multilayer (no footprint levels: the plain
+ * table). Max and mean |Δrgb| over the covered pixels, and a film's own mean change against a
+ * bare base of zero thickness.
+ */
+export function pbrReflectanceChange(size = 96): { cases: Array<{ name: string; change: boolean; maxDiff: number; meanDiff: number; meanStructure: number | null }>; errors: string[] } {
+  const c = renderContext(), r = c.renderer;
+  const options = { nFilm: 1.33, nSubstrate: 1.5, thicknessMap: buildThicknessMap('swirl', { size: 128, thicknessMaxNm: 1400 }), thicknessMaxNm: 1400, illuminant: 'D65' };
+  const film = createPhysicalFilmMaterial(options);
+  const bareFilm = createPhysicalFilmMaterial({ ...options, thicknessMap: thicknessMapFromGrey(4, 4, new Array(16).fill(0), 'zeros'), thicknessMinNm: 0 });
+  const beetle = createJewelBeetleMaterial({ amplitudes: 'physical' });
+  const geo = new THREE.SphereGeometry(0.9, 64, 32);
+  const draw = (structure: StructuralColorMaterial, perLightOpd: boolean, readR: boolean): { px: Float32Array; change: boolean } => {
+    const mat = new StructuralPhysicalMaterial({ color: 0xffffff, roughness: 0.2, metalness: 0, structure, perLightOpd });
+    if (readR) {
+      const compile = mat.onBeforeCompile.bind(mat), key = mat.customProgramCacheKey.bind(mat);
+      mat.customProgramCacheKey = () => `${key()}:reads R and R_bare`;
+      mat.onBeforeCompile = (shader: THREE.WebGLProgramParametersWithUniforms) => {
+        compile(shader);
+        const d = { ...shader.defines };
+        delete d.REFLECTANCE_CHANGE;
+        shader.defines = d;
+        for (const name of ['uReflectance', 'uReflectancePrefiltered', 'uReflectancePrefiltered3D']) shader.uniforms[name] = structure.structure.uniforms[name];
+      };
+    }
+    const point = new THREE.PointLight(0xffffff, 8);
+    point.position.set(2, -1, 2);
+    const px = renderLitSphere(r, c.envMap, geo, mat, size, [point]);
+    const change = 'REFLECTANCE_CHANGE' in (mat.defines ?? {});
+    mat.dispose();
+    return { px, change };
+  };
+  const compare = (a: Float32Array, b: Float32Array): { max: number; mean: number } => {
+    let max = 0, sum = 0, covered = 0;
+    for (let i = 0; i < size * size; i++) {
+      if (a[4 * i + 3] <= 0) continue;
+      covered++;
+      for (let k = 0; k < 3; k++) { const d = Math.abs(a[4 * i + k] - b[4 * i + k]); max = Math.max(max, d); sum += d; }
+    }
+    return { max, mean: sum / (3 * Math.max(covered, 1)) };
+  };
+  try {
+    const cases = ([['film, mirror value', film, false], ['film, each light its own OPD', film, true], ['jewel beetle', beetle, false]] as const).map(([name, m, perLight]) => {
+      const shipped = draw(m, perLight, false), reads = draw(m, perLight, true);
+      const diff = compare(shipped.px, reads.px);
+      const structure = m === beetle ? null : compare(shipped.px, draw(bareFilm, perLight, false).px).mean;
+      return { name, change: shipped.change, maxDiff: diff.max, meanDiff: diff.mean, meanStructure: structure };
+    });
+    checkGlError(c);
+    return { cases, errors: [...c.errors] };
+  } finally {
+    film.dispose(); bareFilm.dispose(); beetle.dispose(); geo.dispose();
   }
 }

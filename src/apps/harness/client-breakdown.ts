@@ -36,12 +36,6 @@ const PER_LIGHT_LOOKUP: Patch = ['direct += lightColor( opd, L, E, fp ) * ', 'di
 /** The same inside three.js's physical shading: a grating's own lobe takes the mirror direction's value. */
 const PER_LIGHT_LOBE: Patch = ['return max( structureColor( opd, cosI, scFootprint ), 0.0 ) * uWhiteInv * scTintDirect;', 'return scMirrorF * scTintDirect;'];
 
-/** The bare base (a physical-amplitude table at Δ = 0) from a constant, not a fetch of the levels. */
-const BARE_FETCHES: Patch[] = [
-  ['vec3 c = texture( uReflectancePrefiltered3D, vec3( 0.5 / uReflectanceMeta.y, y, 0.5 / uPrefilterMeta.x ) ).rgb;', 'vec3 c = vec3( y, 0.04, 0.04 );'],
-  ['vec3 c = texture( uReflectancePrefiltered, vec2( 0.5 / uReflectanceMeta.y, y / uPrefilterMeta.w ) ).rgb;', 'vec3 c = vec3( y, 0.04, 0.04 );'],
-];
-
 /** Inside three.js's physical shading: the per-pixel structure setup replaced by constants (the lights' share stays). */
 const PBR_SETUP: Patch = ['structuralSetup( normal, geometryViewDir, - vViewPosition, material.specularColorBlended );', 'scN = normal; scT = vec3( 1.0, 0.0, 0.0 ); scB = vec3( 0.0, 1.0, 0.0 ); scE0 = vec4( 0.5 ); scE1 = vec4( 0.5 ); scG = 0.5; scFootprint = vec2( 1.0 ); scMirrorF = vec3( 0.5 ); scBareF = vec3( 0.4 ); scStrength = 1.0; scTintDirect = vec3( 1.0 );'];
 
@@ -99,7 +93,6 @@ const VARIANTS: Variant[] = [
   { name: 'footprint levels as a 2D stack (two fetches)', patches: LEVELS_AS_2D_STACK },
   { name: 'footprint levels as a 3D texture (one fetch)', patches: LEVELS_AS_3D },
   { name: 'lights reuse the mirror colour', patches: [PER_LIGHT_LOOKUP, PER_LIGHT_LOBE] },
-  { name: 'bare base from a constant', patches: BARE_FETCHES },
   { name: 'structure setup replaced by constants', patches: [PBR_SETUP] },
   { name: 'setup constants and lights the mirror value', patches: [PBR_SETUP, PER_LIGHT_LOBE] },
 ];
@@ -107,7 +100,7 @@ const VARIANTS: Variant[] = [
 /** Variants whose lines exist only in the physical-shading path. */
 const PHYSICAL_SHADING_ONLY = ['structure setup replaced by constants', 'setup constants and lights the mirror value'];
 /** Variants whose lines exist only with physical amplitudes, or only through physical shading: not in the cases that take every other variant. */
-const CASE_SPECIFIC = [...PHYSICAL_SHADING_ONLY, 'bare base from a constant', 'footprint levels as a 2D stack (two fetches)', 'footprint levels as a 3D texture (one fetch)'];
+const CASE_SPECIFIC = [...PHYSICAL_SHADING_ONLY, 'footprint levels as a 2D stack (two fetches)', 'footprint levels as a 3D texture (one fetch)'];
 
 interface Case { name: string; variants: string[]; create(i: ClientBenchInputs): { material: THREE.Material; owned: boolean }; physical?: boolean }
 const CASES: Case[] = [
@@ -117,7 +110,7 @@ const CASES: Case[] = [
   { name: 'film paper, mirrorLights', variants: ['as shipped', 'environment from the PMREM as given', 'footprint filter off', 'no environment fetch', 'no reflectance / sinc² fetch', 'no texture fetch at all'], create: (i) => paperFilm(i, { mirrorLights: true }) },
   { name: 'cd', variants: VARIANTS.filter((v) => !CASE_SPECIFIC.includes(v.name)).map((v) => v.name), create: sceneMaterial('cd') },
   {
-    name: 'physical shading: film physical, mirror value', physical: true, variants: ['as shipped', 'footprint filter off', 'no reflectance / sinc² fetch', 'footprint levels as a 3D texture (one fetch)', 'bare base from a constant', 'structure setup replaced by constants'],
+    name: 'physical shading: film physical, mirror value', physical: true, variants: ['as shipped', 'footprint filter off', 'no reflectance / sinc² fetch', 'footprint levels as a 3D texture (one fetch)', 'structure setup replaced by constants'],
     create: (i) => {
       const structure = createPhysicalFilmMaterial({ nFilm: 1.33, nSubstrate: 1.5, thicknessMap: i.thicknessMap, thicknessMaxNm: 1400, opdMaxNm: 5000, illuminant: 'D65', envMap: i.ctx.envMap });
       const material = new StructuralPhysicalMaterial({ color: 0xffffff, metalness: 0, roughness: 0.25, structure });
@@ -126,7 +119,7 @@ const CASES: Case[] = [
     },
   },
   {
-    name: 'physical shading: film physical', physical: true, variants: ['as shipped', 'footprint levels as a 2D stack (two fetches)', 'footprint filter off', 'no reflectance / sinc² fetch', 'bare base from a constant', 'structure setup replaced by constants'],
+    name: 'physical shading: film physical', physical: true, variants: ['as shipped', 'footprint levels as a 2D stack (two fetches)', 'footprint filter off', 'no reflectance / sinc² fetch', 'structure setup replaced by constants'],
     create: CLIENT_BENCH_PHYSICAL_ROWS.find((r) => r.name === 'physical shading: film physical')!.create,
   },
   {

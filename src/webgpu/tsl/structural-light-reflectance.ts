@@ -21,8 +21,11 @@ export function structuralLightFresnel(s: StructureNodes, st: StructuralPixelSta
     const whiteInv = s.u('uWhiteInv');
     const cosI = clamp(dot(L, normalize(L.add(V))), 0, 1);
     const opd = lightOpd(s, L, st.N, st.T, st.B, st.e0, st.e1, st.globalValue);
-    R = max(structureColor(s, opd, cosI, st.footprint), 0).mul(whiteInv);
-    if (s.physical) bare = max(bareReflectance(s, cosI), 0).mul(whiteInv);
+    if (s.reflectanceChange) R = structureColor(s, opd, cosI, st.footprint).mul(whiteInv);
+    else {
+      R = max(structureColor(s, opd, cosI, st.footprint), 0).mul(whiteInv);
+      if (s.physical) bare = max(bareReflectance(s, cosI), 0).mul(whiteInv);
+    }
   }
   if (s.physical) return max(F.add(st.strength.mul(R.sub(bare)).mul(st.tintDirect)), 0);
   return mix(F, R.mul(st.tintDirect), st.strength);

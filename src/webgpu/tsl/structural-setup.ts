@@ -45,8 +45,9 @@ export function structuralSetup(s: StructureNodes, input: StructuralShadingInput
   const footprint = (s.filterOpd ? fwidth(mirrorOpd.xy) : vec2(0)).toVar();
   const cosV = clamp(dot(N, V), 0, 1);
   const whiteInv = s.u('uWhiteInv');
-  const mirrorF = max(structureColor(s, mirrorOpd, cosV, footprint), 0).mul(whiteInv).toVar();
-  const bareF = s.physical ? max(bareReflectance(s, cosV), 0).mul(whiteInv).toVar() : vec3(1);
+  // REFLECTANCE_CHANGE: the lookup is R − R_bare (core reflectance-change.ts, clamped at its texels), the bare base 0
+  const mirrorF = (s.reflectanceChange ? structureColor(s, mirrorOpd, cosV, footprint) : max(structureColor(s, mirrorOpd, cosV, footprint), 0)).mul(whiteInv).toVar();
+  const bareF = s.reflectanceChange ? vec3(0) : s.physical ? max(bareReflectance(s, cosV), 0).mul(whiteInv).toVar() : vec3(1);
   return {
     N, T, B, e0, e1, globalValue: g, footprint, mirrorF, bareF,
     strength: clamp(input.strength, 0, 1).toVar(),

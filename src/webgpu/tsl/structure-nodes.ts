@@ -45,6 +45,8 @@ export interface StructureSwitches {
   physicalGrating: boolean;
   /** FOOTPRINT_LEVEL_ATLAS: a physical table's 2D footprint levels are the packed atlas (core footprint-level-atlas.ts). */
   levelAtlas: boolean;
+  /** REFLECTANCE_CHANGE (physical shading, readsReflectanceChange): the levels read are the change from the bare base, R − R_bare, and no bare base is fetched. */
+  reflectanceChange: boolean;
 }
 
 export function structureSwitches(d: Readonly<Record<string, string | number>>): StructureSwitches {
@@ -62,6 +64,7 @@ export function structureSwitches(d: Readonly<Record<string, string | number>>):
     mirrorLights: 'MIRROR_LIGHTS' in d,
     physicalGrating: 'PHYSICAL_GRATING' in d,
     levelAtlas: 'FOOTPRINT_LEVEL_ATLAS' in d,
+    reflectanceChange: 'REFLECTANCE_CHANGE' in d,
   };
 }
 
