@@ -188,6 +188,23 @@ function patched(name: 'lights_physical_pars_fragment' | 'lights_fragment_begin'
   return s;
 }
 
+/**
+ * The patched text of a three.js shader source, by its text: every material of a scene patches
+ * the same two sources (three.js calls onBeforeCompile once per material, before it finds their
+ * shared program), so each is patched once. Bounded: a few entries (the sources of the three.js
+ * versions and shader libraries in use).
+ */
+const patchedSources = new Map<string, string>();
+function memoised(source: string, patch: (s: string) => string): string {
+  let out = patchedSources.get(source);
+  if (out === undefined) {
+    if (patchedSources.size >= 8) patchedSources.delete(patchedSources.keys().next().value!);
+    out = patch(source);
+    patchedSources.set(source, out);
+  }
+  return out;
+}
+
 function glsl(): { fragmentPars: string; vertexPars: string; vertexBlock: string } {
   // + a physically based grating's functions (physical-grating.ts; empty without PHYSICAL_GRATING)
   fragmentPars ??= `${assembleShader('structural-physical-pars.glsl')}\n${assembleShader('physical-grating-pars.glsl')}`;
@@ -393,12 +410,12 @@ export class StructuralPhysicalMaterial extends THREE.MeshPhysicalMaterial {
     if (!this._structure) return;
     const g = glsl();
     Object.assign(shader.uniforms, this._structureUniforms, this.structuralUniforms);
-    shader.vertexShader = shader.vertexShader
+    shader.vertexShader = memoised(shader.vertexShader, (v) => v
       .replace('#include <common>', `#include <common>\n${g.vertexPars}`)
-      .replace('#include <project_vertex>', `#include <project_vertex>\n${g.vertexBlock}`);
-    shader.fragmentShader = shader.fragmentShader
+      .replace('#include <project_vertex>', `#include <project_vertex>\n${g.vertexBlock}`));
+    shader.fragmentShader = memoised(shader.fragmentShader, (f) => f
       .replace('#include <lights_physical_pars_fragment>', `${g.fragmentPars}\n${patched('lights_physical_pars_fragment')}`)
-      .replace('#include <lights_fragment_begin>', patched('lights_fragment_begin'));
+      .replace('#include <lights_fragment_begin>', patched('lights_fragment_begin')));
   }
 
   /** three.js's copy(): the structure is shared (as three.js's clone shares maps), owned by the copy where the source owns it. */

@@ -23,7 +23,7 @@ import * as THREE from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import {
-  buildFootprintLevelAtlas, buildFresnelFilmReflectanceTexture, buildPrefilteredReflectanceTexture, checkInteger, fitsFootprintLevelAtlas, firstFilterFootprintNm, prefilterLevelCount,
+  buildFootprintLevelAtlas, buildFresnelFilmReflectanceTexture, buildPrefilteredReflectanceTexture, checkInteger, fitsFootprintLevelAtlas, firstFilterFootprintNm, prefilterLevelCount, reflectanceChangeFromBare,
   type Complex, type TextureQuantity,
 } from '../../core/index.js';
 import { StructuralColorGLTFPlugin, structuresUnder } from '../../three/index.js';
@@ -155,9 +155,10 @@ interface TableSpec { meta: { nFilm: number; nOutside: number; nSubstrate: Compl
 
 /**
  * Builds film tables again from their specs, then their footprint levels as the renderer makes
- * a physical table's for the asset's materials (every row's first width 2 texels, levels to
- * Δmax; the packed atlas where the table fits it, which is what the films' lookups read): the
- * two build times, ms.
+ * a physical table's for the asset's materials (the table's change from its bare base, which
+ * three.js's physical shading reads; every row's first width 2 texels, levels to Δmax; the
+ * packed atlas where the table fits it, which is what the films' lookups read): the two build
+ * times, ms (the levels' including the change).
  */
 function rebuildTables(tables: readonly TableSpec[]): { tablesMs: number; levelsMs: number } {
   let tablesMs = 0, levelsMs = 0;
@@ -167,8 +168,10 @@ function rebuildTables(tables: readonly TableSpec[]): { tablesMs: number; levels
     const t1 = performance.now();
     const w1 = firstFilterFootprintNm((again.uAxis.max - again.uAxis.min) / (again.width - 1));
     const levels = prefilterLevelCount(again.uAxis.max, w1);
-    if (fitsFootprintLevelAtlas(again.width, levels)) buildFootprintLevelAtlas(again, w1, levels);
-    else buildPrefilteredReflectanceTexture(again, new Array<number>(again.height).fill(w1), levels, 'level-major');
+    // three.js's physical shading reads the levels of the table's change from its bare base
+    const change = reflectanceChangeFromBare(again);
+    if (fitsFootprintLevelAtlas(change.width, levels)) buildFootprintLevelAtlas(change, w1, levels);
+    else buildPrefilteredReflectanceTexture(change, new Array<number>(change.height).fill(w1), levels, 'level-major');
     tablesMs += t1 - t0;
     levelsMs += performance.now() - t1;
   }

@@ -79,6 +79,15 @@ export function textureFingerprint(t: TextureData, metaKeys: readonly string[] =
       a = Math.imul(a ^ v, 16777619);
       b = Math.imul(b ^ v, 0x5bd1e995) ^ k;
     }
+  } else if (channels === 2) {
+    // the same steps as the general loop below, without its inner loop (the micro OPD tables' case)
+    for (let i = 0; i < bits.length; i += 4) {
+      const v0 = bits[i], v1 = bits[i + 1];
+      a = Math.imul(a ^ v0, 16777619);
+      b = Math.imul(b ^ v0, 0x5bd1e995) ^ i;
+      a = Math.imul(a ^ v1, 16777619);
+      b = Math.imul(b ^ v1, 0x5bd1e995) ^ (i + 1);
+    }
   } else {
     for (let i = 0; i < bits.length; i += 4) {
       for (let c = 0; c < channels; c++) {
