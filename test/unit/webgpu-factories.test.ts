@@ -136,3 +136,25 @@ test("the setters act on either entry's factory materials and on structures, and
   refuses(() => gpu.setOpalLattice(opal, { sphereDiameterNm: 20, nSphere: 1.45, nMatrix: 1 }), 'sphereDiameterNm');
   for (const m of [a, b, paper, stack, opal]) m.dispose();
 });
+
+test('physical shading reads a film\'s and a multilayer\'s change from the bare base: REFLECTANCE_CHANGE on WebGL, the change uniforms under the levels\' names on the node material; not for two components or a structure\'s own lobe', () => {
+  const cases: Array<[string, () => three.StructuralColorMaterial, 'auto' | 'structure', boolean]> = [
+    ['physical film', () => three.createPhysicalFilmMaterial({ nFilm: 1.33, nSubstrate: 1.5 }), 'auto', true],
+    ['jewel beetle, physical (no footprint levels: the plain table)', () => three.createJewelBeetleMaterial({ amplitudes: 'physical' }), 'auto', true],
+    ['physical film with the structure\'s own lobe', () => three.createPhysicalFilmMaterial({ nFilm: 1.33, nSubstrate: 1.5 }), 'structure', false],
+    ['paper-model CD (two components)', () => three.createCompactDiscMaterial({ amplitudes: 'paper' }), 'auto', false],
+    ['paper film (equal waves)', () => three.createThinFilmMaterial({ amplitudes: 'paper' }), 'auto', false],
+  ];
+  for (const [name, make, lobe, reads] of cases) {
+    const gl = new three.StructuralPhysicalMaterial({ structure: make(), structureLobe: lobe });
+    assert.equal('REFLECTANCE_CHANGE' in (gl.defines ?? {}), reads, `${name}: WebGL define`);
+    const s = gl.structure!;
+    const node = new gpu.StructuralPhysicalNodeMaterial({ structure: s, structureLobe: lobe });
+    const u = node.structureUniforms;
+    for (const [name2, change] of [['uReflectance', 'uReflectanceChange'], ['uReflectancePrefiltered', 'uReflectanceChangePrefiltered'], ['uReflectancePrefiltered3D', 'uReflectanceChangePrefiltered3D']]) {
+      assert.equal(u[name2], reads ? s.uniforms[change] : s.uniforms[name2], `${name}: the node material's ${name2}`);
+    }
+    if (reads) assert.ok(s.uniforms.uReflectanceChange.value, `${name}: the change's table exists`);
+    gl.dispose(); node.dispose(); s.dispose();
+  }
+});
