@@ -8,8 +8,10 @@
  *
  * It holds the GPU copies of those tables and their caches, the `uniforms` (Record<name,
  * {value}>) the GLSL chunks read (uOpd0/1, uOpdInMeta0, uScale0, uWaves0, uReflectance,
- * uReflectanceMeta, uReflectancePrefiltered, uReflectancePrefiltered3D, uPrefilterMeta,
- * uGlobalMap, uIntensity…, uLightRatio, uStructureCenter/Axis/Rotation…) and the `defines`
+ * uReflectanceMeta, uReflectancePrefiltered, uReflectancePrefiltered3D, uPrefilterMeta, and a
+ * physical table's change from its bare base uReflectanceChange, uReflectanceChangePrefiltered,
+ * uReflectanceChangePrefiltered3D (readsReflectanceChange), uGlobalMap, uIntensity…, uLightRatio,
+ * uStructureCenter/Axis/Rotation…) and the `defines`
  * (Record<name, string | number>) that switch the chunks' features from the data:
  * NUM_COMPONENTS, SPECTRAL_SAMPLES, OPD_FORMULA0/1, SPECTRAL_REFERENCE, USE_GLOBAL_MAP,
  * USE_INTENSITY, INTENSITY_FORMULA, ISOTROPIC_STRUCTURE, PHYSICAL_AMPLITUDES, FILTER_OPD,
