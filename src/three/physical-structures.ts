@@ -75,10 +75,16 @@ export function physicalFilmTexture(o: { nFilm: number | DispersiveIndex; nOutsi
 }
 
 const filmOpdTables = new TableCache<MicroOpdTables>(8, 4 * 2 ** 20, (t) => t.opdIn.data.byteLength + t.opdOut.data.byteLength);
-/** A film's micro OPD tables (buildThinFilmOpdTables), built once per index pair while in use or recent (table-cache.ts): a scene's many films of one index share them. */
+/**
+ * A film's micro OPD tables (buildThinFilmOpdTables), built once per index pair while in use or
+ * recent (table-cache.ts): a scene's many films of one index share them. A film's Δin and Δout
+ * depend on D·N only (eq. 9, 10), so the tables take 2 samples along D·U, where the default
+ * 128 would repeat each row 64 times: the same lookups (bilinear between equal rows), and each
+ * material's check that its tables are unchanged (microOpdFormula) reads 1/64 of the texels.
+ */
 function thinFilmOpdTables(nFilm: number, nOutside: number): MicroOpdTables {
   const key = `${nFilm}|${nOutside}`;
-  return filmOpdTables.get(key) ?? filmOpdTables.set(key, buildThinFilmOpdTables(nFilm, nOutside));
+  return filmOpdTables.get(key) ?? filmOpdTables.set(key, buildThinFilmOpdTables(nFilm, nOutside, { tangentSamples: 2 }));
 }
 
 /** d(t)/thicknessMax = mix(min, max, t)/max as a global map (R channel), from the source map's G channel. */

@@ -49,6 +49,7 @@ import {
   type AmplitudeModel, type ColorMode, type LightPath, type MicroOpdTables, type ShadingMode, type TextureData,
 } from '../core/index.js';
 import { assembleShader } from './shader-assembly.js';
+import { ReadThroughUniform } from './read-through-uniform.js';
 import type { MicroOpdTablesInput } from './texture-input.js';
 import { cubeFromCubeUV, isCubeUVEnvironment } from './cube-uv-environment.js';
 import { mirrorEnvironment } from './mirror-environment.js';
@@ -213,10 +214,8 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
       uEncodeTint: { value: 0 },
     };
     // the structure's uniforms, read through (the same objects for every material drawing the structure)
-    for (const name of STRUCTURE_UNIFORM_NAMES) {
-      const material = this;
-      uniforms[name] = { get value() { return material._structure.uniforms[name].value; }, set value(v: unknown) { material._structure.uniforms[name].value = v; } };
-    }
+    const resolve = (name: string): THREE.IUniform | undefined => this._structure.uniforms[name];
+    for (const name of STRUCTURE_UNIFORM_NAMES) uniforms[name] = new ReadThroughUniform(resolve, name);
     this.uniforms = uniforms;
     this.transparent = transparent;
     this.premultipliedAlpha = true;

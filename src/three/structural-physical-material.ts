@@ -53,6 +53,7 @@ import { checkChoice, checkNumber, ParameterError } from '../core/index.js';
 import { assembleShader } from './shader-assembly.js';
 import type { StructuralColorMaterial } from './structural-color-material.js';
 import { structureOf } from './structure-build.js';
+import { ReadThroughUniform } from './read-through-uniform.js';
 import { changeUniformName, readsReflectanceChange, Structure, STRUCTURE_DIRECTIONS, STRUCTURE_UNIFORM_NAMES, type StructureDirection } from './structure.js';
 import { max3DTextureSize } from './gpu-textures.js';
 import { MIRRORED_STRUCTURE_PROPERTIES, mirrorStructureProperties } from './structure-properties.js';
@@ -249,13 +250,8 @@ export class StructuralPhysicalMaterial extends THREE.MeshPhysicalMaterial {
     const { structure, structureStrength, structureStrengthMap, structureDirection, structureRotation, structureDirectionMap, structureCenter, structureAxis, perLightOpd, structureLobe, ...rest } = parameters;
     const mirrored: Record<string, unknown> = {}, physical: Record<string, unknown> = {};
     for (const [k, v] of Object.entries(rest)) (k in PHYSICAL_MIRRORED ? mirrored : physical)[k] = v;
-    for (const name of STRUCTURE_UNIFORM_NAMES) {
-      const material = this;
-      this._structureUniforms[name] = {
-        get value() { return material._structure?.uniforms[material._readsChange ? changeUniformName(name) : name].value ?? null; },
-        set value(v: unknown) { if (material._structure) material._structure.uniforms[name].value = v; },
-      };
-    }
+    const resolve = (name: string, write: boolean): THREE.IUniform | undefined => this._structure?.uniforms[this._readsChange && !write ? changeUniformName(name) : name];
+    for (const name of STRUCTURE_UNIFORM_NAMES) this._structureUniforms[name] = new ReadThroughUniform(resolve, name);
     this.setValues(physical as THREE.MeshPhysicalMaterialParameters);
     this.structure = structure ?? null;
     if (structureStrength !== undefined) this.structureStrength = structureStrength;

@@ -182,7 +182,29 @@ export function sharedReflectanceFor(illuminant: string): TextureData {
  */
 export function illuminantRatio(light: Illuminant | string): [number, number, number] {
   const ill = typeof light === 'string' ? parseIlluminant(light, 'illuminant') : light;
-  const a = illuminantToLinearSRGB(ill), e = illuminantToLinearSRGB(parseIlluminant('E'));
+  const a = illuminantToLinearSRGB(ill), e = illuminantWhite('E');
+  return [a[0] / e[0], a[1] / e[1], a[2] / e[2]];
+}
+
+const whiteByName = new Map<string, readonly [number, number, number]>();
+/**
+ * illuminantToLinearSRGB of a light named by its string (parseIlluminant's syntax), kept per
+ * name: a light's spectrum is a function of its name, and a scene's many structures under one
+ * light would each parse it and sum its 471 samples again. Bounded (32 names, the oldest goes).
+ */
+export function illuminantWhite(name: string): readonly [number, number, number] {
+  let w = whiteByName.get(name);
+  if (!w) {
+    w = illuminantToLinearSRGB(parseIlluminant(name, 'illuminant'));
+    if (whiteByName.size >= 32) whiteByName.delete(whiteByName.keys().next().value as string);
+    whiteByName.set(name, w);
+  }
+  return w;
+}
+
+/** illuminantRatio of a light named by its string, through illuminantWhite. */
+export function illuminantRatioOf(name: string): [number, number, number] {
+  const a = illuminantWhite(name), e = illuminantWhite('E');
   return [a[0] / e[0], a[1] / e[1], a[2] / e[2]];
 }
 

@@ -39,7 +39,7 @@
 import type * as THREE from 'three';
 import {
   buildFootprintLevelAtlas, buildPrefilteredReflectanceTexture, reflectanceChangeFromBare, firstFilterFootprintNm, fitsFootprintLevelAtlas, footprintLevelAtlasShelves, prefilterLevelCount, type PrefilterLayout, buildThinFilmOpdTables, intensityFormula, microOpdFormula, type MicroOpdFormula,
-  checkBoolean, checkChoice, checkInteger, checkNumber, illuminantToLinearSRGB, parseIlluminant, ParameterError,
+  checkBoolean, checkChoice, checkInteger, checkNumber, parseIlluminant, ParameterError,
   AMPLITUDE_MODELS, COLOR_MODES, LIGHT_PATHS, STRUCTURE_AXES, STRUCTURE_DIRECTIONS,
   type AmplitudeModel, type ColorMode, type LightPath, type StructureAxis, type StructureDirection, type MicroOpdTables, type TextureData,
 } from '../core/index.js';
@@ -47,7 +47,7 @@ import { globalMapFrom, globalMapFromTexture, microOpdTablesFrom, textureImageRe
 import { cropReflectanceRows } from './reflectance-rows.js';
 import { acquireShared, rekeyShared, releaseShared, sharedRefs } from './gpu-texture-pool.js';
 import {
-  constantTexture, dataTexture3DOf, dataTextureOf, illuminantRatio, lazyDataTexture, lazyDataTexture3D, setLazyTexels, isIsotropic, opdTableMeta, packedOpdTexture, sharedReflectanceFor, spectralWeightsTexture, type ThreeRuntime,
+  constantTexture, dataTexture3DOf, dataTextureOf, illuminantRatioOf, illuminantWhite, lazyDataTexture, lazyDataTexture3D, setLazyTexels, isIsotropic, opdTableMeta, packedOpdTexture, sharedReflectanceFor, spectralWeightsTexture, type ThreeRuntime,
 } from './structure-textures.js';
 
 export type { ThreeRuntime };
@@ -804,8 +804,8 @@ export class Structure {
     const T = this._three, u = this._uniforms;
     if (!T || !u) return;
     // exact: the texture already holds the light (tint 1, white-balanced to the light's white like the spectral reference)
-    u.uLightRatio.value = exact ? new T.Vector3(1, 1, 1) : new T.Vector3(...illuminantRatio(this._illuminant));
-    const white = illuminantToLinearSRGB(parseIlluminant(this._mode === 'spectral' || exact ? this._illuminant : 'E'));
+    u.uLightRatio.value = exact ? new T.Vector3(1, 1, 1) : new T.Vector3(...illuminantRatioOf(this._illuminant));
+    const white = illuminantWhite(this._mode === 'spectral' || exact ? this._illuminant : 'E');
     u.uWhiteInv.value = new T.Vector3(1 / white[0], 1 / white[1], 1 / white[2]);
     u.uSpectralWeights.value = this._mode === 'spectral' ? this.own('spectral', spectralWeightsTexture(T, this._illuminant, this._spectralSamples)) : this.own('spectral', null);
   }

@@ -26,7 +26,7 @@ test('343 iridescent materials: programs, textures and GPU bytes bounded by the 
   assert.ok(ours.textures <= r.asset.distinct_pairs + 8, `textures: ${ours.textures} for ${r.asset.distinct_pairs} distinct pairs`);
   // one film table per pair, uploaded once as its footprint levels packed in the atlas (20 levels
   // of 1024 × 32 RGBA float on 9 shelves, 4.5 MiB; the films' lookups read no 3D view), plus one
-  // micro OPD texture per film index (0.25 MiB). Measured 222.5 MiB; the full level stack instead
+  // micro OPD texture per film index (128 × 2: 4 KiB). Measured 220.8 MiB; the full level stack instead
   // of the atlas would make 491.8, both of them 712, a table per material past 1500.
   assert.equal(ours.tables, r.asset.distinct_pairs);
   assert.ok(ours.texture_bytes <= 235 * 2 ** 20, `GPU texture bytes: ${mib(ours.texture_bytes)} MiB for ${r.asset.distinct_pairs} distinct pairs`);

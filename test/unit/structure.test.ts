@@ -9,7 +9,7 @@ import {
   createCompactDiscMaterial, createHolographicFoilMaterial, createPhysicalFilmMaterial, createPhysicalMultilayerMaterial, createThinFilmMaterial,
   setPhysicalFilmThickness, Structure, StructuralColorMaterial, StructuralPhysicalMaterial, STRUCTURE_PARAMETER_NAMES,
 } from '../../src/three/index.js';
-import { buildThicknessMap, ParameterError, type TextureData } from '../../src/core/index.js';
+import { buildThicknessMap, buildThinFilmOpdTables, microOpdFormula, microOpdPerNm, ParameterError, type TextureData } from '../../src/core/index.js';
 
 const refuses = (fn: () => unknown, parameter: string) => assert.throws(fn, (e: unknown) => e instanceof ParameterError && e.parameter === parameter, parameter);
 /** Counts 'dispose' events of every texture among a structure's uniforms. */
@@ -294,4 +294,30 @@ test('TableCache: a table in use stays findable beyond the recent ones; the rece
   for (let i = 1; i <= 5; i++) cache.set(`k${i}`, make(i));
   assert.equal(cache.get('held'), held, 'the held table is found though 5 others came after it');
   assert.ok(cache.get('k5') && cache.get('k4'), 'the 2 most recent are found');
+});
+
+test('a physical film\'s micro OPD tables: 2 samples along D·U, the same Δ/d as the default 128-row build, formula recognised', () => {
+  const m = createPhysicalFilmMaterial({ nFilm: 1.41, nSubstrate: 1.6 });
+  const { tables } = m.structure.components[0];
+  const full = buildThinFilmOpdTables(1.41, 1);
+  assert.deepEqual(microOpdFormula(tables), { kind: 'thin-film', nFilm: 1.41, nOutside: 1 });
+  for (const k of ['opdIn', 'opdOut'] as const) {
+    const t = tables[k], f = full[k];
+    assert.equal(t.height, 2, `${k}: rows along D·U`);
+    assert.equal(t.width, f.width, `${k}: samples along D·N`);
+    // every row of the full build is the same row (a film does not depend on D·U), and both rows of the short table hold it: Δ/d and the coupling (channel 1)
+    let worst = 0;
+    for (let j = 0; j < f.height; j += 9) {
+      for (let i = 0; i < f.width; i++) {
+        const want = microOpdPerNm(f, f.data[4 * (j * f.width + i)]);
+        for (const row of [0, 1]) {
+          const o = 4 * (row * t.width + i);
+          worst = Math.max(worst, Math.abs(microOpdPerNm(t, t.data[o]) - want), Math.abs(t.data[o + 1] - f.data[4 * (j * f.width + i) + 1]));
+        }
+      }
+    }
+    // measured 0 (both builds evaluate eq. 9, 10 at the same D·N samples)
+    assert.ok(worst <= 1e-6, `${k}: Δ/d differs by ${worst}`);
+  }
+  m.dispose();
 });
