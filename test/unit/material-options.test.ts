@@ -9,7 +9,7 @@ import {
   setPhysicalFilmIndices, setPhysicalFilmThickness, setPhysicalMultilayerStack,
 } from '../../src/three/index.js';
 import { ATLAS_FULL_LEVELS, ParameterError, buildFresnelFilmReflectanceTexture, footprintLevelAtlasShelves } from '../../src/core/index.js';
-import type * as THREE from 'three';
+import * as THREE from 'three';
 
 const refuses = (fn: () => unknown, parameter: string) => assert.throws(fn, (e: unknown) => e instanceof ParameterError && e.parameter === parameter, parameter);
 
@@ -191,4 +191,22 @@ test('setPhysicalMultilayerStack: the new stack\'s table in the same GPU texture
   refuses(() => setPhysicalMultilayerStack([m, createPhysicalFilmMaterial()], stack), 'materials[1]');
   assert.equal(m.reflectanceTexture, before, 'nothing changed');
   m.dispose(); want.dispose();
+});
+
+test("three.js's UniformsUtils.clone of a material's uniforms gives the structure's current values, and the material's read through to a new structure", () => {
+  const m = createThinFilmMaterial({ thicknessMaxNm: 500 });
+  const copy = THREE.UniformsUtils.clone(m.uniforms);
+  const white = m.uniforms.uWhiteInv.value as THREE.Vector3;
+  assert.deepEqual(Object.keys(copy.uWhiteInv), ['value']);
+  assert.ok(white.isVector3 && (copy.uWhiteInv.value as THREE.Vector3).equals(white));
+  assert.notEqual(copy.uWhiteInv.value, white, 'a clone, not the same vector');
+  assert.equal(copy.uScale0.value, m.uniforms.uScale0.value);
+  assert.ok((copy.uReflectance.value as THREE.Texture).isTexture);
+  const other = createThinFilmMaterial({ thicknessMaxNm: 900 });
+  assert.equal(copy.uScale0.value, 500);
+  m.structure = other.structure;
+  assert.equal(m.uniforms.uScale0.value, 900);
+  assert.equal(copy.uScale0.value, 500, 'the clone holds values, not a view');
+  m.dispose();
+  other.dispose();
 });
