@@ -167,7 +167,9 @@ test('the paper\'s shading: StructuralColorNodeMaterial against StructuralColorM
  * against its WebGL material (StructuralPhysicalNodeMaterial against StructuralPhysicalMaterial,
  * StructuralColorNodeMaterial against StructuralColorMaterial) on the ring, with the sky as the
  * environment unless said. Limits about 3× the measured (WebGPU / fallback): physical shading
- * 3.3e-6 / 1.7e-6, 4.0e-6 / 2.3e-6, 3.7e-6 / 2.0e-6, 1.0e-5 / 5.8e-7; the paper's shading
+ * 3.5e-6 / 2.0e-6, 4.0e-6 / 2.3e-6, 4.2e-6 / 2.5e-6, 1.2e-5 / 3.3e-6 (the WebGL materials build
+ * the environment orders' directions in the environment's frame with scalar arithmetic, the node
+ * materials rotate each direction: float rounding, largest near grazing); the paper's shading
  * 1.4e-2, 4.4e-5, 1.8e-2, 3.9e-2 on both. The paper shading's environment differs most: the WebGL
  * material reads a single-level cube copy of the PMREM's sharpest level, the node material
  * three.js's PMREM at roughness 0. Both images with negative components as 0 (nonNegative).
@@ -176,7 +178,7 @@ const GRATINGS_AGAINST_WEBGL: Record<string, [string, Record<string, unknown>, n
   'physical CD + environment': ['cd-physical', ENV, 1e-5, 5e-6],
   'physical CD, light only': ['cd-physical', {}, 1e-5, 6e-6],
   'physical DVD + environment': ['dvd-physical', ENV, 1e-5, 6e-6],
-  'physical foil + environment': ['foil-physical', ENV, 3e-5, 2e-6],
+  'physical foil + environment': ['foil-physical', ENV, 3e-5, 1e-5],
   'paper shading: physical CD + environment': ['cd-physical', { ...ENV, material: 'color' }, 0.04, 0.04],
   'paper shading: physical CD, light only': ['cd-physical', { material: 'color' }, 1.3e-4, 1.3e-4],
   'paper shading: physical DVD + environment': ['dvd-physical', { ...ENV, material: 'color' }, 0.05, 0.05],

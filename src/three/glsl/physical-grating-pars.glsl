@@ -16,7 +16,9 @@ vec3 scV; // the view direction (set by structuralSetup's caller)
 #include "physical-grating-env-f0.glsl"
 #if defined( USE_ENVMAP ) && ( defined( ENVMAP_TYPE_PMREM ) || defined( ENVMAP_TYPE_CUBE_UV ) )
 #include "grating-ibl-radiance.glsl"
-#define GRATING_ENV_RADIANCE( L, roughness ) gratingIblRadiance( L, roughness )
+// a view-space vector in the environment's lookup frame (linear), and the radiance along one there
+#define GRATING_ENV_FRAME( v ) ( envMapRotation * ( vec4( v, 0.0 ) * viewMatrix ).xyz )
+#define GRATING_ENV_FETCH( w, roughness ) gratingIblFetch( w, roughness )
 #include "physical-grating-env-orders.glsl"
 #endif
 #endif

@@ -52,7 +52,10 @@
 #include "physical-grating-orders.glsl"
 #include "physical-grating-light.glsl"
 #ifdef USE_ENV
-#define GRATING_ENV_RADIANCE( L, roughness ) envRadiance( L )
+// a view-space vector in the environment's lookup frame (world: PMREM cube maps are indexed by
+// world directions; linear), and the radiance along one there at the sharpest level (envRadiance's)
+#define GRATING_ENV_FRAME( v ) ( ( vec4( v, 0.0 ) * viewMatrix ).xyz )
+#define GRATING_ENV_FETCH( w, roughness ) textureLod( uEnvMap, w, 0.0 ).rgb
 #include "physical-grating-env-orders.glsl"
 #endif
 #include "physical-grating-shade.glsl"
