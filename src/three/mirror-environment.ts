@@ -10,7 +10,14 @@
  * holds level 0 exactly (half floats are exact in float32; blitted texel for texel, no
  * filtering), so the picture does not change.
  *
- * One copy per source texture and renderer, made on first use. It is freed when the texture is
+ * floatEnvironment makes the same copy with every level of the source's mip chain (the same
+ * sizes, blitted level by level): StructuralPhysicalMaterial's physically based gratings read
+ * the environment 18 times a pixel at the material's roughness, and on SwiftShader those
+ * fetches from the half-float PMREM cost about 1.6 plain frames (docs/benchmarks.md). The
+ * texels are the source's exactly and the sampler's filter is the same, so the picture does not
+ * change. Memory: 4/3 of the level-0 copy's.
+ *
+ * One copy per source texture, renderer and kind, made on first use. It is freed when the texture is
  * disposed, or, when its render target is (PMREM's fromScene result; a cube target's texture is
  * not told), at the next call for that renderer. A lost WebGL context drops every copy (its GPU
  * objects are gone); the next call after the restore copies the restored source again. Memory: 6 faces × size² × 16 bytes (6.3 MB for three's default 256² faces). Other
@@ -18,7 +25,9 @@
  */
 import * as THREE from 'three';
 
-const copies = new WeakMap<THREE.WebGLRenderer, Map<THREE.Texture, THREE.WebGLCubeRenderTarget>>();
+type Copies = Map<THREE.Texture, THREE.WebGLCubeRenderTarget>;
+/** Per renderer: the level-0 copies and the full-chain copies. */
+const copies = new WeakMap<THREE.WebGLRenderer, { level0: Copies; chain: Copies }>();
 
 const gpuHandle = (renderer: THREE.WebGLRenderer, t: THREE.Texture) => (renderer.properties.get(t) as { __webglTexture?: WebGLTexture }).__webglTexture;
 
@@ -34,36 +43,63 @@ function isMipmappedHalfFloatCube(t: THREE.Texture): boolean {
  * copy of a PMREM-style cube (see the module header), else `source` itself.
  */
 export function mirrorEnvironment(renderer: THREE.WebGLRenderer, source: THREE.Texture): THREE.Texture {
+  return floatCopy(renderer, source, false);
+}
+
+/**
+ * The texture to bind for `source` when any of its levels is read (textureLod at a roughness):
+ * a float32 copy of a PMREM-style cube with the source's whole mip chain (see the module
+ * header), else `source` itself. Call it outside three.js's uniform upload (onBeforeRender):
+ * a first call allocates and blits.
+ */
+export function floatEnvironment(renderer: THREE.WebGLRenderer, source: THREE.Texture): THREE.Texture {
+  return floatCopy(renderer, source, true);
+}
+
+/** floatEnvironment's copy of `source` if one was made for this renderer, else `source`: no GPU work, safe inside three.js's uniform upload. */
+export function madeFloatEnvironment(renderer: THREE.WebGLRenderer, source: THREE.Texture): THREE.Texture {
+  return copies.get(renderer)?.chain.get(source)?.texture ?? source;
+}
+
+function floatCopy(renderer: THREE.WebGLRenderer, source: THREE.Texture, chain: boolean): THREE.Texture {
   let perRenderer = copies.get(renderer);
   // a source disposed through its render target (a cube target's texture does not hear of it)
-  // has left the GPU: free its copy
-  if (perRenderer) for (const [src, copy] of perRenderer) if (!gpuHandle(renderer, src)) { copy.dispose(); perRenderer.delete(src); }
+  // has left the GPU: free its copies
+  if (perRenderer) {
+    for (const map of [perRenderer.level0, perRenderer.chain]) {
+      for (const [src, copy] of map) if (!gpuHandle(renderer, src)) { copy.dispose(); map.delete(src); }
+    }
+  }
   if (!isMipmappedHalfFloatCube(source)) return source;
   if (!perRenderer) {
-    const map = new Map<THREE.Texture, THREE.WebGLCubeRenderTarget>();
-    perRenderer = map;
-    copies.set(renderer, map);
+    const both = { level0: new Map(), chain: new Map() } as { level0: Copies; chain: Copies };
+    perRenderer = both;
+    copies.set(renderer, both);
     // a lost context takes the copies' GPU objects with it: forget them without dispose()
     // (deleting another context's objects is a GL error); later calls copy again
-    renderer.domElement?.addEventListener?.('webglcontextlost', () => map.clear());
+    renderer.domElement?.addEventListener?.('webglcontextlost', () => { both.level0.clear(); both.chain.clear(); });
   }
-  const known = perRenderer.get(source);
+  const map = chain ? perRenderer.chain : perRenderer.level0;
+  const known = map.get(source);
   if (known) return known.texture;
   const gl = renderer.getContext();
   if (!(gl instanceof WebGL2RenderingContext) || gl.isContextLost()) return source;
   const srcGl = gpuHandle(renderer, source);
   if (!srcGl) return source; // not on the GPU yet: bind the source this frame, copy on a later one
   const size = (source.image as Array<{ width: number }>)[0].width;
+  const levels = chain ? source.mipmaps.length : 1;
   // Every binding and switch touched below is put back, in GL and in three.js's state cache:
   // this runs inside a render (onBeforeRender), whose target stays bound.
   const readBinding = gl.getParameter(gl.READ_FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
   const drawBinding = gl.getParameter(gl.DRAW_FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
   const scissor = gl.isEnabled(gl.SCISSOR_TEST);
   const target = new THREE.WebGLCubeRenderTarget(size, {
-    type: THREE.FloatType, format: THREE.RGBAFormat, minFilter: THREE.LinearFilter, magFilter: THREE.LinearFilter,
+    type: THREE.FloatType, format: THREE.RGBAFormat, minFilter: chain ? source.minFilter : THREE.LinearFilter, magFilter: THREE.LinearFilter,
     generateMipmaps: false, depthBuffer: false, colorSpace: source.colorSpace as THREE.ColorSpace,
   });
-  target.texture.name = `${source.name || 'environment'} level 0 (float32)`;
+  // the chain's levels are allocated as three.js allocates a PMREM's: one mipmaps entry a level
+  if (chain) for (let l = 0; l < levels; l++) target.texture.mipmaps.push({ width: size >> l, height: size >> l } as never);
+  target.texture.name = `${source.name || 'environment'} ${chain ? 'mip chain' : 'level 0'} (float32)`;
   renderer.initRenderTarget(target); // binds and unbinds framebuffers through three.js's state
   const dstGl = gpuHandle(renderer, target.texture);
   const read = gl.createFramebuffer(), draw = gl.createFramebuffer();
@@ -71,10 +107,13 @@ export function mirrorEnvironment(renderer: THREE.WebGLRenderer, source: THREE.T
     gl.bindFramebuffer(gl.READ_FRAMEBUFFER, read);
     gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, draw);
     if (scissor) gl.disable(gl.SCISSOR_TEST);
-    for (let face = 0; face < 6; face++) {
-      gl.framebufferTexture2D(gl.READ_FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_CUBE_MAP_POSITIVE_X + face, srcGl, 0);
-      gl.framebufferTexture2D(gl.DRAW_FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_CUBE_MAP_POSITIVE_X + face, dstGl, 0);
-      gl.blitFramebuffer(0, 0, size, size, 0, 0, size, size, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+    for (let l = 0; l < levels; l++) {
+      const w = Math.max(1, size >> l);
+      for (let face = 0; face < 6; face++) {
+        gl.framebufferTexture2D(gl.READ_FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_CUBE_MAP_POSITIVE_X + face, srcGl, l);
+        gl.framebufferTexture2D(gl.DRAW_FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_CUBE_MAP_POSITIVE_X + face, dstGl, l);
+        gl.blitFramebuffer(0, 0, w, w, 0, 0, w, w, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+      }
     }
     if (scissor) gl.enable(gl.SCISSOR_TEST);
   }
@@ -86,8 +125,8 @@ export function mirrorEnvironment(renderer: THREE.WebGLRenderer, source: THREE.T
   gl.deleteFramebuffer(read);
   gl.deleteFramebuffer(draw);
   if (!dstGl) { target.dispose(); return source; }
-  perRenderer.set(source, target);
-  const forget = () => { target.dispose(); perRenderer!.delete(source); source.removeEventListener('dispose', forget); };
+  map.set(source, target);
+  const forget = () => { target.dispose(); map.delete(source); source.removeEventListener('dispose', forget); };
   source.addEventListener('dispose', forget);
   return target.texture;
 }

@@ -56,6 +56,7 @@ import { structureOf } from './structure-build.js';
 import { ReadThroughUniform } from './read-through-uniform.js';
 import { changeUniformName, readsReflectanceChange, Structure, STRUCTURE_DIRECTIONS, STRUCTURE_UNIFORM_NAMES, type StructureDirection } from './structure.js';
 import { max3DTextureSize } from './gpu-textures.js';
+import { floatEnvironment, madeFloatEnvironment } from './mirror-environment.js';
 import { MIRRORED_STRUCTURE_PROPERTIES, mirrorStructureProperties } from './structure-properties.js';
 
 export { STRUCTURE_DIRECTIONS, type StructureDirection };
@@ -239,6 +240,17 @@ export class StructuralPhysicalMaterial extends THREE.MeshPhysicalMaterial {
   private readonly _structureUniforms: Record<string, THREE.IUniform> = {};
   /** The compiled defines hold REFLECTANCE_CHANGE: the levels uniforms read the structure's change from the bare base. */
   private _readsChange = false;
+  /** The renderer of the last draw (onBeforeRender): whose float32 environment copy uGratingEnvMap binds. */
+  private _renderer: THREE.WebGLRenderer | null = null;
+  /**
+   * uGratingEnvMap (physical-grating-uniforms.glsl), read when three.js uploads the uniforms, after
+   * it has resolved the environment: the PMREM three.js binds as envMap, as its float32 copy once
+   * onBeforeRender has made one (mirror-environment.ts floatEnvironment). Read-only.
+   */
+  private readonly _gratingEnvUniform: THREE.IUniform = ((m: StructuralPhysicalMaterial) => ({
+    get value(): THREE.Texture | null { return m.gratingEnvironment(false); },
+    set value(_v: unknown) { /* three.js's environment decides */ },
+  }))(this);
 
   constructor(parameters: StructuralPhysicalParameters = {}) {
     super();
@@ -396,8 +408,23 @@ export class StructuralPhysicalMaterial extends THREE.MeshPhysicalMaterial {
     const s = this._structure;
     if (!s) return;
     s.update();
-    if (typeof renderer?.getContext === 'function') this._max3DSize = max3DTextureSize(renderer);
+    if (typeof renderer?.getContext === 'function') {
+      this._max3DSize = max3DTextureSize(renderer);
+      this._renderer = renderer;
+    }
     this.syncDefines();
+    // a physically based grating reads the environment 18 times a pixel: from a float32 copy
+    // (made here, outside three.js's uniform upload; the environment three.js resolved for the
+    // previous draw, so a first draw binds the PMREM itself)
+    if ('PHYSICAL_GRATING' in (this.defines ?? {})) this.gratingEnvironment(true);
+  }
+
+  /** The environment three.js binds for this material (its PMREM), as its float32 copy where one exists (`make`: make it). */
+  private gratingEnvironment(make: boolean): THREE.Texture | null {
+    const r = this._renderer;
+    const env = r ? (r.properties.get(this) as { envMap?: THREE.Texture | null }).envMap ?? null : null;
+    if (!r || !env) return env;
+    return make ? floatEnvironment(r, env) : madeFloatEnvironment(r, env);
   }
 
   override customProgramCacheKey(): string { return `structural-physical:${this._defineKey}`; }
@@ -405,7 +432,7 @@ export class StructuralPhysicalMaterial extends THREE.MeshPhysicalMaterial {
   override onBeforeCompile(shader: THREE.WebGLProgramParametersWithUniforms): void {
     if (!this._structure) return;
     const g = glsl();
-    Object.assign(shader.uniforms, this._structureUniforms, this.structuralUniforms);
+    Object.assign(shader.uniforms, this._structureUniforms, this.structuralUniforms, { uGratingEnvMap: this._gratingEnvUniform });
     shader.vertexShader = memoised(shader.vertexShader, (v) => v
       .replace('#include <common>', `#include <common>\n${g.vertexPars}`)
       .replace('#include <project_vertex>', `#include <project_vertex>\n${g.vertexBlock}`));

@@ -107,3 +107,16 @@ test('the glTF plugin reads iridescenceFactor and texture as the blend, the thic
     else { assert.equal(c.substrate.kind, 'dielectric'); assert.ok(Math.abs(c.substrate.n - 1.6) < 1e-6); }
   }
 });
+
+test("a physically based CD's environment orders read a float32 copy of the PMREM from the second draw on: the same pixels, one texture more, shared by a second material", async (t) => {
+  const r = await call<{ maxDiff: number; meanDiff: number; mean: number; textures: number[]; errors: string[] }>(s, 'pbrGratingEnvironmentCopy', 96);
+  t.diagnostic(JSON.stringify(r));
+  assert.deepEqual(r.errors, []);
+  assert.ok(r.mean > 0.02, `the disc is lit: mean ${r.mean}`);
+  // the copy holds the PMREM's texels at every level and is sampled with the same filter (measured 9.5e-7: float rounding)
+  assert.ok(r.maxDiff <= 3e-6, `frame 3 against frame 1: max |Δrgb| ${r.maxDiff}`);
+  const [first, second, third, shared] = r.textures;
+  assert.equal(second, first + 1, `the copy is made on the second draw: textures ${r.textures}`);
+  assert.equal(third, second);
+  assert.equal(shared, third, 'a second material under the same environment binds the same copy');
+});

@@ -222,22 +222,30 @@ export function pbrDiscRing(o: { direction?: StructureDirection; size?: number; 
   }
 }
 
-function renderRing(mat: THREE.Material, sizeIn: number): PbrRender {
-  const size = checkInteger('size', sizeIn, 16, 256);
-  const c = renderContext();
-  const r = c.renderer;
+/** The ring scene: the disc lying flat, the camera above it, and (`light`) a point light above the far side. */
+function ringScene(mat: THREE.Material, light: boolean): { scene: THREE.Scene; cam: THREE.PerspectiveCamera; mesh: THREE.Mesh; geo: THREE.BufferGeometry } {
   const geo = new THREE.RingGeometry(0.25, 1, 96, 4);
   const mesh = new THREE.Mesh(geo, mat);
   mesh.rotation.x = -Math.PI / 2;
   const scene = new THREE.Scene();
   scene.add(mesh);
-  const light = new THREE.PointLight(0xffffff, 12, 0, 2);
-  light.position.set(0, 1.2, -1.2);
-  scene.add(light);
+  if (light) {
+    const point = new THREE.PointLight(0xffffff, 12, 0, 2);
+    point.position.set(0, 1.2, -1.2);
+    scene.add(point);
+  }
   const cam = new THREE.PerspectiveCamera(50, 1, 0.1, 20);
   cam.position.set(0, 1.6, 1.6);
   cam.lookAt(0, 0, 0);
   cam.updateMatrixWorld();
+  return { scene, cam, mesh, geo };
+}
+
+function renderRing(mat: THREE.Material, sizeIn: number): PbrRender {
+  const size = checkInteger('size', sizeIn, 16, 256);
+  const c = renderContext();
+  const r = c.renderer;
+  const { scene, cam, geo } = ringScene(mat, true);
   const rt = new THREE.WebGLRenderTarget(size, size, { type: THREE.FloatType, format: THREE.RGBAFormat });
   const px = new Float32Array(size * size * 4);
   const clear = r.getClearColor(new THREE.Color()), clearAlpha = r.getClearAlpha();
@@ -740,4 +748,52 @@ export function pbrReflectanceChange(size = 96): { cases: Array<{ name: string; 
   } finally {
     film.dispose(); bareFilm.dispose(); beetle.dispose(); geo.dispose();
   }
+}
+
+/**
+ * A physically based CD (createCompactDiscMaterial's default amplitudes) on physical shading
+ * under the page's PMREM as scene.environment, drawn three times on the ring: the first draw
+ * binds the PMREM itself (three.js resolves it during that draw), later draws its float32 copy
+ * with the whole mip chain (mirror-environment.ts floatEnvironment). Returns the largest and
+ * mean |Δrgb| of the third frame against the first, the mean of the first, the GPU texture count
+ * after each frame, and after a second material under the same environment (the copy is shared).
+ */
+export function pbrGratingEnvironmentCopy(size = 96): { maxDiff: number; meanDiff: number; mean: number; textures: number[]; errors: string[] } {
+  const c = renderContext();
+  const r = c.renderer;
+  const structure = createCompactDiscMaterial();
+  const opts = { color: 0xffffff, metalness: 1, roughness: 0.3, structureDirection: 'circular' as const, side: THREE.DoubleSide };
+  const mat = new StructuralPhysicalMaterial({ structure, ...opts });
+  const other = new StructuralPhysicalMaterial({ structure, ...opts, roughness: 0.5 });
+  const { scene, cam, mesh, geo } = ringScene(mat, false);
+  scene.environment = c.envMap;
+  const rt = new THREE.WebGLRenderTarget(size, size, { type: THREE.FloatType, format: THREE.RGBAFormat });
+  const frames: Float32Array[] = [];
+  const textures: number[] = [];
+  try {
+    r.setRenderTarget(rt);
+    for (let f = 0; f < 3; f++) {
+      r.clear();
+      r.render(scene, cam);
+      const px = new Float32Array(size * size * 4);
+      r.readRenderTargetPixels(rt, 0, 0, size, size, px);
+      frames.push(px);
+      textures.push(r.info.memory.textures);
+    }
+    mesh.material = other;
+    r.render(scene, cam);
+    r.render(scene, cam);
+    textures.push(r.info.memory.textures);
+  } finally {
+    r.setRenderTarget(null);
+    rt.dispose(); geo.dispose(); mat.dispose(); other.dispose(); structure.dispose();
+  }
+  let maxDiff = 0, sum = 0, mean = 0, n = 0;
+  for (let i = 0; i < frames[0].length; i++) {
+    if (i % 4 === 3) continue;
+    const d = Math.abs(frames[2][i] - frames[0][i]);
+    maxDiff = Math.max(maxDiff, d); sum += d; mean += frames[0][i]; n++;
+  }
+  checkGlError(c);
+  return { maxDiff, meanDiff: sum / n, mean: mean / n, textures, errors: [...c.errors] };
 }

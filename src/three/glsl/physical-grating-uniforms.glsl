@@ -9,3 +9,6 @@ uniform vec4 uGratingOrdersMeta;   // (λ* min nm, λ* max nm, log10 of the narr
 uniform float uGratingPitchNm;     // Λ, nm
 uniform float uGratingAxis;       // 1: U = the bitangent (a disc: the grooves along the tangent), 0: U = the tangent
 uniform float uGratingRoughness;   // StructuralColorMaterial's roughness (α = roughness²); the physical material uses its own
+#if defined( USE_ENVMAP ) && defined( ENVMAP_TYPE_PMREM )
+uniform samplerCube uGratingEnvMap; // StructuralPhysicalMaterial: three.js's PMREM as a float32 copy of its whole mip chain (mirror-environment.ts floatEnvironment), or the PMREM itself before the copy is made
+#endif
