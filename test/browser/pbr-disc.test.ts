@@ -2,7 +2,7 @@
  * StructuralPhysicalMaterial beyond glTF: a compact disc (createCompactDiscMaterial: two
  * gratings × sinc²) on a plain RingGeometry with no tangents, its tracks from the circular
  * direction option (point light and camera above the disc on opposite sides, 128², float
- * read-back); clone()/copy(); bad parameters.
+ * read-back); clone()/copy(); bad parameters; the physically based CD's float32 copy of the PMREM.
  */
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
