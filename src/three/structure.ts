@@ -757,7 +757,7 @@ export class Structure {
     u.uReflectanceChange.value = g.c0;
     u.uReflectanceChangePrefiltered.value = g.c;
     u.uReflectanceChangePrefiltered3D.value = g.c3;
-    (u.uReflectanceMeta.value as THREE.Vector4).set(t.uAxis.max, t.width, t.height, 0);
+    (u.uReflectanceMeta.value as THREE.Vector4).set(t.uAxis.max, t.width, t.height, 1 / t.uAxis.max);
     if (flat) {
       // w: the 2D levels' row blocks of `rows` texel rows (the atlas's shelves, or one per level)
       const { w1 } = footprintLevelsOf(t);
@@ -793,7 +793,7 @@ export class Structure {
     u.uReflectanceChange.value = null;
     u.uReflectanceChangePrefiltered.value = null;
     u.uReflectanceChangePrefiltered3D.value = null;
-    (u.uReflectanceMeta.value as THREE.Vector4).set(t.uAxis.max, rows.width, rows.height, 0);
+    (u.uReflectanceMeta.value as THREE.Vector4).set(t.uAxis.max, rows.width, rows.height, 1 / t.uAxis.max);
     (u.uPrefilterMeta.value as THREE.Vector4).set(levels, w1[0], w1[1] ?? w1[0], 0);
   }
 

@@ -27,13 +27,14 @@ import { domainNormal } from './tsl/domain-normal.js';
 import { structureOpdFromTexels } from './tsl/structure-opd-from-texels.js';
 import { physicalGratingLight } from './tsl/physical-grating-light.js';
 import { physicalGratingEnvOrders } from './tsl/physical-grating-env-orders.js';
+import { gratingIblFetch } from './tsl/grating-ibl-fetch.js';
 import { gratingIblRadiance } from './tsl/grating-ibl-radiance.js';
 import { gratingZeroColor } from './tsl/grating-zero-color.js';
 import { gratingHazeColor } from './tsl/grating-haze-color.js';
 import type { StructureNodes, TslNode } from './tsl/structure-nodes.js';
 import type { EnvironmentTaker } from './material-structure.js';
 
-const { clamp, dot, fwidth, mix, normalize, positionView, positionViewDirection, normalView, reflect, roughness, select, uv, vec2, vec3 } = tsl;
+const { clamp, dot, fwidth, materialEnvIntensity, mix, normalize, positionView, positionViewDirection, normalView, reflect, roughness, select, uv, vec2, vec3 } = tsl;
 
 interface PaperPixelState {
   N: TslNode; E: TslNode; T: TslNode; B: TslNode; e0: TslNode; e1: TslNode; g: TslNode;
@@ -98,7 +99,7 @@ export class StructuralColorLightingModel extends LightingModel implements Envir
       const uLr = dot(U, Lr);
       // the pits' haze is read from the mirror direction too (approximation, as on WebGL)
       const mirror = gratingIblRadiance(env, Lr, roughness).mul(gratingZeroColor(s, uLr).add(gratingHazeColor(s, uLr)));
-      const orders = physicalGratingEnvOrders(s, st.E, st.N, U, (L) => gratingIblRadiance(env, L, roughness));
+      const orders = physicalGratingEnvOrders(s, st.E, st.N, U, (w) => gratingIblFetch(env, w, roughness), materialEnvIntensity);
       reflectedLight.indirectSpecular.addAssign(mirror.add(orders).mul(s.u('uLightRatio')));
       return;
     }

@@ -34,6 +34,7 @@ import { physicalGratingOrders } from './tsl/physical-grating-orders.js';
 import { physicalGratingHaze } from './tsl/physical-grating-haze.js';
 import { physicalGratingEnvF0 } from './tsl/physical-grating-env-f0.js';
 import { physicalGratingEnvOrders } from './tsl/physical-grating-env-orders.js';
+import { gratingIblFetch } from './tsl/grating-ibl-fetch.js';
 import { gratingIblRadiance } from './tsl/grating-ibl-radiance.js';
 import { gratingHazeColor } from './tsl/grating-haze-color.js';
 import { tsl } from './tsl/tsl.js';
@@ -47,7 +48,7 @@ export interface StructuralLobeOptions {
   ownLobe: boolean;
 }
 
-const { dot, mix, normalize, reflect } = tsl;
+const { dot, materialEnvIntensity, mix, normalize, reflect } = tsl;
 
 /** The pits' haze reads the environment at this roughness in the mirror direction (as StructuralPhysicalMaterial). */
 const HAZE_ENV_ROUGHNESS = 0.45;
@@ -115,7 +116,7 @@ export class StructuralLightingModel extends PhysicalLightingModel implements En
     const { reflectedLight } = builder.context as unknown as { reflectedLight: TslNode };
     const V = positionViewDirection, U = this.gratingU;
     const Lr = reflect(V.negate(), st.N).toVar();
-    const orders = physicalGratingEnvOrders(s, V, st.N, U, (L) => gratingIblRadiance(env, L, roughness));
+    const orders = physicalGratingEnvOrders(s, V, st.N, U, (w) => gratingIblFetch(env, w, roughness), materialEnvIntensity);
     const haze = gratingIblRadiance(env, Lr, float(HAZE_ENV_ROUGHNESS)).mul(gratingHazeColor(s, dot(U, Lr)));
     reflectedLight.indirectSpecular.addAssign(orders.add(haze).mul(st.strength).mul(st.tintDirect));
   }

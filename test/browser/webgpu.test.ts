@@ -167,20 +167,21 @@ test('the paper\'s shading: StructuralColorNodeMaterial against StructuralColorM
  * against its WebGL material (StructuralPhysicalNodeMaterial against StructuralPhysicalMaterial,
  * StructuralColorNodeMaterial against StructuralColorMaterial) on the ring, with the sky as the
  * environment unless said. Limits about 3× the measured (WebGPU / fallback): physical shading
- * 3.5e-6 / 2.0e-6, 4.0e-6 / 2.3e-6, 4.2e-6 / 2.5e-6, 1.2e-5 / 3.3e-6 (the WebGL materials build
- * the environment orders' directions in the environment's frame with scalar arithmetic, the node
- * materials rotate each direction: float rounding, largest near grazing); the paper's shading
- * 1.4e-2, 4.4e-5, 1.8e-2, 3.9e-2 on both. The paper shading's environment differs most: the WebGL
+ * 1.8e-5 / 1.6e-5, 4.6e-5 / 4.5e-5, 2.7e-6 / 8.9e-7, 1.0e-5 / 5.5e-7 (both build the environment
+ * orders' directions from three vectors taken to the environment's frame once, and the tables'
+ * texel coordinates as the same multiply-adds, compiled apart: float rounding, largest on the
+ * CD, whose order and haze tables are sharpest); the paper's shading 1.4e-2, 5.5e-5, 1.8e-2,
+ * 3.9e-2 on both. The paper shading's environment differs most: the WebGL
  * material reads a single-level cube copy of the PMREM's sharpest level, the node material
  * three.js's PMREM at roughness 0. Both images with negative components as 0 (nonNegative).
  */
 const GRATINGS_AGAINST_WEBGL: Record<string, [string, Record<string, unknown>, number, number]> = {
-  'physical CD + environment': ['cd-physical', ENV, 1e-5, 5e-6],
-  'physical CD, light only': ['cd-physical', {}, 1e-5, 6e-6],
-  'physical DVD + environment': ['dvd-physical', ENV, 1e-5, 6e-6],
-  'physical foil + environment': ['foil-physical', ENV, 3e-5, 1e-5],
+  'physical CD + environment': ['cd-physical', ENV, 5e-5, 5e-5],
+  'physical CD, light only': ['cd-physical', {}, 1.4e-4, 1.4e-4],
+  'physical DVD + environment': ['dvd-physical', ENV, 8e-6, 3e-6],
+  'physical foil + environment': ['foil-physical', ENV, 3e-5, 2e-6],
   'paper shading: physical CD + environment': ['cd-physical', { ...ENV, material: 'color' }, 0.04, 0.04],
-  'paper shading: physical CD, light only': ['cd-physical', { material: 'color' }, 1.3e-4, 1.3e-4],
+  'paper shading: physical CD, light only': ['cd-physical', { material: 'color' }, 1.6e-4, 1.6e-4],
   'paper shading: physical DVD + environment': ['dvd-physical', { ...ENV, material: 'color' }, 0.05, 0.05],
   'paper shading: physical foil + environment': ['foil-physical', { ...ENV, material: 'color' }, 0.1, 0.1],
 };
@@ -318,8 +319,8 @@ test('without float32-filterable the tables are filtered by hand: the same pictu
   try {
     assert.equal(await call<boolean>(hidden, 'hideFloat32Filterable'), true);
     assert.equal(await call<boolean>(hidden, 'webgpuFloat32Filterable'), false);
-    // limits about 3× the measured 7.8e-2, 9.4e-8 and (the physical CD, light only, negative components as 0) 4.0e-6: the same as with the GPU's filter (SwiftShader filters floats exactly)
-    for (const [c, limit] of [['paper-film', 0.2], ['cd', 3e-7], ['cd-physical', 1.2e-5]] as const) {
+    // limits about 3× the measured 7.8e-2, 7.2e-8 and (the physical CD, light only, negative components as 0) 4.6e-5: the same as with the GPU's filter (SwiftShader filters floats exactly)
+    for (const [c, limit] of [['paper-film', 0.2], ['cd', 3e-7], ['cd-physical', 1.4e-4]] as const) {
       const size = c === 'paper-film' ? 48 : 64;
       const manual = nonNegative(await call<Render>(hidden, 'webgpuRender', c, 'webgpu', { size }));
       const e = meanDeltaE(manual, c === 'cd-physical' ? nonNegative(await render(c, 'webgl')) : await render(c, 'webgl'));

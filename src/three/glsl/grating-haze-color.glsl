@@ -2,6 +2,6 @@
 // grating-efficiency.ts η_s), row 1 of uGratingZero, drawn as the pits' haze, a mirror lobe
 // pitHazeLobe: wide along the grooves (core grating-brdf.ts; approximation).
 vec3 gratingHazeColor( float sinThetaI ) {
-	float u = ( clamp( 0.5 * ( sinThetaI + 1.0 ), 0.0, 1.0 ) * 16.0 + 0.5 ) / 17.0;
+	float u = clamp( sinThetaI * ( 8.0 / 17.0 ) + 8.5 / 17.0, 0.5 / 17.0, 16.5 / 17.0 ); // (clamp((sinθi + 1) / 2, 0, 1) · 16 + 0.5) / 17, one multiply-add
 	return texture( uGratingZero, vec2( u, 0.75 ) ).rgb;
 }

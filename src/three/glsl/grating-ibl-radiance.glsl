@@ -3,5 +3,5 @@
 // it in the mirror direction: the radiance an order's lobe gathers from around L.
 #include "grating-ibl-fetch.glsl"
 vec3 gratingIblRadiance( vec3 L, float roughness ) {
-	return gratingIblFetch( envMapRotation * transformDirectionByInverseViewMatrix( L, viewMatrix ), roughness );
+	return gratingIblFetch( envMapRotation * transformDirectionByInverseViewMatrix( L, viewMatrix ), roughness ) * envMapIntensity;
 }

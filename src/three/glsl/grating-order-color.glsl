@@ -6,15 +6,16 @@
 // the table read its narrowest (a line's colour), above it T falls as 1/w (approximation).
 vec3 gratingOrderColor( int m, float lambdaStar, float widthNm, float sinThetaI ) {
 	if ( lambdaStar < uGratingOrdersMeta.x || lambdaStar > uGratingOrdersMeta.y ) return vec3( 0.0 );
-	float u = ( ( lambdaStar - uGratingOrdersMeta.x ) / ( uGratingOrdersMeta.y - uGratingOrdersMeta.x ) * 130.0 + 0.5 ) / 131.0;
-	float fw = ( log2( widthNm ) * 0.30103 - uGratingOrdersMeta.z ) / uGratingOrdersMeta.w;
+	// texel coordinates as one multiply-add each: the factors depend on uniforms only (once per pixel)
+	float u = ( lambdaStar - uGratingOrdersMeta.x ) * ( 130.0 / ( 131.0 * ( uGratingOrdersMeta.y - uGratingOrdersMeta.x ) ) ) + 0.5 / 131.0;
+	float fw = log2( widthNm ) * ( 0.30103 / uGratingOrdersMeta.w ) - uGratingOrdersMeta.z / uGratingOrdersMeta.w; // (log₁₀ w − z) / step
 	float tail = fw > 12.0 ? exp2( ( uGratingOrdersMeta.z + 12.0 * uGratingOrdersMeta.w ) * 3.321928 ) / widthNm : 1.0;
 	fw = clamp( fw, 0.0, 12.0 );
-	float fs = clamp( 0.5 * ( sinThetaI + 1.0 ), 0.0, 1.0 ) * 16.0;
+	float fs = clamp( 8.0 * sinThetaI + 8.0, 0.0, 16.0 ); // clamp((sinθi + 1) / 2, 0, 1) · 16
 	float s0 = min( floor( fs ), 15.0 );
-	float rows = 663.0; // 3 orders × 17 × 13
-	float tile0 = ( float( m - 1 ) * 17.0 + s0 ) * 13.0;
-	vec3 a = texture( uGratingOrders, vec2( u, ( tile0 + fw + 0.5 ) / rows ) ).rgb;
-	vec3 b = texture( uGratingOrders, vec2( u, ( tile0 + 13.0 + fw + 0.5 ) / rows ) ).rgb;
+	// row (tile0 + fw + 0.5) / 663 of 3 orders × 17 × 13, tile0 = ((m − 1) 17 + s0) 13; the next tile 13 rows on
+	float y0 = ( s0 * 13.0 + fw ) / 663.0 + ( float( ( m - 1 ) * 17 * 13 ) + 0.5 ) / 663.0;
+	vec3 a = texture( uGratingOrders, vec2( u, y0 ) ).rgb;
+	vec3 b = texture( uGratingOrders, vec2( u, y0 + 13.0 / 663.0 ) ).rgb;
 	return mix( a, b, fs - s0 ) * tail;
 }

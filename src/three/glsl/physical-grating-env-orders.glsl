@@ -7,17 +7,19 @@
 // U lies in the plane of N (structureDirection), so |Lt|² = |E_t|² − 2c E_t·U + c² and
 // U·L = U·Lt = c − E_t·U are scalars, and L = c U − E_t + √(1 − |Lt|²) N is built in the
 // environment's frame (GRATING_ENV_FRAME, linear) from three vectors taken there once.
+// GRATING_ENV_FETCH reads the radiance unscaled; the sum is scaled once, by GRATING_ENV_SCALE.
 vec3 physicalGratingEnvOrders( vec3 E, vec3 N, vec3 U, float roughness ) {
 	vec3 Et = E - dot( E, N ) * N;
 	float e2 = dot( Et, Et ), eu = dot( Et, U );
 	vec3 wEt = GRATING_ENV_FRAME( Et ), wU = GRATING_ENV_FRAME( U ), wN = GRATING_ENV_FRAME( N );
 	vec3 sum = vec3( 0.0 );
+	vec3 bandPerPitch = uGratingBandNm / uGratingPitchNm;
 	for ( int k = 0; k < 2; k ++ ) {
 		float sg = k == 0 ? 1.0 : - 1.0;
 		float eus = sg * eu;
 		for ( int m = 1; m <= 3; m ++ ) {
 			for ( int b = 0; b < 3; b ++ ) {
-				float c = float( m ) * uGratingBandNm[ b ] / uGratingPitchNm;
+				float c = float( m ) * bandPerPitch[ b ];
 				float t2 = e2 - 2.0 * c * eus + c * c;
 				if ( t2 >= 1.0 ) continue;
 				vec3 w = ( sg * c ) * wU - wEt + sqrt( 1.0 - t2 ) * wN;
@@ -25,5 +27,5 @@ vec3 physicalGratingEnvOrders( vec3 E, vec3 N, vec3 U, float roughness ) {
 			}
 		}
 	}
-	return sum;
+	return sum * GRATING_ENV_SCALE;
 }

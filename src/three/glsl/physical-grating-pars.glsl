@@ -19,6 +19,7 @@ vec3 scV; // the view direction (set by structuralSetup's caller)
 // a view-space vector in the environment's lookup frame (linear), and the radiance along one there
 #define GRATING_ENV_FRAME( v ) ( envMapRotation * ( vec4( v, 0.0 ) * viewMatrix ).xyz )
 #define GRATING_ENV_FETCH( w, roughness ) gratingIblFetch( w, roughness )
+#define GRATING_ENV_SCALE envMapIntensity
 #include "physical-grating-env-orders.glsl"
 #endif
 #endif

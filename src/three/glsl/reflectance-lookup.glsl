@@ -21,7 +21,9 @@
 #include "footprint-level-atlas.glsl"
 vec3 reflectanceLookup( float opdNm, float v, float firstFootprintNm, float footprintNm ) {
 	float n = uReflectanceMeta.y;
-	float x = ( clamp( abs( opdNm ) / uReflectanceMeta.x, 0.0, 1.0 ) * ( n - 1.0 ) + 0.5 ) / n;
+	// u = |Δ| / Δmax through the uniform 1 / Δmax (no division per lookup); x = the texel centre
+	float u = min( abs( opdNm ) * uReflectanceMeta.w, 1.0 );
+	float x = u * ( ( n - 1.0 ) / n ) + 0.5 / n;
 #ifdef FILTER_OPD
 	float levels = uPrefilterMeta.x;
 	float level = footprintLevel( footprintNm, firstFootprintNm, levels );
@@ -32,7 +34,6 @@ vec3 reflectanceLookup( float opdNm, float v, float firstFootprintNm, float foot
 #elif defined( PHYSICAL_AMPLITUDES ) && defined( FOOTPRINT_LEVEL_ATLAS )
 	float r = clamp( v, 0.0, 1.0 ) * ( uReflectanceMeta.z - 1.0 );
 	float l0 = min( floor( level ), levels - 2.0 );
-	float u = clamp( abs( opdNm ) / uReflectanceMeta.x, 0.0, 1.0 );
 	float atlasY = uReflectanceMeta.z * uPrefilterMeta.w;
 	vec3 a0 = footprintLevelAtlasPlacement( l0, n ), a1 = footprintLevelAtlasPlacement( l0 + 1.0, n );
 	vec3 c0 = texture( uReflectancePrefiltered, vec2( ( a0.x + u * ( a0.y - 1.0 ) + 0.5 ) / n, ( a0.z * uReflectanceMeta.z + r + 0.5 ) / atlasY ) ).rgb;

@@ -5,5 +5,5 @@
 vec3 structuralLightBrdf( vec3 L, vec3 V ) {
 	vec4 opd = lightOpd( L, scN, scT, scB, scE0, scE1, scG );
 	float cosI = clamp( dot( L, normalize( L + V ) ), 0.0, 1.0 );
-	return max( structureColor( opd, cosI, scFootprint ), 0.0 ) * uWhiteInv * scTintDirect;
+	return max( structureColor( opd, cosI, scFootprint ), 0.0 ) * ( uWhiteInv * scTintDirect ); // one product per pixel, shared by the lights
 }

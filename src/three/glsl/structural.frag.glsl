@@ -56,6 +56,7 @@
 // world directions; linear), and the radiance along one there at the sharpest level (envRadiance's)
 #define GRATING_ENV_FRAME( v ) ( ( vec4( v, 0.0 ) * viewMatrix ).xyz )
 #define GRATING_ENV_FETCH( w, roughness ) textureLod( uEnvMap, w, 0.0 ).rgb
+#define GRATING_ENV_SCALE 1.0
 #include "physical-grating-env-orders.glsl"
 #endif
 #include "physical-grating-shade.glsl"

@@ -38,7 +38,7 @@ uniform float uIntensityComponent; // which component's D·U the slit lies along
 uniform sampler2D uSpectralWeights; // SPECTRAL_SAMPLES × 1: (w_x, w_y, w_z, π / λ in 1/nm)
 #else
 uniform sampler2D uReflectance; // R(Δ, m) (paper amplitudes: only the components' rows m, in component order) or R(Δ, cosθi), linear sRGB under illuminant E
-uniform vec4 uReflectanceMeta;  // (opdMax nm, opd samples, rows (m or cosθi), unused)
+uniform vec4 uReflectanceMeta;  // (opdMax nm, opd samples, rows (m or cosθi), 1 / opdMax nm⁻¹)
 uniform vec4 uPrefilterMeta;    // (footprint levels, first footprint of component 0 nm, of component 1 nm, row blocks of the physical 2D levels: one per level, or the atlas's shelves)
 #ifdef FILTER_OPD
 uniform sampler2D uReflectancePrefiltered; // R box-filtered along Δ (core buildPrefilteredReflectanceTexture): paper rows j at row j · levels + footprint level l, physical rows (cosθi) j at row l · rows + j, or with FOOTPRINT_LEVEL_ATLAS the packed atlas (core buildFootprintLevelAtlas)

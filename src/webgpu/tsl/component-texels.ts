@@ -11,7 +11,7 @@ const { clamp, dot, mix, vec2, vec4 } = tsl;
 
 export function componentTexels(s: StructureNodes, D: TslNode, N: TslNode, T: TslNode, B: TslNode): [TslNode, TslNode] {
   const dn = clamp(dot(D, N), 0, 1);
-  const x = (k: 0 | 1) => vec2(dn, clamp(dot(D, mix(T, B, s.u(`uAxis${k}`))).mul(0.5).add(0.5), 0, 1));
+  const x = (k: 0 | 1) => vec2(dn, dot(D, mix(T, B, s.u(`uAxis${k}`))));
   const t0 = componentTexel(s, 0, x(0)).toVar();
   const t1 = s.components > 1 ? componentTexel(s, 1, x(1)).toVar() : vec4(0);
   return [t0, t1];

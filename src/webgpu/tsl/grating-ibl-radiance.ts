@@ -6,11 +6,11 @@
  * material's EnvironmentNode resolved (structure-material.ts).
  */
 import { tsl } from './tsl.js';
+import { gratingIblFetch } from './grating-ibl-fetch.js';
 import type { TslNode } from './structure-nodes.js';
 
-const { cameraWorldMatrix, isolate, materialEnvIntensity } = tsl;
+const { cameraWorldMatrix, materialEnvIntensity } = tsl;
 
 export function gratingIblRadiance(env: TslNode, L: TslNode, roughness: TslNode): TslNode {
-  const direction = L.transformDirection(cameraWorldMatrix);
-  return isolate(env.context({ getUV: () => direction, getTextureLevel: () => roughness }).mul(materialEnvIntensity));
+  return gratingIblFetch(env, L.transformDirection(cameraWorldMatrix), roughness).mul(materialEnvIntensity);
 }

@@ -17,15 +17,16 @@ const ROWS = 663;
 
 export function gratingOrderColor(s: StructureNodes, m: 1 | 2 | 3, lambdaStarNm: TslNode, widthNm: TslNode, sinThetaI: TslNode): TslNode {
   const meta = s.u('uGratingOrdersMeta');
-  const u = lambdaStarNm.sub(meta.x).div(meta.y.sub(meta.x)).mul(130).add(0.5).div(131);
-  const fwTable = log2(widthNm).mul(0.30103).sub(meta.z).div(meta.w);
+  // texel coordinates as one multiply-add each, as the GLSL (the factors depend on uniforms only)
+  const u = lambdaStarNm.sub(meta.x).mul(float(130).div(meta.y.sub(meta.x).mul(131))).add(0.5 / 131);
+  const fwTable = log2(widthNm).mul(float(0.30103).div(meta.w)).sub(meta.z.div(meta.w));
   const tail = select(fwTable.greaterThan(12), exp2(meta.z.add(meta.w.mul(12)).mul(3.321928)).div(widthNm), float(1));
   const fw = clamp(fwTable, 0, 12);
-  const fs = clamp(sinThetaI.add(1).mul(0.5), 0, 1).mul(16);
+  const fs = clamp(sinThetaI.mul(8).add(8), 0, 16);
   const s0 = min(floor(fs), 15);
-  const tile0 = s0.add((m - 1) * 17).mul(13);
-  const a = s.texel('uGratingOrders', vec2(u, tile0.add(fw).add(0.5).div(ROWS))).rgb;
-  const b = s.texel('uGratingOrders', vec2(u, tile0.add(fw).add(13.5).div(ROWS))).rgb;
+  const y0 = s0.mul(13).add(fw).div(ROWS).add(((m - 1) * 17 * 13 + 0.5) / ROWS);
+  const a = s.texel('uGratingOrders', vec2(u, y0)).rgb;
+  const b = s.texel('uGratingOrders', vec2(u, y0.add(13 / ROWS))).rgb;
   const outside = lambdaStarNm.lessThan(meta.x).or(lambdaStarNm.greaterThan(meta.y));
   return select(outside, vec3(0), mix(a, b, fs.sub(s0)).mul(tail));
 }

@@ -10,7 +10,8 @@ const { clamp, vec2 } = tsl;
 
 /** The texture coordinate of sinθi ∈ [−1, 1] on the grating tables' 17 sinθi samples (texel centres on the ends). */
 export function gratingSinCoordinate(sinThetaI: TslNode): TslNode {
-  return clamp(sinThetaI.add(1).mul(0.5), 0, 1).mul(16).add(0.5).div(17);
+  // (clamp((sinθi + 1) / 2, 0, 1) · 16 + 0.5) / 17 as one multiply-add, as the GLSL
+  return clamp(sinThetaI.mul(8 / 17).add(8.5 / 17), 0.5 / 17, 16.5 / 17);
 }
 
 export function gratingZeroColor(s: StructureNodes, sinThetaI: TslNode): TslNode {

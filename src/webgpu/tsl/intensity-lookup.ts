@@ -1,20 +1,21 @@
 /**
  * intensityLookup (glsl/intensity-lookup.glsl) — the single-slit highlight sin²x/x², x = π u
  * (paper eq. 12), from the intensity texture over |u| ∈ [0, uMax], 0 beyond; INTENSITY_FORMULA
- * (the core's own texture): the function itself, 1 − x²/6 for sin x / x below x = 10⁻³.
+ * (the core's own texture): the function itself, x held at ≥ 10⁻³ (below it sinc² is within
+ * 3.4·10⁻⁷ of 1: an approximation, labelled).
  */
 import { tsl } from './tsl.js';
 import type { StructureNodes, TslNode } from './structure-nodes.js';
 
-const { abs, float, select, sin, vec2 } = tsl;
+const { abs, float, max, select, sin, vec2 } = tsl;
 
 export function intensityLookup(s: StructureNodes, u: TslNode): TslNode {
   const meta = s.u('uIntensityMeta');
   const a = abs(u);
   let value: TslNode;
   if (s.intensityFormula) {
-    const x = a.mul(Math.PI);
-    const sincX = select(x.lessThan(1e-3), float(1).sub(x.mul(x).div(6)), sin(x).div(x));
+    const x = max(a.mul(Math.PI), 1e-3);
+    const sincX = sin(x).div(x);
     value = sincX.mul(sincX);
   } else {
     const n = meta.y;

@@ -6,29 +6,36 @@
  * (approximation: the band's light arrives from one direction) and the radiance there,
  * radiance(L) (gratingIblRadiance at a roughness), is weighted by B_{m,b}(U·L). Under a uniform
  * environment this adds Σ_m ∫ η_m w̄ dλ exactly. m < 0 is order |m| of −U. Directions with no
- * real L (|L_t| ≥ 1) add nothing. E, N, U: view space, unit.
+ * real L (|L_t| ≥ 1) add nothing. E, N, U: view space, unit. U lies in the plane of N, so
+ * |L_t|² = |E_t|² − 2c E_t·U + c² and U·L = c − E_t·U are scalars, and L = c U − E_t + √(1 − |L_t|²) N
+ * is built in world space from three vectors taken there once (as the GLSL builds it in the
+ * environment's frame). fetch(w) reads the environment along a world-space w of any length,
+ * unscaled; the sum is × scale once (the material's envMapIntensity).
  */
 import { tsl } from './tsl.js';
 import { gratingBandColor } from './grating-band-color.js';
 import type { StructureNodes, TslNode } from './structure-nodes.js';
 
-const { dot, max, select, sqrt, vec3 } = tsl;
+const { cameraWorldMatrix, dot, max, select, sqrt, vec3, vec4 } = tsl;
 
-export function physicalGratingEnvOrders(s: StructureNodes, E: TslNode, N: TslNode, U: TslNode, radiance: (L: TslNode) => TslNode): TslNode {
-  const bandNm = s.u('uGratingBandNm'), pitch = s.u('uGratingPitchNm');
+export function physicalGratingEnvOrders(s: StructureNodes, E: TslNode, N: TslNode, U: TslNode, fetch: (w: TslNode) => TslNode, scale: TslNode): TslNode {
+  const bandPerPitch = s.u('uGratingBandNm').div(s.u('uGratingPitchNm')).toVar();
   const Et = E.sub(N.mul(dot(E, N))).toVar();
-  const bands = [bandNm.x, bandNm.y, bandNm.z];
+  const e2 = dot(Et, Et).toVar(), eu = dot(Et, U).toVar();
+  const world = (v: TslNode) => cameraWorldMatrix.mul(vec4(v, 0)).xyz.toVar();
+  const wEt = world(Et), wU = world(U), wN = world(N);
+  const bands = [bandPerPitch.x, bandPerPitch.y, bandPerPitch.z];
   let sum: TslNode = vec3(0);
   for (const sign of [1, -1]) {
-    const Us = U.mul(sign);
+    const eus = eu.mul(sign);
     for (const m of [1, 2, 3] as const) {
       for (const b of [0, 1, 2] as const) {
-        const Lt = Et.negate().add(Us.mul(bands[b].mul(m).div(pitch))).toVar();
-        const t2 = dot(Lt, Lt);
-        const L = Lt.add(N.mul(sqrt(max(t2.oneMinus(), 0)))).toVar();
-        sum = sum.add(select(t2.lessThan(1), gratingBandColor(s, m, b, dot(Us, L)).mul(radiance(L)), vec3(0)));
+        const c = bands[b].mul(m);
+        const t2 = e2.sub(c.mul(2).mul(eus)).add(c.mul(c)).toVar();
+        const w = wU.mul(c.mul(sign)).sub(wEt).add(wN.mul(sqrt(max(t2.oneMinus(), 0))));
+        sum = sum.add(select(t2.lessThan(1), gratingBandColor(s, m, b, c.sub(eus)).mul(fetch(w)), vec3(0)));
       }
     }
   }
-  return sum;
+  return sum.mul(scale);
 }

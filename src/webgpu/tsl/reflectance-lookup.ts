@@ -15,12 +15,14 @@ import { footprintLevel } from './footprint-level.js';
 import { footprintLevelAtlasPlacement } from './footprint-level-atlas.js';
 import type { StructureNodes, TslNode } from './structure-nodes.js';
 
-const { abs, clamp, floor, min, mix, vec2 } = tsl;
+const { abs, clamp, float, floor, min, mix, vec2 } = tsl;
 
 export function reflectanceLookup(s: StructureNodes, opdNm: TslNode, v: TslNode, firstFootprintNm: TslNode, footprintNm: TslNode): TslNode {
   const meta = s.u('uReflectanceMeta');
   const n = meta.y, rows = meta.z;
-  const x = clamp(abs(opdNm).div(meta.x), 0, 1).mul(n.sub(1)).add(0.5).div(n);
+  // u = |Δ| / Δmax through the uniform 1 / Δmax; x = the texel centre
+  const u = min(abs(opdNm).mul(meta.w), 1);
+  const x = u.mul(n.sub(1).div(n)).add(float(0.5).div(n));
   if (s.filterOpd) {
     const levels = s.u('uPrefilterMeta').x;
     const level = footprintLevel(footprintNm, firstFootprintNm, levels);
@@ -28,7 +30,6 @@ export function reflectanceLookup(s: StructureNodes, opdNm: TslNode, v: TslNode,
     if (s.physical && s.levelAtlas) {
       const r = clamp(v, 0, 1).mul(rows.sub(1));
       const l0 = min(floor(level), levels.sub(2));
-      const u = clamp(abs(opdNm).div(meta.x), 0, 1);
       const atlasY = rows.mul(s.u('uPrefilterMeta').w);
       const at = (l: TslNode) => {
         const a = footprintLevelAtlasPlacement(l, n);

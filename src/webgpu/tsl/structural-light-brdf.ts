@@ -15,5 +15,5 @@ const { clamp, dot, max, normalize } = tsl;
 export function structuralLightBrdf(s: StructureNodes, st: StructuralPixelState, L: TslNode, V: TslNode): TslNode {
   const opd = lightOpd(s, L, st.N, st.T, st.B, st.e0, st.e1, st.globalValue);
   const cosI = clamp(dot(L, normalize(L.add(V))), 0, 1);
-  return max(structureColor(s, opd, cosI, st.footprint), 0).mul(s.u('uWhiteInv')).mul(st.tintDirect);
+  return max(structureColor(s, opd, cosI, st.footprint), 0).mul(s.u('uWhiteInv').mul(st.tintDirect));
 }

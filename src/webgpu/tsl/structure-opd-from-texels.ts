@@ -14,7 +14,7 @@ export function structureOpdFromTexels(s: StructureNodes, l0: TslNode, l1: TslNo
   const component = (k: 0 | 1, l: TslNode, e: TslNode) => {
     const din = microOpdDecode(l.xy, s.u(`uOpdInMeta${k}`)), dout = microOpdDecode(e.zw, s.u(`uOpdOutMeta${k}`));
     const perNm = din.x.add(dout.x);
-    const opd = s.u(`uScale${k}`).mul(mix(float(1), globalValue, s.u(`uGlobal${k}`))).mul(perNm).mul(din.y).mul(dout.y);
+    const opd = (s.useGlobalMap ? s.u(`uScale${k}`).mul(mix(float(1), globalValue, s.u(`uGlobal${k}`))) : s.u(`uScale${k}`)).mul(perNm).mul(din.y).mul(dout.y);
     return { opd, perNm };
   };
   const c0 = component(0, l0, e0);
@@ -25,6 +25,6 @@ export function structureOpdFromTexels(s: StructureNodes, l0: TslNode, l1: TslNo
     if (s.useIntensity) perNm = mix(perNm, c1.perNm, s.u('uIntensityComponent'));
   }
   // paper eq. 12 at one wavelength λref (the paper's stated simplification)
-  if (s.useIntensity) u = s.u('uIntensityMeta').z.mul(perNm).div(s.u('uIntensityMeta').w);
+  if (s.useIntensity) u = perNm.mul(s.u('uIntensityMeta').z.div(s.u('uIntensityMeta').w));
   return vec4(c0.opd, opd1, u, 0);
 }
