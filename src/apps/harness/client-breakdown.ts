@@ -34,7 +34,7 @@ const SINC_FETCH: Patch = ['return texture( uIntensity, vec2( ( a / uIntensityMe
 const GLOBAL_FETCH: Patch = ['return textureLod( uGlobalMap, uv, 0.0 ).r;', 'return 0.5 + 0.25 * uv.x;'];
 const PER_LIGHT_LOOKUP: Patch = ['direct += lightColor( opd, L, E, fp ) * ', 'direct += mirrorColor * '];
 /** The same inside three.js's physical shading: a grating's own lobe takes the mirror direction's value. */
-const PER_LIGHT_LOBE: Patch = ['return max( structureColor( opd, cosI, scFootprint ), 0.0 ) * uWhiteInv * scTintDirect;', 'return scMirrorF * scTintDirect;'];
+const PER_LIGHT_LOBE: Patch = ['return max( structureColor( opd, cosI, scFootprint ), 0.0 ) * ( uWhiteInv * scTintDirect );', 'return scMirrorF * scTintDirect;'];
 
 /** Inside three.js's physical shading: the per-pixel structure setup replaced by constants (the lights' share stays). */
 const PBR_SETUP: Patch = ['structuralSetup( normal, geometryViewDir, - vViewPosition, material.specularColorBlended );', 'scN = normal; scT = vec3( 1.0, 0.0, 0.0 ); scB = vec3( 0.0, 1.0, 0.0 ); scE0 = vec4( 0.5 ); scE1 = vec4( 0.5 ); scG = 0.5; scFootprint = vec2( 1.0 ); scMirrorF = vec3( 0.5 ); scBareF = vec3( 0.4 ); scStrength = 1.0; scTintDirect = vec3( 1.0 );'];
