@@ -58,6 +58,9 @@ test('structure on three.js physical shading adds to it; per-light films fetch p
   assert.ok(film.fragment.arithmetic > film.fragment_rolled.arithmetic);
   assert.equal(film.target, 'iridescence');
   assert.equal(row('cd').target, '1.5x-physical');
+  // the paper-model CD meets its target: measured 319 arithmetic, 1.22× plain physical (target 1.5×)
+  assert.equal(row('cd').meets_target, true);
+  assert.ok(row('cd').arithmetic_ratio_to_three_physical <= 1.35, `cd: ${row('cd').arithmetic_ratio_to_three_physical}× plain physical`);
   assert.equal(row('three-physical').target, null);
   assert.equal(row('three-physical').meets_target, null);
   for (const r of rows) if (r.target) assert.equal(typeof r.meets_target, 'boolean');
