@@ -4,11 +4,5 @@
 set -euo pipefail
 path="${CHROMIUM_PATH:-/usr/bin/chromium}"
 if [ -x "$path" ]; then exit 0; fi
-if [ "$(id -u)" != "0" ] && ! command -v sudo >/dev/null; then
-  echo "Chromium not found at $path and not root: install it with 'apt-get install chromium fonts-liberation' or set CHROMIUM_PATH" >&2
-  exit 1
-fi
-SUDO=""; [ "$(id -u)" != "0" ] && SUDO="sudo"
-echo "Installing Debian's chromium (for the browser tests)..." >&2
-$SUDO apt-get update -qq >&2
-DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends chromium fonts-liberation >&2
+if [ -n "${CHROMIUM_PATH:-}" ]; then echo "Chromium not found at CHROMIUM_PATH=$path" >&2; exit 1; fi
+bash "$(dirname "$0")/apt-install.sh" "the browser tests; or set CHROMIUM_PATH" chromium fonts-liberation

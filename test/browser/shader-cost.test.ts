@@ -3,8 +3,11 @@
  * every row samples a texture and does arithmetic, three.js's plain physical shader has about
  * the instruction count measured, its iridescence costs more, the structural rows on three.js's
  * physical shading cost more than the shading alone, and the per-light film counts a fetch per
- * light once its light loops are written out. Needs the harness build (npm run build) and
- * glslang-tools and spirv-tools (scripts/ensure-shader-tools.sh).
+ * light once its light loops are written out. The same programs compiled for an Adreno 630 by
+ * Mesa's ir3 compiler: three.js's iridescence costs about twice its plain shading there too, and
+ * a film through three.js's physical shading stays below that. Needs the harness build
+ * (npm run build), glslang-tools and spirv-tools (scripts/ensure-shader-tools.sh) and the ir3
+ * compiler (scripts/ensure-gpu-compiler.sh), all of which `npm test` sets up.
  */
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -18,7 +21,7 @@ const row = (name: string) => { const r = rows.find((x) => x.row === name); asse
 
 before(async () => {
   s = await session();
-  rows = await benchShaderCost(s, { rows: ['film paper, per-light OPD', 'physical shading: film physical', 'cd'] });
+  rows = await benchShaderCost(s, { rows: ['film paper, per-light OPD', 'physical shading: film physical', 'cd'], adreno: true });
 });
 after(async () => { await s?.close(); });
 
@@ -64,4 +67,24 @@ test('structure on three.js physical shading adds to it; per-light films fetch p
   assert.equal(row('three-physical').target, null);
   assert.equal(row('three-physical').meets_target, null);
   for (const r of rows) if (r.target) assert.equal(typeof r.meets_target, 'boolean');
+});
+
+test('Adreno 630 (Mesa ir3): every row compiled; iridescence about twice plain physical; the physical-shading film below iridescence', () => {
+  for (const r of rows) {
+    assert.ok(r.adreno630, `${r.row}: Adreno counts`);
+    assert.ok(r.adreno630.instructions > 100 && r.adreno630.samples >= 1 && r.adreno630.fullRegisters >= 1, `${r.row}: ${JSON.stringify(r.adreno630)}`);
+  }
+  const a = (name: string) => row(name).adreno630!;
+  // measured: plain physical 488 instructions, 3 samples, 119 in the preamble; iridescence 953, 4 samples
+  assert.ok(a('three-physical').instructions >= 300 && a('three-physical').instructions <= 900, `plain physical ${a('three-physical').instructions}`);
+  assert.equal(a('three-physical').samples, 3);
+  assert.ok(a('three-physical').preamble > 20, 'three.js\'s uniform-only work is hoisted into the preamble');
+  assert.equal(row('three-physical').adreno630_instructions_ratio_to_three_physical, 1);
+  const irid = row('three-iridescence').adreno630_instructions_ratio_to_three_physical!;
+  assert.ok(irid >= 1.5 && irid <= 2.5, `iridescence ${irid}× plain physical (measured 1.95)`);
+  // measured 671 against iridescence's 953 (0.70)
+  const film = a('physical shading: film physical').instructions / a('three-iridescence').instructions;
+  assert.ok(film <= 0.85, `physical-shading film ${film.toFixed(2)}× iridescence`);
+  // the per-light film reads its table once per light, as in the SPIR-V counts (measured 6)
+  assert.equal(a('film paper, per-light OPD').samples, row('film paper, per-light OPD').fragment.samples);
 });

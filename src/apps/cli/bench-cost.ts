@@ -25,6 +25,11 @@
  * The counts are code size after optimisation, not time: a vector instruction counts once
  * whatever its width, a branch's two sides both count, and no GPU's scheduling, latency or
  * texture cache is modelled.
+ *
+ * Where Mesa's ir3 compiler is built (scripts/ensure-gpu-compiler.sh), each row also gets an
+ * Adreno 630's counts of the same program (bench-cost-adreno.ts): a production GPU compiler's
+ * instructions, registers and no-op cycles, from the GLSL ES 3.00 as three.js gives it, with only
+ * the constant loops written out (prepareGlslForDriver).
  */
 import { execFileSync, spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
@@ -33,6 +38,7 @@ import { join } from 'node:path';
 import type { HarnessSession } from '../node/browser.js';
 import type { ShaderSourceRow } from '../harness/shader-source.js';
 import { UsageError } from './errors.js';
+import { hasIr3Compiler, ir3CompilerPath, ir3FragmentCounts, type Ir3Counts } from './bench-cost-adreno.js';
 
 /** The command-line tools the section runs (Debian packages glslang-tools and spirv-tools). */
 export const SHADER_TOOLS = ['glslangValidator', 'spirv-opt', 'spirv-dis'] as const;
@@ -203,6 +209,15 @@ export function prepareGlslForGlslang(source: string, options: { unroll?: boolea
 }
 
 /**
+ * The GLSL three.js hands the driver, for a GPU driver's own compiler (bench-cost-adreno.ts):
+ * comments removed and the loops of literal trip count written out as for glslang
+ * (unrollConstantLoops); `#version 300 es` and everything else kept.
+ */
+export function prepareGlslForDriver(source: string): string {
+  return unrollConstantLoops(stripComments(source)).source;
+}
+
+/**
  * Whether glslang and spirv-tools are installed. Missing: a UsageError naming what to install,
  * or with `optional` (plain `bench`, every section) a note on stderr and false.
  */
@@ -268,6 +283,10 @@ export interface ShaderCostRow {
   target: CostTarget;
   /** Whether the row meets its target (null: no target). */
   meets_target: boolean | null;
+  /** The same program compiled for an Adreno 630 by Mesa's ir3 compiler (null: the compiler is not built). */
+  adreno630: Ir3Counts | null;
+  /** adreno630.instructions over three.js plain physical's (null: not built). */
+  adreno630_instructions_ratio_to_three_physical: number | null;
 }
 
 const round3 = (v: number) => Math.round(v * 1000) / 1000;
@@ -275,9 +294,16 @@ const round3 = (v: number) => Math.round(v * 1000) / 1000;
 /**
  * Reads every row's shaders from the page (shaderCostSources; `rows` picks some by name, the
  * baseline and three.js's iridescence always) and counts them. Needs the tools (checkShaderTools).
+ * `adreno` (default: whether Mesa's ir3 compiler is built, hasIr3Compiler) adds the Adreno 630
+ * counts; true without the compiler is a UsageError naming the build script.
  */
-export async function benchShaderCost(session: HarnessSession, options: { rows?: string[] } = {}): Promise<ShaderCostRow[]> {
+export async function benchShaderCost(session: HarnessSession, options: { rows?: string[]; adreno?: boolean } = {}): Promise<ShaderCostRow[]> {
   checkShaderTools();
+  const built = hasIr3Compiler();
+  const adreno = options.adreno ?? built;
+  const how = `Mesa's ir3 compiler, not found at ${ir3CompilerPath()} (build it with the repository's scripts/ensure-gpu-compiler.sh, about 3 min, or set STRUCTURAL_COLOR_IR3_COMPILER)`;
+  if (adreno && !built) throw new UsageError(`the Adreno 630 counts need ${how}`);
+  if (!adreno && options.adreno === undefined) process.stderr.write(`structural-color: shader cost without the Adreno 630 columns: they need ${how}\n`);
   const rows = options.rows ? [...new Set(['three-physical', 'three-iridescence', ...options.rows])] : undefined;
   const sources = await session.page.evaluate((o) => (window as unknown as { structuralColor: { shaderCostSources(o: unknown): ShaderSourceRow[] } }).structuralColor.shaderCostSources(o), { rows });
   if (session.pageErrors.length) throw new Error(session.pageErrors.join('; '));
@@ -286,12 +312,14 @@ export async function benchShaderCost(session: HarnessSession, options: { rows?:
     fragment: glslInstructionCounts(s.fragment, 'frag', `${s.row} (fragment)`),
     fragmentRolled: glslInstructionCounts(s.fragment, 'frag', `${s.row} (fragment)`, { unroll: false }),
     vertex: glslInstructionCounts(s.vertex, 'vert', `${s.row} (vertex)`),
+    adreno: adreno ? ir3FragmentCounts(prepareGlslForDriver(s.vertex), prepareGlslForDriver(s.fragment), s.row) : null,
   }));
   const base = counted.find((c) => c.s.row === 'three-physical')?.fragment;
   const irid = counted.find((c) => c.s.row === 'three-iridescence')?.fragment;
   if (!base || !irid) throw new Error('benchShaderCost: the page returned no three-physical or three-iridescence row');
+  const baseAdreno = counted.find((c) => c.s.row === 'three-physical')?.adreno;
   const strip = ({ adjustments: _a, ...c }: ShaderCounts & { adjustments: string[] }): ShaderCounts => c;
-  return counted.map(({ s, fragment, fragmentRolled, vertex }) => {
+  return counted.map(({ s, fragment, fragmentRolled, vertex, adreno: a }) => {
     const target = costTarget(s.family);
     const meets = target === 'iridescence' ? fragment.samples <= irid.samples && fragment.arithmetic <= irid.arithmetic
       : target === '1.5x-physical' ? fragment.arithmetic <= 1.5 * base.arithmetic : null;
@@ -302,6 +330,8 @@ export async function benchShaderCost(session: HarnessSession, options: { rows?:
       arithmetic_ratio_to_three_physical: round3(fragment.arithmetic / base.arithmetic),
       total_ratio_to_three_physical: round3(fragment.total / base.total),
       target, meets_target: meets,
+      adreno630: a,
+      adreno630_instructions_ratio_to_three_physical: a && baseAdreno ? round3(a.instructions / baseAdreno.instructions) : null,
     };
   });
 }
@@ -309,18 +339,22 @@ export async function benchShaderCost(session: HarnessSession, options: { rows?:
 const MATERIAL_TEXT: Record<string, string> = { StructuralColorMaterial: 'standalone', StructuralPhysicalMaterial: 'physical', MeshPhysicalMaterial: 'three' };
 const TARGET_TEXT: Record<string, string> = { iridescence: '≤ iridescence', '1.5x-physical': '≤ 1.5× phys' };
 
-/** The section's table, as `bench` prints it. */
+/** The section's table, as `bench` prints it; the Adreno 630 columns when the rows have them. */
 export function formatShaderCostTable(rows: ShaderCostRow[]): string {
+  const adreno = rows.some((r) => r.adreno630);
   const lines = [
     'shader cost (fragment shader as three.js gives it to WebGL2 on the client scene: 1 directional + 2 point lights, RoomEnvironment, ACES;',
     'glslang → SPIR-V, spirv-opt -O, constant loops unrolled; static instruction counts, not time)',
-    `${'row'.padEnd(48)} ${'material'.padEnd(10)} samples  arith   total  loops  samples×  arith×  total×  target           met`,
+    `${'row'.padEnd(48)} ${'material'.padEnd(10)} samples  arith   total  loops  samples×  arith×  total×  target           met${adreno ? '   A630 instr  nops  regs  A630×' : ''}`,
   ];
   for (const r of rows) {
     const f = r.fragment;
     const mat = MATERIAL_TEXT[r.material] ?? r.material;
-    lines.push(`${r.row.padEnd(48)} ${mat.padEnd(10)} ${String(f.samples).padStart(7)} ${String(f.arithmetic).padStart(6)} ${String(f.total).padStart(7)} ${String(f.loops).padStart(6)} ${r.samples_ratio_to_three_physical.toFixed(2).padStart(9)} ${r.arithmetic_ratio_to_three_physical.toFixed(2).padStart(7)} ${r.total_ratio_to_three_physical.toFixed(2).padStart(7)}  ${(r.target ? TARGET_TEXT[r.target] : '').padEnd(15)} ${r.meets_target === null ? '' : r.meets_target ? 'yes' : 'NO'}`);
+    const a = r.adreno630;
+    const adrenoText = !adreno ? '' : a ? `  ${String(a.instructions).padStart(11)} ${String(a.nops).padStart(5)} ${String(a.fullRegisters).padStart(5)} ${(r.adreno630_instructions_ratio_to_three_physical ?? 0).toFixed(2).padStart(6)}` : '';
+    lines.push(`${r.row.padEnd(48)} ${mat.padEnd(10)} ${String(f.samples).padStart(7)} ${String(f.arithmetic).padStart(6)} ${String(f.total).padStart(7)} ${String(f.loops).padStart(6)} ${r.samples_ratio_to_three_physical.toFixed(2).padStart(9)} ${r.arithmetic_ratio_to_three_physical.toFixed(2).padStart(7)} ${r.total_ratio_to_three_physical.toFixed(2).padStart(7)}  ${(r.target ? TARGET_TEXT[r.target] : '').padEnd(15)} ${(r.meets_target === null ? '' : r.meets_target ? 'yes' : 'NO').padEnd(3)}${adrenoText}`);
   }
   lines.push('(× = ratio to three.js\'s plain MeshPhysicalMaterial; three.js unrolls its per-light loops itself (#pragma unroll_loop); targets: films, multilayers, opal ≤ three.js iridescence in samples and arith; gratings, discs arith ≤ 1.5× plain physical)');
+  if (adreno) lines.push('(A630: Mesa 22.3.6\'s freedreno ir3 compiler for an Adreno 630 on the same GLSL ES 3.00 program: per-pixel instructions without no-ops and the per-draw preamble, no-op cycles, full-precision vec4 registers)');
   return `${lines.join('\n')}\n`;
 }
