@@ -5,8 +5,8 @@ cd "$(dirname "$0")/.."
 [ -d node_modules ] || npm ci
 bash scripts/ensure-chromium.sh
 bash scripts/ensure-shader-tools.sh
-# Mesa's ir3 compiler for the shader-cost bench's Adreno 630 counts: built once (about 3 min) into ~/.cache
-bash scripts/ensure-gpu-compiler.sh
+# Mesa's ir3 and Bifrost compilers for the shader-cost bench's Adreno 630 and Mali-G52 counts: built once (about 3 min) into ~/.cache
+bash scripts/ensure-gpu-compilers.sh
 npm run build --silent
 # the tests and scripts type-check against the sources
 npx tsc -p tsconfig.test.json

@@ -4,10 +4,12 @@
  * the instruction count measured, its iridescence costs more, the structural rows on three.js's
  * physical shading cost more than the shading alone, and the per-light film counts a fetch per
  * light once its light loops are written out. The same programs compiled for an Adreno 630 by
- * Mesa's ir3 compiler: three.js's iridescence costs about twice its plain shading there too, and
- * a film through three.js's physical shading stays below that. Needs the harness build
- * (npm run build), glslang-tools and spirv-tools (scripts/ensure-shader-tools.sh) and the ir3
- * compiler (scripts/ensure-gpu-compiler.sh), all of which `npm test` sets up.
+ * Mesa's ir3 compiler and for a Mali-G52 by its Bifrost compiler: three.js's iridescence costs
+ * about twice its plain shading on both, a film through three.js's physical shading stays below
+ * that on the Adreno, and the default physical film (one lookup per pixel) on the Mali too,
+ * without spilling. Needs the harness build (npm run build), glslang-tools and spirv-tools
+ * (scripts/ensure-shader-tools.sh) and Mesa's compilers (scripts/ensure-gpu-compilers.sh), all of
+ * which `npm test` sets up.
  */
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -21,12 +23,12 @@ const row = (name: string) => { const r = rows.find((x) => x.row === name); asse
 
 before(async () => {
   s = await session();
-  rows = await benchShaderCost(s, { rows: ['film paper, per-light OPD', 'physical shading: film physical', 'cd'], adreno: true });
+  rows = await benchShaderCost(s, { rows: ['film paper, per-light OPD', 'physical shading: film physical', 'cd', 'physical shading: film physical, mirror value'], gpu: true });
 });
 after(async () => { await s?.close(); });
 
 test('the chosen rows and the two three.js baselines, each with samples and arithmetic', () => {
-  assert.deepEqual(rows.map((r) => r.row), ['three-physical', 'three-iridescence', 'film paper, per-light OPD', 'cd', 'physical shading: film physical']);
+  assert.deepEqual(rows.map((r) => r.row), ['three-physical', 'three-iridescence', 'film paper, per-light OPD', 'cd', 'physical shading: film physical', 'physical shading: film physical, mirror value']);
   for (const r of rows) {
     assert.ok(r.fragment.samples >= 1, `${r.row}: samples ${r.fragment.samples}`);
     assert.ok(r.fragment.arithmetic > 50 && r.fragment.total > r.fragment.arithmetic + r.fragment.samples, `${r.row}: arithmetic ${r.fragment.arithmetic}, total ${r.fragment.total}`);
@@ -69,22 +71,30 @@ test('structure on three.js physical shading adds to it; per-light films fetch p
   for (const r of rows) if (r.target) assert.equal(typeof r.meets_target, 'boolean');
 });
 
-test('Adreno 630 (Mesa ir3): every row compiled; iridescence about twice plain physical; the physical-shading film below iridescence', () => {
+test('GPU compilers: every row compiled; iridescence about twice plain physical; physical-shading films below iridescence', () => {
   for (const r of rows) {
-    assert.ok(r.adreno630, `${r.row}: Adreno counts`);
+    assert.ok(r.adreno630 && r.maliG52, `${r.row}: GPU counts`);
     assert.ok(r.adreno630.instructions > 100 && r.adreno630.samples >= 1 && r.adreno630.fullRegisters >= 1, `${r.row}: ${JSON.stringify(r.adreno630)}`);
+    assert.ok(r.maliG52.instructions > 100 && r.maliG52.textureCycles > 0 && r.maliG52.cycles >= r.maliG52.arithmeticCycles, `${r.row}: ${JSON.stringify(r.maliG52)}`);
   }
-  const a = (name: string) => row(name).adreno630!;
-  // measured: plain physical 488 instructions, 3 samples, 119 in the preamble; iridescence 953, 4 samples
-  assert.ok(a('three-physical').instructions >= 300 && a('three-physical').instructions <= 900, `plain physical ${a('three-physical').instructions}`);
+  const a = (name: string) => row(name).adreno630!, m = (name: string) => row(name).maliG52!;
+  // measured: plain physical 521 Adreno instructions, 3 samples, 119 in the preamble; 20.7 Mali cycles, no spills
+  assert.ok(a('three-physical').instructions >= 300 && a('three-physical').instructions <= 1000, `plain physical ${a('three-physical').instructions}`);
   assert.equal(a('three-physical').samples, 3);
   assert.ok(a('three-physical').preamble > 20, 'three.js\'s uniform-only work is hoisted into the preamble');
+  assert.ok(m('three-physical').cycles >= 10 && m('three-physical').cycles <= 40, `plain physical ${m('three-physical').cycles} Mali cycles`);
+  assert.equal(m('three-physical').spills, 0);
   assert.equal(row('three-physical').adreno630_instructions_ratio_to_three_physical, 1);
-  const irid = row('three-iridescence').adreno630_instructions_ratio_to_three_physical!;
-  assert.ok(irid >= 1.5 && irid <= 2.5, `iridescence ${irid}× plain physical (measured 1.95)`);
-  // measured 671 against iridescence's 953 (0.70)
+  assert.equal(row('three-physical').maliG52_cycles_ratio_to_three_physical, 1);
+  for (const [k, v] of [['Adreno', row('three-iridescence').adreno630_instructions_ratio_to_three_physical!], ['Mali', row('three-iridescence').maliG52_cycles_ratio_to_three_physical!]] as const)
+    assert.ok(v >= 1.5 && v <= 2.5, `iridescence ${v}× plain physical on the ${k} (measured 1.95)`);
+  // Adreno: the per-light physical-shading film, measured 704 against iridescence's 1018 (0.69)
   const film = a('physical shading: film physical').instructions / a('three-iridescence').instructions;
-  assert.ok(film <= 0.85, `physical-shading film ${film.toFixed(2)}× iridescence`);
+  assert.ok(film <= 0.85, `physical-shading film ${film.toFixed(2)}× iridescence on the Adreno`);
+  // Mali: the default physical film (one lookup per pixel), measured 25.8 cycles against 40.4 (0.64), nothing spilled
+  const mirror = m('physical shading: film physical, mirror value');
+  assert.equal(mirror.spills, 0);
+  assert.ok(mirror.cycles / m('three-iridescence').cycles <= 0.85, `default physical film ${mirror.cycles} Mali cycles against iridescence's ${m('three-iridescence').cycles}`);
   // the per-light film reads its table once per light, as in the SPIR-V counts (measured 6)
   assert.equal(a('film paper, per-light OPD').samples, row('film paper, per-light OPD').fragment.samples);
 });

@@ -26,10 +26,11 @@
  * whatever its width, a branch's two sides both count, and no GPU's scheduling, latency or
  * texture cache is modelled.
  *
- * Where Mesa's ir3 compiler is built (scripts/ensure-gpu-compiler.sh), each row also gets an
- * Adreno 630's counts of the same program (bench-cost-adreno.ts): a production GPU compiler's
- * instructions, registers and no-op cycles, from the GLSL ES 3.00 as three.js gives it, with only
- * the constant loops written out (prepareGlslForDriver).
+ * Where Mesa's ir3 and Bifrost compilers are built (scripts/ensure-gpu-compilers.sh), each row
+ * also gets an Adreno 630's and a Mali-G52's counts of the same program (bench-cost-gpu.ts):
+ * production GPU compilers' instructions, registers, no-op cycles and cycle estimates, from the
+ * GLSL ES 3.00 as three.js gives it, with only the constant loops written out
+ * (prepareGlslForDriver).
  */
 import { execFileSync, spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
@@ -38,7 +39,7 @@ import { join } from 'node:path';
 import type { HarnessSession } from '../node/browser.js';
 import type { ShaderSourceRow } from '../harness/shader-source.js';
 import { UsageError } from './errors.js';
-import { hasIr3Compiler, ir3CompilerPath, ir3FragmentCounts, type Ir3Counts } from './bench-cost-adreno.js';
+import { bifrostFragmentCounts, gpuCompilersDir, hasGpuCompilers, ir3FragmentCounts, type BifrostCounts, type Ir3Counts } from './bench-cost-gpu.js';
 
 /** The command-line tools the section runs (Debian packages glslang-tools and spirv-tools). */
 export const SHADER_TOOLS = ['glslangValidator', 'spirv-opt', 'spirv-dis'] as const;
@@ -209,7 +210,7 @@ export function prepareGlslForGlslang(source: string, options: { unroll?: boolea
 }
 
 /**
- * The GLSL three.js hands the driver, for a GPU driver's own compiler (bench-cost-adreno.ts):
+ * The GLSL three.js hands the driver, for a GPU driver's own compiler (bench-cost-gpu.ts):
  * comments removed and the loops of literal trip count written out as for glslang
  * (unrollConstantLoops); `#version 300 es` and everything else kept.
  */
@@ -283,27 +284,37 @@ export interface ShaderCostRow {
   target: CostTarget;
   /** Whether the row meets its target (null: no target). */
   meets_target: boolean | null;
-  /** The same program compiled for an Adreno 630 by Mesa's ir3 compiler (null: the compiler is not built). */
+  /** The same program compiled for an Adreno 630 by Mesa's ir3 compiler (null: the compilers are not built). */
   adreno630: Ir3Counts | null;
   /** adreno630.instructions over three.js plain physical's (null: not built). */
   adreno630_instructions_ratio_to_three_physical: number | null;
+  /** The same program compiled for a Mali-G52 by Mesa's Bifrost compiler (null: not built). */
+  maliG52: BifrostCounts | null;
+  /** maliG52.cycles over three.js plain physical's (null: not built). */
+  maliG52_cycles_ratio_to_three_physical: number | null;
 }
 
 const round3 = (v: number) => Math.round(v * 1000) / 1000;
 
+/** One row's program through Mesa's two compilers (bench-cost-gpu.ts), its loops prepared as a driver gets them. */
+function gpuCounts(s: ShaderSourceRow): { adreno: Ir3Counts; mali: BifrostCounts } {
+  const vertex = prepareGlslForDriver(s.vertex), fragment = prepareGlslForDriver(s.fragment);
+  return { adreno: ir3FragmentCounts(vertex, fragment, s.row), mali: bifrostFragmentCounts(vertex, fragment, s.row) };
+}
+
 /**
  * Reads every row's shaders from the page (shaderCostSources; `rows` picks some by name, the
  * baseline and three.js's iridescence always) and counts them. Needs the tools (checkShaderTools).
- * `adreno` (default: whether Mesa's ir3 compiler is built, hasIr3Compiler) adds the Adreno 630
- * counts; true without the compiler is a UsageError naming the build script.
+ * `gpu` (default: whether Mesa's compilers are built, hasGpuCompilers) adds the Adreno 630 and
+ * Mali-G52 counts; true without the compilers is a UsageError naming the build script.
  */
-export async function benchShaderCost(session: HarnessSession, options: { rows?: string[]; adreno?: boolean } = {}): Promise<ShaderCostRow[]> {
+export async function benchShaderCost(session: HarnessSession, options: { rows?: string[]; gpu?: boolean } = {}): Promise<ShaderCostRow[]> {
   checkShaderTools();
-  const built = hasIr3Compiler();
-  const adreno = options.adreno ?? built;
-  const how = `Mesa's ir3 compiler, not found at ${ir3CompilerPath()} (build it with the repository's scripts/ensure-gpu-compiler.sh, about 3 min, or set STRUCTURAL_COLOR_IR3_COMPILER)`;
-  if (adreno && !built) throw new UsageError(`the Adreno 630 counts need ${how}`);
-  if (!adreno && options.adreno === undefined) process.stderr.write(`structural-color: shader cost without the Adreno 630 columns: they need ${how}\n`);
+  const built = hasGpuCompilers();
+  const gpu = options.gpu ?? built;
+  const how = `Mesa's ir3_compiler and bifrost_compiler, not found in ${gpuCompilersDir()} (build them with the repository's scripts/ensure-gpu-compilers.sh, about 3 min, or set STRUCTURAL_COLOR_GPU_COMPILERS)`;
+  if (gpu && !built) throw new UsageError(`the Adreno 630 and Mali-G52 counts need ${how}`);
+  if (!gpu && options.gpu === undefined) process.stderr.write(`structural-color: shader cost without the Adreno 630 and Mali-G52 columns: they need ${how}\n`);
   const rows = options.rows ? [...new Set(['three-physical', 'three-iridescence', ...options.rows])] : undefined;
   const sources = await session.page.evaluate((o) => (window as unknown as { structuralColor: { shaderCostSources(o: unknown): ShaderSourceRow[] } }).structuralColor.shaderCostSources(o), { rows });
   if (session.pageErrors.length) throw new Error(session.pageErrors.join('; '));
@@ -312,14 +323,14 @@ export async function benchShaderCost(session: HarnessSession, options: { rows?:
     fragment: glslInstructionCounts(s.fragment, 'frag', `${s.row} (fragment)`),
     fragmentRolled: glslInstructionCounts(s.fragment, 'frag', `${s.row} (fragment)`, { unroll: false }),
     vertex: glslInstructionCounts(s.vertex, 'vert', `${s.row} (vertex)`),
-    adreno: adreno ? ir3FragmentCounts(prepareGlslForDriver(s.vertex), prepareGlslForDriver(s.fragment), s.row) : null,
+    ...(gpu ? gpuCounts(s) : { adreno: null, mali: null }),
   }));
   const base = counted.find((c) => c.s.row === 'three-physical')?.fragment;
   const irid = counted.find((c) => c.s.row === 'three-iridescence')?.fragment;
   if (!base || !irid) throw new Error('benchShaderCost: the page returned no three-physical or three-iridescence row');
-  const baseAdreno = counted.find((c) => c.s.row === 'three-physical')?.adreno;
+  const baseGpu = counted.find((c) => c.s.row === 'three-physical');
   const strip = ({ adjustments: _a, ...c }: ShaderCounts & { adjustments: string[] }): ShaderCounts => c;
-  return counted.map(({ s, fragment, fragmentRolled, vertex, adreno: a }) => {
+  return counted.map(({ s, fragment, fragmentRolled, vertex, adreno: a, mali }) => {
     const target = costTarget(s.family);
     const meets = target === 'iridescence' ? fragment.samples <= irid.samples && fragment.arithmetic <= irid.arithmetic
       : target === '1.5x-physical' ? fragment.arithmetic <= 1.5 * base.arithmetic : null;
@@ -331,7 +342,9 @@ export async function benchShaderCost(session: HarnessSession, options: { rows?:
       total_ratio_to_three_physical: round3(fragment.total / base.total),
       target, meets_target: meets,
       adreno630: a,
-      adreno630_instructions_ratio_to_three_physical: a && baseAdreno ? round3(a.instructions / baseAdreno.instructions) : null,
+      adreno630_instructions_ratio_to_three_physical: a && baseGpu?.adreno ? round3(a.instructions / baseGpu.adreno.instructions) : null,
+      maliG52: mali,
+      maliG52_cycles_ratio_to_three_physical: mali && baseGpu?.mali ? round3(mali.cycles / baseGpu.mali.cycles) : null,
     };
   });
 }
@@ -339,22 +352,22 @@ export async function benchShaderCost(session: HarnessSession, options: { rows?:
 const MATERIAL_TEXT: Record<string, string> = { StructuralColorMaterial: 'standalone', StructuralPhysicalMaterial: 'physical', MeshPhysicalMaterial: 'three' };
 const TARGET_TEXT: Record<string, string> = { iridescence: '≤ iridescence', '1.5x-physical': '≤ 1.5× phys' };
 
-/** The section's table, as `bench` prints it; the Adreno 630 columns when the rows have them. */
+/** The section's table, as `bench` prints it; the Adreno 630 and Mali-G52 columns when the rows have them. */
 export function formatShaderCostTable(rows: ShaderCostRow[]): string {
-  const adreno = rows.some((r) => r.adreno630);
+  const gpu = rows.some((r) => r.adreno630);
   const lines = [
     'shader cost (fragment shader as three.js gives it to WebGL2 on the client scene: 1 directional + 2 point lights, RoomEnvironment, ACES;',
     'glslang → SPIR-V, spirv-opt -O, constant loops unrolled; static instruction counts, not time)',
-    `${'row'.padEnd(48)} ${'material'.padEnd(10)} samples  arith   total  loops  samples×  arith×  total×  target           met${adreno ? '   A630 instr  nops  regs  A630×' : ''}`,
+    `${'row'.padEnd(48)} ${'material'.padEnd(10)} samples  arith   total  loops  samples×  arith×  total×  target           met${gpu ? '   A630 instr  nops  regs  A630×   G52 cycles  thr  G52×' : ''}`,
   ];
   for (const r of rows) {
     const f = r.fragment;
     const mat = MATERIAL_TEXT[r.material] ?? r.material;
-    const a = r.adreno630;
-    const adrenoText = !adreno ? '' : a ? `  ${String(a.instructions).padStart(11)} ${String(a.nops).padStart(5)} ${String(a.fullRegisters).padStart(5)} ${(r.adreno630_instructions_ratio_to_three_physical ?? 0).toFixed(2).padStart(6)}` : '';
-    lines.push(`${r.row.padEnd(48)} ${mat.padEnd(10)} ${String(f.samples).padStart(7)} ${String(f.arithmetic).padStart(6)} ${String(f.total).padStart(7)} ${String(f.loops).padStart(6)} ${r.samples_ratio_to_three_physical.toFixed(2).padStart(9)} ${r.arithmetic_ratio_to_three_physical.toFixed(2).padStart(7)} ${r.total_ratio_to_three_physical.toFixed(2).padStart(7)}  ${(r.target ? TARGET_TEXT[r.target] : '').padEnd(15)} ${(r.meets_target === null ? '' : r.meets_target ? 'yes' : 'NO').padEnd(3)}${adrenoText}`);
+    const a = r.adreno630, m = r.maliG52;
+    const gpuText = !gpu || !a || !m ? '' : `  ${String(a.instructions).padStart(11)} ${String(a.nops).padStart(5)} ${String(a.fullRegisters).padStart(5)} ${(r.adreno630_instructions_ratio_to_three_physical ?? 0).toFixed(2).padStart(6)}  ${m.cycles.toFixed(1).padStart(11)} ${String(m.threads).padStart(4)} ${(r.maliG52_cycles_ratio_to_three_physical ?? 0).toFixed(2).padStart(5)}`;
+    lines.push(`${r.row.padEnd(48)} ${mat.padEnd(10)} ${String(f.samples).padStart(7)} ${String(f.arithmetic).padStart(6)} ${String(f.total).padStart(7)} ${String(f.loops).padStart(6)} ${r.samples_ratio_to_three_physical.toFixed(2).padStart(9)} ${r.arithmetic_ratio_to_three_physical.toFixed(2).padStart(7)} ${r.total_ratio_to_three_physical.toFixed(2).padStart(7)}  ${(r.target ? TARGET_TEXT[r.target] : '').padEnd(15)} ${(r.meets_target === null ? '' : r.meets_target ? 'yes' : 'NO').padEnd(3)}${gpuText}`);
   }
   lines.push('(× = ratio to three.js\'s plain MeshPhysicalMaterial; three.js unrolls its per-light loops itself (#pragma unroll_loop); targets: films, multilayers, opal ≤ three.js iridescence in samples and arith; gratings, discs arith ≤ 1.5× plain physical)');
-  if (adreno) lines.push('(A630: Mesa 22.3.6\'s freedreno ir3 compiler for an Adreno 630 on the same GLSL ES 3.00 program: per-pixel instructions without no-ops and the per-draw preamble, no-op cycles, full-precision vec4 registers)');
+  if (gpu) lines.push('(Mesa 22.3.6 on the same program: A630 = ir3 for an Adreno 630, per-pixel instructions, no-ops, vec4 registers; G52 = Bifrost for a Mali-G52, estimated cycles, threads; docs/shader-cost.md)');
   return `${lines.join('\n')}\n`;
 }

@@ -1,13 +1,13 @@
 /**
- * The Adreno 630 counts of `bench --only cost` (src/apps/cli/bench-cost-adreno.ts): the ir3
+ * The GPU compilers' counts of `bench --only cost` (src/apps/cli/bench-cost-gpu.ts): the ir3
  * disassembly is counted as documented (preamble apart, repeats and no-op flags, prefetched and
- * in-line samples, the register statistics), and a small WebGL2 program goes through Mesa's ir3
- * compiler with the expected counts (needs the compiler: scripts/ensure-gpu-compiler.sh, which
- * `npm test` runs).
+ * in-line samples, the register statistics), the Bifrost statistics line is read, and a small
+ * WebGL2 program goes through Mesa's ir3 and Bifrost compilers with the expected counts (needs
+ * the compilers: scripts/ensure-gpu-compilers.sh, which `npm test` runs).
  */
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { countIr3Disassembly, ir3FragmentCounts } from '../../src/apps/cli/bench-cost-adreno.js';
+import { bifrostFragmentCounts, countIr3Disassembly, ir3FragmentCounts, parseBifrostStats } from '../../src/apps/cli/bench-cost-gpu.js';
 import { prepareGlslForDriver } from '../../src/apps/cli/bench-cost.js';
 
 // the shape of ir3_compiler's output (a6xx), cut down
@@ -53,6 +53,14 @@ test('countIr3Disassembly: per-pixel code apart from the preamble, repeats and n
   assert.throws(() => countIr3Disassembly('mov.f32f32 r0.x, c0.x\nend\n'), /statistics line/);
 });
 
+test('parseBifrostStats: the fragment shader\'s line, not the vertex shader\'s', () => {
+  const text = `SHADER-DB: MESA_SHADER_VARYING shader: 3 inst, 3 tuples, 3 clauses, 3.000000 cycles, 0.000000 arith, 0.000000 texture, 0.000000 vary, 3.000000 ldst, 10 quadwords, 2 threads, 0 preloads, 0 loops, 0:0 spills:fills
+SHADER-DB: MESA_SHADER_FRAGMENT shader: 1310 inst, 979 tuples, 132 clauses, 40.375000 cycles, 40.375000 arith, 1.500000 texture, 0.375000 vary, 21.000000 ldst, 829 quadwords, 1 threads, 18 preloads, 0 loops, 4:17 spills:fills
+`;
+  assert.deepEqual(parseBifrostStats(text), { instructions: 1310, cycles: 40.375, arithmeticCycles: 40.375, textureCycles: 1.5, varyingCycles: 0.375, loadStoreCycles: 21, threads: 1, spills: 4, fills: 17 });
+  assert.throws(() => parseBifrostStats(text.split('\n')[0]), /no Bifrost fragment-shader statistics line/);
+});
+
 const VERTEX = `#version 300 es
 in vec3 position;
 out vec3 n;
@@ -86,4 +94,16 @@ test('ir3FragmentCounts: a 3-light loop, written out, samples three times; unifo
   assert.ok(c.preamble >= 3 && c.preamble <= 20, `preamble ${c.preamble}`);
   assert.ok(c.fullRegisters >= 3 && c.fullRegisters <= 14, `registers ${c.fullRegisters}`);
   assert.throws(() => ir3FragmentCounts(VERTEX, '#version 300 es\nvoid main() { undefinedName; }', 'broken program'), /ir3_compiler failed on broken program/);
+});
+
+test('bifrostFragmentCounts: the same program on a Mali-G52, three texture messages, two threads', () => {
+  const c = bifrostFragmentCounts(prepareGlslForDriver(VERTEX), prepareGlslForDriver(FRAGMENT), 'test program');
+  // 3 fetches at 2 texture messages a cycle; measured 64 instructions, 2.0 arithmetic cycles, 2 threads, no spills
+  assert.equal(c.textureCycles, 1.5);
+  assert.ok(c.instructions >= 35 && c.instructions <= 120, `instructions ${c.instructions}`);
+  assert.ok(c.arithmeticCycles >= 1 && c.arithmeticCycles <= 4, `arithmetic cycles ${c.arithmeticCycles}`);
+  assert.equal(c.cycles, Math.max(c.arithmeticCycles, c.textureCycles, c.varyingCycles, c.loadStoreCycles));
+  assert.equal(c.threads, 2);
+  assert.equal(c.spills + c.fills, 0);
+  assert.throws(() => bifrostFragmentCounts(VERTEX, '#version 300 es\nvoid main() { undefinedName; }', 'broken program'), /bifrost_compiler failed on broken program/);
 });
