@@ -9,7 +9,11 @@
  *    direction across the surface (a grating, STRUCTURE_OWN_LOBE) the specular BRDF itself
  *    becomes mix(F·D·V, R_structure(L, V), strength): a grating's colour lies in its diffraction
  *    orders, which the microfacet lobe around the mirror direction would hide (R × light ×
- *    N·L, the paper's shading, as StructuralColorMaterial with shininess 0);
+ *    N·L, the paper's shading, as StructuralColorMaterial with shininess 0). Where the
+ *    structure is looked up per light, each light's term is computed once per pixel before
+ *    three.js's light loops (glsl/structural-light-table.glsl) and the loops hand it to their
+ *    light by index: the same values, with the structure's per-pixel state dead while three.js
+ *    shades (fewer registers: docs/shader-cost.md);
  *  - for the environment, the F0 of three.js's split-sum environment BRDF takes the same change
  *    (or, equal waves, becomes R_structure) in the mirror direction (structuralEnvF0), so a
  *    rough structure blurs the environment through the PMREM like any rough surface.
@@ -128,6 +132,9 @@ interface PendingDirection { structureDirection?: StructureDirection; structureC
  */
 export const STRUCTURAL_PHYSICAL_MIN_THREE_REVISION = 186;
 
+/** Whether this three.js has sun lights (r187: `SunLight`, shaded by RE_Direct like the others). */
+const THREE_HAS_SUN_LIGHTS = THREE.ShaderChunk.lights_fragment_begin.includes('getSunLightInfo(');
+
 let fragmentPars: string | null = null, vertexPars: string | null = null, vertexBlock: string | null = null;
 const patchedChunks: Record<string, string> = {};
 
@@ -147,18 +154,19 @@ function patched(name: 'lights_physical_pars_fragment' | 'lights_fragment_begin'
     s = insertAfter(s, 'vec3 F = F_Schlick( f0, f90, dotVH );', `
 	#if defined( STRUCTURAL_COLOR ) && defined( PHYSICAL_GRATING )
 		F = physicalGratingFresnel( lightDir, F ); // physical-grating.ts: the zero order's colour
+	#elif defined( STRUCTURAL_COLOR ) && ! defined( STRUCTURE_OWN_LOBE ) && defined( SC_LIGHT_TABLE )
+		F = structuralLightFresnel( F, scLight.a ); // this light's, from structuralLightTable
 	#elif defined( STRUCTURAL_COLOR ) && ! defined( STRUCTURE_OWN_LOBE )
-		F = structuralLightFresnel( lightDir, viewDir, F );
+		F = structuralLightFresnel( F, structuralLightReflectance( lightDir, viewDir ) );
 	#endif
 `, 'vec3 BRDF_GGX(');
     s = insertAfter(s, 'vec3 specularBRDF = BRDF_GGX( directLight.direction, geometryViewDir, geometryNormal, material );', `
 	#if defined( STRUCTURAL_COLOR ) && defined( STRUCTURE_OWN_LOBE )
-		specularBRDF = mix( specularBRDF, structuralLightBrdf( directLight.direction, geometryViewDir ), scStrength );
+		specularBRDF = mix( specularBRDF, scLight.a, scStrength ); // this light's structuralLightBrdf, from structuralLightTable
 	#endif
 	#if defined( STRUCTURAL_COLOR ) && defined( PHYSICAL_GRATING )
 		// physical-grating.ts: each diffraction order's lobe, α = three.js's roughness², and the pits' haze
-		specularBRDF += scStrength * scTintDirect * ( physicalGratingOrders( directLight.direction, geometryViewDir, scN, normalize( mix( scT, scB, uGratingAxis ) ), pow2( material.roughness ) )
-			+ physicalGratingHaze( directLight.direction, geometryViewDir, pow2( material.roughness ) ) );
+		specularBRDF += scLight.b; // this light's strength × tint × (orders + haze), from structuralLightTable
 	#endif
 `);
     // physical-grating.ts: the environment through a physically based grating's orders
@@ -183,8 +191,17 @@ function patched(name: 'lights_physical_pars_fragment' | 'lights_fragment_begin'
 #ifdef PHYSICAL_GRATING
 	scV = geometryViewDir; // physical-grating-env-f0.glsl's mirror direction
 #endif
+#ifdef SC_LIGHT_TABLE
+	structuralLightTable( geometryPosition, geometryViewDir, pow2( material.roughness ) ); // every light's structure terms, before three.js's loops
+#endif
 #endif
 `);
+    // each light three.js shades with RE_Direct takes its term from structuralLightTable
+    const lights = [['getPointLightInfo( pointLight, geometryPosition, directLight );', 'scPointLight'], ['getSpotLightInfo( spotLight, geometryPosition, directLight );', 'scSpotLight'], ['getDirectionalLightInfo( directionalLight, directLight );', 'scDirLight']];
+    if (THREE_HAS_SUN_LIGHTS) lights.push(['getSunLightInfo( sunLight, directLight );', 'scSunLight']);
+    for (const [anchor, table] of lights) s = insertAfter(s, anchor, `\n\t\t#ifdef SC_LIGHT_TABLE\n\t\tscLight = ${table}[ i ];\n\t\t#endif`);
+    const shaded = s.split('RE_Direct( directLight,').length - 1;
+    if (shaded !== lights.length) throw new Error(`StructuralPhysicalMaterial: three.js's lights_fragment_begin shades ${shaded} kinds of light with RE_Direct, this material knows ${lights.length} (three.js version not supported)`);
   }
   patchedChunks[name] = s;
   return s;
@@ -209,7 +226,7 @@ function memoised(source: string, patch: (s: string) => string): string {
 
 function glsl(): { fragmentPars: string; vertexPars: string; vertexBlock: string } {
   // + a physically based grating's functions (physical-grating.ts; empty without PHYSICAL_GRATING)
-  fragmentPars ??= `${assembleShader('structural-physical-pars.glsl')}\n${assembleShader('physical-grating-pars.glsl')}`;
+  fragmentPars ??= `${assembleShader('structural-physical-pars.glsl')}\n${assembleShader('physical-grating-pars.glsl')}\n${assembleShader('structural-light-table.glsl')}`;
   vertexPars ??= assembleShader('structural-pbr-vertex-pars.glsl');
   vertexBlock ??= assembleShader('structural-pbr-vertex.glsl');
   return { fragmentPars, vertexPars, vertexBlock };
@@ -367,6 +384,7 @@ export class StructuralPhysicalMaterial extends THREE.MeshPhysicalMaterial {
     const out: Record<string, string | number> = { ...s.defines };
     const isotropic = 'ISOTROPIC_STRUCTURE' in out;
     out.STRUCTURAL_COLOR = '';
+    if (THREE_HAS_SUN_LIGHTS) out.SC_SUN_LIGHTS = '';
     if (this._perLight ?? !isotropic) {
       out.STRUCTURE_PER_LIGHT = '';
       // each light's lookup from the 3D footprint levels (one trilinear fetch). With the lights

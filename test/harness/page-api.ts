@@ -11,6 +11,7 @@ export * from './leak-harness.js';
 export * from './material-fuzz.js';
 export * from './gltf-fixtures.js';
 export * from './pbr-harness.js';
+export * from './pbr-lights.js';
 export * from './opal-harness.js';
 export * from './living-stats.js';
 export * from './three-api-harness.js';

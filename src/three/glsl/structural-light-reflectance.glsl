@@ -1,13 +1,13 @@
-// structuralLightFresnel — the F of three.js's BRDF_GGX for a light from L seen from V, given
-// three.js's own Schlick F. Physical amplitudes (PHYSICAL_AMPLITUDES): F + strength · (R − R_bare)
-// · tint, the structure's change over the bare base (the same texture at Δ = 0), so zero
-// thickness gives three.js's F exactly; the paper's equal waves: mix(F, R · tint, strength).
+// structuralLightReflectance — the structure's share of the F of three.js's BRDF_GGX for a light
+// from L seen from V (structuralLightFresnel joins it to three.js's own Schlick F). Physical
+// amplitudes (PHYSICAL_AMPLITUDES): strength · (R − R_bare) · tint, the structure's change over
+// the bare base (the same texture at Δ = 0); the paper's equal waves: R · tint.
 // STRUCTURE_PER_LIGHT (gratings; films with the exact per-light OPD): R at this light's Δ and
 // facet angle L·H. Otherwise the mirror direction's R (and R_bare) at N·V, computed once per
 // pixel and shared by every light (an approximation inside a narrow highlight, where L is near
 // the mirror direction): no texture fetch per light. REFLECTANCE_CHANGE: the lookup is already
 // R − R_bare (core reflectance-change.ts), one fetch per light where R and R_bare took two.
-vec3 structuralLightFresnel( vec3 L, vec3 V, vec3 F ) {
+vec3 structuralLightReflectance( vec3 L, vec3 V ) {
 #ifdef STRUCTURE_PER_LIGHT
 	float cosI = clamp( dot( L, normalize( L + V ) ), 0.0, 1.0 );
 	vec4 opd = lightOpd( L, scN, scT, scB, scE0, scE1, scG );
@@ -25,8 +25,18 @@ vec3 structuralLightFresnel( vec3 L, vec3 V, vec3 F ) {
 	vec3 bare = scBareF;
 #endif
 #ifdef PHYSICAL_AMPLITUDES
-	return max( F + scStrength * ( R - bare ) * scTintDirect, 0.0 );
+	return scStrength * ( R - bare ) * scTintDirect;
 #else
-	return mix( F, R * scTintDirect, scStrength );
+	return R * scTintDirect;
+#endif
+}
+// structuralLightFresnel — the F of three.js's BRDF_GGX from three.js's own Schlick F and the
+// light's structuralLightReflectance r: max(F + r, 0) with physical amplitudes, so zero
+// thickness gives three.js's F exactly; mix(F, r, strength) with the paper's equal waves.
+vec3 structuralLightFresnel( vec3 F, vec3 r ) {
+#ifdef PHYSICAL_AMPLITUDES
+	return max( F + r, 0.0 );
+#else
+	return mix( F, r, scStrength );
 #endif
 }
