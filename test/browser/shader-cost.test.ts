@@ -88,7 +88,7 @@ test('GPU compilers: every row compiled; iridescence about twice plain physical;
   assert.equal(row('three-physical').maliG52_cycles_ratio_to_three_physical, 1);
   for (const [k, v] of [['Adreno', row('three-iridescence').adreno630_instructions_ratio_to_three_physical!], ['Mali', row('three-iridescence').maliG52_cycles_ratio_to_three_physical!]] as const)
     assert.ok(v >= 1.5 && v <= 2.5, `iridescence ${v}× plain physical on the ${k} (measured 1.95)`);
-  // Adreno: the per-light physical-shading film, measured 704 against iridescence's 1018 (0.69)
+  // Adreno: the per-light physical-shading film, measured 712 against iridescence's 1018 (0.70)
   const film = a('physical shading: film physical').instructions / a('three-iridescence').instructions;
   assert.ok(film <= 0.85, `physical-shading film ${film.toFixed(2)}× iridescence on the Adreno`);
   // Mali: the default physical film (one lookup per pixel), measured 25.8 cycles against 40.4 (0.64), nothing spilled
