@@ -9,10 +9,7 @@
 // physical-shading CD where it spilled 31: docs/shader-cost.md).
 #if defined( STRUCTURE_PER_LIGHT ) || defined( STRUCTURE_OWN_LOBE ) || defined( PHYSICAL_GRATING )
 #define SC_LIGHT_TABLE
-// a: the own lobe's colour (structuralLightBrdf) or the F's share (structuralLightReflectance);
-// b: a physically based grating's orders and haze, strength × tint × (orders + haze), per steradian
-// (its zero order's colour, physicalGratingFresnel, stays in three.js's loop: one fetch)
-struct ScLightTerms { vec3 a; vec3 b; };
+#include "structural-light-terms.glsl"
 ScLightTerms scLight; // the light RE_Direct is shading (set by the patched light loops)
 #if NUM_POINT_LIGHTS > 0
 ScLightTerms scPointLight[ NUM_POINT_LIGHTS ];
@@ -28,21 +25,6 @@ ScLightTerms scSunLight[ NUM_SUN_LIGHTS ];
 #if NUM_DIR_LIGHTS > 0
 ScLightTerms scDirLight[ NUM_DIR_LIGHTS ];
 #endif
-// alpha = three.js's roughness² (the physically based grating's lobes)
-ScLightTerms structuralLightTerms( vec3 L, vec3 V, float alpha ) {
-	ScLightTerms t;
-#if defined( PHYSICAL_GRATING )
-	t.a = vec3( 0.0 );
-	t.b = scStrength * scTintDirect * ( physicalGratingOrders( L, V, scN, normalize( mix( scT, scB, uGratingAxis ) ), alpha ) + physicalGratingHaze( L, V, alpha ) );
-#elif defined( STRUCTURE_OWN_LOBE )
-	t.a = structuralLightBrdf( L, V );
-	t.b = vec3( 0.0 );
-#else
-	t.a = structuralLightReflectance( L, V );
-	t.b = vec3( 0.0 );
-#endif
-	return t;
-}
 // p = three.js's geometryPosition (view space), V = its geometryViewDir, alpha = its roughness²
 void structuralLightTable( vec3 p, vec3 V, float alpha ) {
 	IncidentLight light;

@@ -23,5 +23,6 @@
 #include "structural-pbr-state.glsl"
 #include "structural-setup.glsl"
 #include "structural-light-reflectance.glsl"
+#include "structural-light-fresnel.glsl"
 #include "structural-light-brdf.glsl"
 #include "structural-env-f0.glsl"
