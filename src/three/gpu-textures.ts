@@ -34,3 +34,35 @@ export function max3DTextureSize(renderer: THREE.WebGLRenderer): number {
   return n;
 }
 const max3DSizeByContext = new WeakMap<WebGL2RenderingContext, number>();
+
+/**
+ * True when a renderer filters 32-bit float textures linearly: WebGL2 with the
+ * OES_texture_float_linear extension (three.js enables it when the context has it). Without
+ * it a float texture with a linear filter is incomplete and reads as black, so the materials
+ * filter their float tables by hand (the MANUAL_FILTER define, glsl/table-sample.glsl) and
+ * bind three.js's half-float PMREM instead of a float32 copy (mirror-environment.ts).
+ * SwiftShader and desktop GPUs have the extension; some mobile GPUs do not.
+ */
+export function filtersFloatTextures(renderer: THREE.WebGLRenderer): boolean {
+  return renderer.extensions?.has?.('OES_texture_float_linear') === true;
+}
+
+/**
+ * For a renderer that does not filter float textures (filtersFloatTextures false): sets every
+ * 32-bit float data texture among `uniforms`' values (the structure's tables, a float global
+ * texture) to nearest filtering and marks it for upload. An unfilterable float texture with a
+ * linear filter is incomplete, and an incomplete texture reads as black even through texelFetch;
+ * with MANUAL_FILTER the shader does the linear filter itself. Textures already nearest and
+ * render targets' textures are left alone. Cheap enough to run before every draw: a new table
+ * (a slider's rebuild) is caught on its first draw.
+ */
+export function makeFloatTablesComplete(uniforms: Record<string, { value: unknown }>): void {
+  for (const k in uniforms) {
+    const t = uniforms[k].value as THREE.Texture | null;
+    if (!t || (t as { isTexture?: boolean }).isTexture !== true || t.type !== THREE.FloatType || t.isRenderTargetTexture) continue;
+    if (t.magFilter === THREE.NearestFilter && t.minFilter === THREE.NearestFilter) continue;
+    t.magFilter = THREE.NearestFilter;
+    t.minFilter = THREE.NearestFilter;
+    t.needsUpdate = true;
+  }
+}

@@ -20,10 +20,13 @@
  * One copy per source texture, renderer and kind, made on first use. It is freed when the texture is
  * disposed, or, when its render target is (PMREM's fromScene result; a cube target's texture is
  * not told), at the next call for that renderer. A lost WebGL context drops every copy (its GPU
- * objects are gone); the next call after the restore copies the restored source again. Memory: 6 faces × size² × 16 bytes (6.3 MB for three's default 256² faces). Other
+ * objects are gone); the next call after the restore copies the restored source again. A
+ * renderer without float filtering or float render targets (filtersFloatTextures,
+ * EXT_color_buffer_float) gets the source itself. Memory: 6 faces × size² × 16 bytes (6.3 MB for three's default 256² faces). Other
  * textures (loaded cube maps, float cubes, textures not yet uploaded) are used as they are.
  */
 import * as THREE from 'three';
+import { filtersFloatTextures } from './gpu-textures.js';
 
 type Copies = Map<THREE.Texture, THREE.WebGLCubeRenderTarget>;
 /** Per renderer: the level-0 copies and the full-chain copies. */
@@ -71,6 +74,9 @@ function floatCopy(renderer: THREE.WebGLRenderer, source: THREE.Texture, chain: 
     }
   }
   if (!isMipmappedHalfFloatCube(source)) return source;
+  // a float32 copy needs float render targets and, to be read, float filtering: without
+  // either, the half-float source is what the renderer filters
+  if (!filtersFloatTextures(renderer) || renderer.extensions?.has?.('EXT_color_buffer_float') !== true) return source;
   if (!perRenderer) {
     const both = { level0: new Map(), chain: new Map() } as { level0: Copies; chain: Copies };
     perRenderer = both;

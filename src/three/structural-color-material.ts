@@ -53,7 +53,7 @@ import { ReadThroughUniform } from './read-through-uniform.js';
 import type { MicroOpdTablesInput } from './texture-input.js';
 import { cubeFromCubeUV, isCubeUVEnvironment } from './cube-uv-environment.js';
 import { mirrorEnvironment } from './mirror-environment.js';
-import { max3DTextureSize } from './gpu-textures.js';
+import { filtersFloatTextures, makeFloatTablesComplete, max3DTextureSize } from './gpu-textures.js';
 import {
   Structure, STRUCTURE_AXES, STRUCTURE_UNIFORM_NAMES,
   type IntensitySpec, type ReflectanceSource, type StructureAxis, type StructureComponent, type StructureDirection, type StructureOptions,
@@ -166,6 +166,8 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
    * the first draw reads the renderer's own.
    */
   private _max3DSize = 2048;
+  /** The last renderer does not filter float textures (filtersFloatTextures): the MANUAL_FILTER define. */
+  private _manualFilter = false;
 
   constructor(options: StructuralColorMaterialOptions = {}) {
     super();
@@ -280,6 +282,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
       MIRROR_LIGHTS: this._mirrorLights,
       UNCLIPPED_OUTPUT: this._unclipped,
       PREFILTERED_3D: s.footprintLevelsFit3D(this._max3DSize),
+      MANUAL_FILTER: this._manualFilter,
       STRUCTURE_DIR_CIRCULAR: s.structureDirection === 'circular',
       // 'uv' needs the pixel's uv derivatives: a per-vertex material draws it as 'tangent'
       STRUCTURE_DIR_UV: s.structureDirection === 'uv' && this._shading === 'per-pixel',
@@ -301,7 +304,11 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
    */
   override onBeforeRender(renderer: THREE.WebGLRenderer, scene?: THREE.Scene): void {
     this._structure.update();
-    if (typeof renderer?.getContext === 'function') this._max3DSize = max3DTextureSize(renderer);
+    if (typeof renderer?.getContext === 'function') {
+      this._max3DSize = max3DTextureSize(renderer);
+      this._manualFilter = !filtersFloatTextures(renderer);
+    }
+    if (this._manualFilter) makeFloatTablesComplete(this._structure.uniforms);
     const env = this._envMap ?? (this._structure.transmissionPass ? null : scene?.environment ?? null);
     const bound = env && typeof renderer?.getContext === 'function' ? environmentCube(renderer, env) : null;
     this.uniforms.uEnvMap.value = bound;

@@ -59,7 +59,7 @@ import type { StructuralColorMaterial } from './structural-color-material.js';
 import { structureOf } from './structure-build.js';
 import { ReadThroughUniform } from './read-through-uniform.js';
 import { changeUniformName, readsReflectanceChange, Structure, STRUCTURE_DIRECTIONS, STRUCTURE_UNIFORM_NAMES, type StructureDirection } from './structure.js';
-import { max3DTextureSize } from './gpu-textures.js';
+import { filtersFloatTextures, makeFloatTablesComplete, max3DTextureSize } from './gpu-textures.js';
 import { floatEnvironment, madeFloatEnvironment } from './mirror-environment.js';
 import { MIRRORED_STRUCTURE_PROPERTIES, mirrorStructureProperties } from './structure-properties.js';
 
@@ -247,6 +247,8 @@ export class StructuralPhysicalMaterial extends THREE.MeshPhysicalMaterial {
   private _addedDefines: string[] = [];
   /** The renderer's largest 3D texture, read before each draw (see Structure.footprintLevelsFit3D). */
   private _max3DSize = 2048;
+  /** The last renderer does not filter float textures (filtersFloatTextures): the MANUAL_FILTER define. */
+  private _manualFilter = false;
   /** This material's own uniforms (the structure's are read through at compile time, see onBeforeCompile). */
   readonly structuralUniforms = {
     uStructureStrength: { value: 1 },
@@ -402,6 +404,7 @@ export class StructuralPhysicalMaterial extends THREE.MeshPhysicalMaterial {
     if (direction === 'uv' && this.structuralUniforms.uStructureDirectionMap.value) out.USE_STRUCTURE_DIRECTION_MAP = '';
     // a film or multilayer: its lookups read R − R_bare from one table, no bare base fetch
     if (readsReflectanceChange(s, 'STRUCTURE_OWN_LOBE' in out)) out.REFLECTANCE_CHANGE = '';
+    if (this._manualFilter) out.MANUAL_FILTER = '';
     return out;
   }
 
@@ -428,8 +431,10 @@ export class StructuralPhysicalMaterial extends THREE.MeshPhysicalMaterial {
     s.update();
     if (typeof renderer?.getContext === 'function') {
       this._max3DSize = max3DTextureSize(renderer);
+      this._manualFilter = !filtersFloatTextures(renderer);
       this._renderer = renderer;
     }
+    if (this._manualFilter) makeFloatTablesComplete(s.uniforms);
     this.syncDefines();
     // a physically based grating reads the environment 18 times a pixel: from a float32 copy
     // (made here, outside three.js's uniform upload; the environment three.js resolved for the

@@ -17,3 +17,4 @@ export * from './living-stats.js';
 export * from './three-api-harness.js';
 export * from './bench-pbr.js';
 export * from './bubble-banding.js';
+export * from './float-filter-fallback.js';

@@ -18,20 +18,20 @@ import { CLIENT_BASELINE_ROW, CLIENT_BENCH_ROWS, paperFilm, physicalFilm, sceneM
 type Patch = readonly [line: string, replacement: string];
 
 const ENV_FETCH: Patch = ['return textureLod( uEnvMap, w, 0.0 ).rgb;', 'return abs( w );'];
-const R_FETCH: Patch = ['return texture( uReflectance, vec2( x, y ) ).rgb;', 'return vec3( x, y, 0.5 );'];
-const PREFILTERED_3D_FETCH = 'return texture( uReflectancePrefiltered3D, vec3( x, ( r + 0.5 ) / uReflectanceMeta.z, ( level + 0.5 ) / levels ) ).rgb;';
+const R_FETCH: Patch = ['return SC_TABLE_SAMPLE( uReflectance, vec2( x, y ) ).rgb;', 'return vec3( x, y, 0.5 );'];
+const PREFILTERED_3D_FETCH = 'return SC_TABLE_SAMPLE_3D( uReflectancePrefiltered3D, vec3( x, ( r + 0.5 ) / uReflectanceMeta.z, ( level + 0.5 ) / levels ) ).rgb;';
 /** The footprint level atlas's first fetch (reflectance-lookup.glsl, FOOTPRINT_LEVEL_ATLAS). */
-const ATLAS_FETCH_0 = 'vec3 c0 = texture( uReflectancePrefiltered, vec2( ( a0.x + u * ( a0.y - 1.0 ) + 0.5 ) / n, ( a0.z * uReflectanceMeta.z + r + 0.5 ) / atlasY ) ).rgb;';
+const ATLAS_FETCH_0 = 'vec3 c0 = SC_TABLE_SAMPLE( uReflectancePrefiltered, vec2( ( a0.x + u * ( a0.y - 1.0 ) + 0.5 ) / n, ( a0.z * uReflectanceMeta.z + r + 0.5 ) / atlasY ) ).rgb;';
 const PREFILTERED_FETCHES: Patch[] = [
   [PREFILTERED_3D_FETCH, 'return vec3( x, level, r );'],
-  ['return texture( uReflectancePrefiltered, vec2( x, ( ( v - 1.0 ) * levels + level + 0.5 ) / texelsY ) ).rgb;', 'return vec3( x, level, 0.5 );'],
-  ['vec3 c0 = texture( uReflectancePrefiltered, vec2( x, ( l0 * uReflectanceMeta.z + r + 0.5 ) / texelsY ) ).rgb;', 'vec3 c0 = vec3( x, level, l0 );'],
-  ['vec3 c1 = texture( uReflectancePrefiltered, vec2( x, ( ( l0 + 1.0 ) * uReflectanceMeta.z + r + 0.5 ) / texelsY ) ).rgb;', 'vec3 c1 = vec3( level, x, l0 );'],
+  ['return SC_TABLE_SAMPLE( uReflectancePrefiltered, vec2( x, ( ( v - 1.0 ) * levels + level + 0.5 ) / texelsY ) ).rgb;', 'return vec3( x, level, 0.5 );'],
+  ['vec3 c0 = SC_TABLE_SAMPLE( uReflectancePrefiltered, vec2( x, ( l0 * uReflectanceMeta.z + r + 0.5 ) / texelsY ) ).rgb;', 'vec3 c0 = vec3( x, level, l0 );'],
+  ['vec3 c1 = SC_TABLE_SAMPLE( uReflectancePrefiltered, vec2( x, ( ( l0 + 1.0 ) * uReflectanceMeta.z + r + 0.5 ) / texelsY ) ).rgb;', 'vec3 c1 = vec3( level, x, l0 );'],
   [ATLAS_FETCH_0, 'vec3 c0 = vec3( x, level, l0 ) + a0;'],
-  ['vec3 c1 = texture( uReflectancePrefiltered, vec2( ( a1.x + u * ( a1.y - 1.0 ) + 0.5 ) / n, ( a1.z * uReflectanceMeta.z + r + 0.5 ) / atlasY ) ).rgb;', 'vec3 c1 = vec3( level, x, l0 ) + a1;'],
+  ['vec3 c1 = SC_TABLE_SAMPLE( uReflectancePrefiltered, vec2( ( a1.x + u * ( a1.y - 1.0 ) + 0.5 ) / n, ( a1.z * uReflectanceMeta.z + r + 0.5 ) / atlasY ) ).rgb;', 'vec3 c1 = vec3( level, x, l0 ) + a1;'],
 ];
-const SINC_FETCH: Patch = ['return texture( uIntensity, vec2( ( a / uIntensityMeta.x * ( n - 1.0 ) + 0.5 ) / n, 0.5 ) ).r;', 'return a;'];
-const GLOBAL_FETCH: Patch = ['return textureLod( uGlobalMap, uv, 0.0 ).r;', 'return 0.5 + 0.25 * uv.x;'];
+const SINC_FETCH: Patch = ['return SC_TABLE_SAMPLE( uIntensity, vec2( ( a / uIntensityMeta.x * ( n - 1.0 ) + 0.5 ) / n, 0.5 ) ).r;', 'return a;'];
+const GLOBAL_FETCH: Patch = ['return SC_TABLE_SAMPLE_WRAP_S( uGlobalMap, uv ).r;', 'return 0.5 + 0.25 * uv.x;'];
 const PER_LIGHT_LOOKUP: Patch = ['direct += lightColor( opd, L, E, fp ) * ', 'direct += mirrorColor * '];
 /** The same inside three.js's physical shading: a grating's own lobe takes the mirror direction's value. */
 const PER_LIGHT_LOBE: Patch = ['return max( structureColor( opd, cosI, scFootprint ), 0.0 ) * ( uWhiteInv * scTintDirect );', 'return scMirrorF * scTintDirect;'];

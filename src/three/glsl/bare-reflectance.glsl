@@ -7,6 +7,7 @@
 // levels (the table itself, stacked level-major; in 2D the first of uPrefilterMeta.w row blocks,
 // one per level or the atlas's shelves), the texture the lookups read, so the table needs no GPU
 // copy of its own. Spectral path: structureColor itself.
+#include "table-sample.glsl"
 #include "structure-color.glsl"
 vec3 bareReflectance( float cosI ) {
 #if defined( SPECTRAL_REFERENCE ) || ! defined( PHYSICAL_AMPLITUDES )
@@ -14,11 +15,11 @@ vec3 bareReflectance( float cosI ) {
 #else
 	float y = ( clamp( cosI, 0.0, 1.0 ) * ( uReflectanceMeta.z - 1.0 ) + 0.5 ) / uReflectanceMeta.z;
 #if defined( FILTER_OPD ) && defined( PREFILTERED_3D )
-	vec3 c = texture( uReflectancePrefiltered3D, vec3( 0.5 / uReflectanceMeta.y, y, 0.5 / uPrefilterMeta.x ) ).rgb;
+	vec3 c = SC_TABLE_SAMPLE_3D( uReflectancePrefiltered3D, vec3( 0.5 / uReflectanceMeta.y, y, 0.5 / uPrefilterMeta.x ) ).rgb;
 #elif defined( FILTER_OPD )
-	vec3 c = texture( uReflectancePrefiltered, vec2( 0.5 / uReflectanceMeta.y, y / uPrefilterMeta.w ) ).rgb;
+	vec3 c = SC_TABLE_SAMPLE( uReflectancePrefiltered, vec2( 0.5 / uReflectanceMeta.y, y / uPrefilterMeta.w ) ).rgb;
 #else
-	vec3 c = texture( uReflectance, vec2( 0.5 / uReflectanceMeta.y, y ) ).rgb;
+	vec3 c = SC_TABLE_SAMPLE( uReflectance, vec2( 0.5 / uReflectanceMeta.y, y ) ).rgb;
 #endif
 #if NUM_COMPONENTS > 1
 	c *= c;

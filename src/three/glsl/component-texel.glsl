@@ -8,10 +8,11 @@
 // constant (formulaParams = (in, out)). A computed texel skips the table's encoding, whose
 // round trip through inMeta / outMeta is arithmetic a GPU compiler does not fold away.
 // formula is a compile-time constant (OPD_FORMULA0 / OPD_FORMULA1), so one case is compiled.
+#include "table-sample.glsl"
 #include "thin-film-opd-texel.glsl"
 vec4 componentTexel( sampler2D table, vec4 inMeta, vec2 x, const int formula, vec2 formulaParams ) {
 	if ( formula == 1 ) return thinFilmOpdTexel( x.x, formulaParams );
 	if ( formula == 2 ) return vec4( x.y, 1.0, x.y, 1.0 );
 	if ( formula == 3 ) return vec4( formulaParams.x, 1.0, formulaParams.y, 1.0 );
-	return texture( table, ( vec2( x.x, clamp( x.y * 0.5 + 0.5, 0.0, 1.0 ) ) * ( inMeta.zw - 1.0 ) + 0.5 ) / inMeta.zw );
+	return SC_TABLE_SAMPLE( table, ( vec2( x.x, clamp( x.y * 0.5 + 0.5, 0.0, 1.0 ) ) * ( inMeta.zw - 1.0 ) + 0.5 ) / inMeta.zw );
 }

@@ -4,6 +4,7 @@
 // the tile's end rows, so the filter never reads the next tile), linear between two sinθi tiles
 // (two fetches). λ* outside the table: dark (an approximation for very wide lobes); widths below
 // the table read its narrowest (a line's colour), above it T falls as 1/w (approximation).
+#include "table-sample.glsl"
 vec3 gratingOrderColor( int m, float lambdaStar, float widthNm, float sinThetaI ) {
 	if ( lambdaStar < uGratingOrdersMeta.x || lambdaStar > uGratingOrdersMeta.y ) return vec3( 0.0 );
 	// texel coordinates as one multiply-add each: the factors depend on uniforms only (once per pixel)
@@ -15,7 +16,7 @@ vec3 gratingOrderColor( int m, float lambdaStar, float widthNm, float sinThetaI 
 	float s0 = min( floor( fs ), 15.0 );
 	// row (tile0 + fw + 0.5) / 663 of 3 orders × 17 × 13, tile0 = ((m − 1) 17 + s0) 13; the next tile 13 rows on
 	float y0 = ( s0 * 13.0 + fw ) / 663.0 + ( float( ( m - 1 ) * 17 * 13 ) + 0.5 ) / 663.0;
-	vec3 a = texture( uGratingOrders, vec2( u, y0 ) ).rgb;
-	vec3 b = texture( uGratingOrders, vec2( u, y0 + 13.0 / 663.0 ) ).rgb;
+	vec3 a = SC_TABLE_SAMPLE( uGratingOrders, vec2( u, y0 ) ).rgb;
+	vec3 b = SC_TABLE_SAMPLE( uGratingOrders, vec2( u, y0 + 13.0 / 663.0 ) ).rgb;
 	return mix( a, b, fs - s0 ) * tail;
 }

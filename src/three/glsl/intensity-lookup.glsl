@@ -5,6 +5,7 @@
 // the quotient sin x / x would lose digits: below it sinc² is within x²/3 ≤ 3.4·10⁻⁷ of 1, so
 // the held value is that close to exact (an approximation, labelled; the core's
 // singleSlitIntensity takes 1 − x²/6 there).
+#include "table-sample.glsl"
 #ifdef USE_INTENSITY
 float intensityLookup( float u ) {
 	float a = abs( u );
@@ -15,7 +16,7 @@ float intensityLookup( float u ) {
 	return sincX * sincX;
 #else
 	float n = uIntensityMeta.y;
-	return texture( uIntensity, vec2( ( a / uIntensityMeta.x * ( n - 1.0 ) + 0.5 ) / n, 0.5 ) ).r;
+	return SC_TABLE_SAMPLE( uIntensity, vec2( ( a / uIntensityMeta.x * ( n - 1.0 ) + 0.5 ) / n, 0.5 ) ).r;
 #endif
 }
 #endif

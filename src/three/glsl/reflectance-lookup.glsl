@@ -16,6 +16,7 @@
 // fetches read the packed atlas (core footprint-level-atlas.ts), where a wide level has fewer Δ
 // samples over the same range: each level's Δ coordinate is its own (footprintLevelAtlasPlacement).
 // Approximation (labelled): between levels the linear blend of the neighbouring widths' means.
+#include "table-sample.glsl"
 #ifndef SPECTRAL_REFERENCE
 #include "footprint-level.glsl"
 #include "footprint-level-atlas.glsl"
@@ -30,23 +31,23 @@ vec3 reflectanceLookup( float opdNm, float v, float firstFootprintNm, float foot
 	float texelsY = uReflectanceMeta.z * levels;
 #if defined( PHYSICAL_AMPLITUDES ) && defined( PREFILTERED_3D )
 	float r = clamp( v, 0.0, 1.0 ) * ( uReflectanceMeta.z - 1.0 );
-	return texture( uReflectancePrefiltered3D, vec3( x, ( r + 0.5 ) / uReflectanceMeta.z, ( level + 0.5 ) / levels ) ).rgb;
+	return SC_TABLE_SAMPLE_3D( uReflectancePrefiltered3D, vec3( x, ( r + 0.5 ) / uReflectanceMeta.z, ( level + 0.5 ) / levels ) ).rgb;
 #elif defined( PHYSICAL_AMPLITUDES ) && defined( FOOTPRINT_LEVEL_ATLAS )
 	float r = clamp( v, 0.0, 1.0 ) * ( uReflectanceMeta.z - 1.0 );
 	float l0 = min( floor( level ), levels - 2.0 );
 	float atlasY = uReflectanceMeta.z * uPrefilterMeta.w;
 	vec3 a0 = footprintLevelAtlasPlacement( l0, n ), a1 = footprintLevelAtlasPlacement( l0 + 1.0, n );
-	vec3 c0 = texture( uReflectancePrefiltered, vec2( ( a0.x + u * ( a0.y - 1.0 ) + 0.5 ) / n, ( a0.z * uReflectanceMeta.z + r + 0.5 ) / atlasY ) ).rgb;
-	vec3 c1 = texture( uReflectancePrefiltered, vec2( ( a1.x + u * ( a1.y - 1.0 ) + 0.5 ) / n, ( a1.z * uReflectanceMeta.z + r + 0.5 ) / atlasY ) ).rgb;
+	vec3 c0 = SC_TABLE_SAMPLE( uReflectancePrefiltered, vec2( ( a0.x + u * ( a0.y - 1.0 ) + 0.5 ) / n, ( a0.z * uReflectanceMeta.z + r + 0.5 ) / atlasY ) ).rgb;
+	vec3 c1 = SC_TABLE_SAMPLE( uReflectancePrefiltered, vec2( ( a1.x + u * ( a1.y - 1.0 ) + 0.5 ) / n, ( a1.z * uReflectanceMeta.z + r + 0.5 ) / atlasY ) ).rgb;
 	return mix( c0, c1, level - l0 );
 #elif defined( PHYSICAL_AMPLITUDES )
 	float r = clamp( v, 0.0, 1.0 ) * ( uReflectanceMeta.z - 1.0 );
 	float l0 = min( floor( level ), levels - 2.0 );
-	vec3 c0 = texture( uReflectancePrefiltered, vec2( x, ( l0 * uReflectanceMeta.z + r + 0.5 ) / texelsY ) ).rgb;
-	vec3 c1 = texture( uReflectancePrefiltered, vec2( x, ( ( l0 + 1.0 ) * uReflectanceMeta.z + r + 0.5 ) / texelsY ) ).rgb;
+	vec3 c0 = SC_TABLE_SAMPLE( uReflectancePrefiltered, vec2( x, ( l0 * uReflectanceMeta.z + r + 0.5 ) / texelsY ) ).rgb;
+	vec3 c1 = SC_TABLE_SAMPLE( uReflectancePrefiltered, vec2( x, ( ( l0 + 1.0 ) * uReflectanceMeta.z + r + 0.5 ) / texelsY ) ).rgb;
 	return mix( c0, c1, level - l0 );
 #else
-	return texture( uReflectancePrefiltered, vec2( x, ( ( v - 1.0 ) * levels + level + 0.5 ) / texelsY ) ).rgb;
+	return SC_TABLE_SAMPLE( uReflectancePrefiltered, vec2( x, ( ( v - 1.0 ) * levels + level + 0.5 ) / texelsY ) ).rgb;
 #endif
 #else
 #ifdef PHYSICAL_AMPLITUDES
@@ -54,7 +55,7 @@ vec3 reflectanceLookup( float opdNm, float v, float firstFootprintNm, float foot
 #else
 	float y = ( v - 0.5 ) / uReflectanceMeta.z;
 #endif
-	return texture( uReflectance, vec2( x, y ) ).rgb;
+	return SC_TABLE_SAMPLE( uReflectance, vec2( x, y ) ).rgb;
 #endif
 }
 #endif

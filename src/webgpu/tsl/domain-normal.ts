@@ -13,7 +13,7 @@ const { cross, dot, max, normalize, select, sqrt } = tsl;
 export function domainNormal(s: StructureNodes, N: TslNode, tangent: TslNode, uv: TslNode): TslNode {
   const T = surfaceFrame(N, tangent.xyz);
   const B = cross(N, T).mul(select(tangent.w.lessThan(0), -1, 1));
-  const g = s.texel('uGlobalMap', uv, 'repeat').gb;
+  const g = s.texel('uGlobalMap', uv, 'wrap-s').gb;
   const c = sqrt(max(dot(g, g).oneMinus(), 0));
   return normalize(T.mul(g.x).add(B.mul(g.y)).add(N.mul(c)));
 }

@@ -8,7 +8,7 @@
  * Texture reads: with the GPU's bilinear filter where the renderer filters 32-bit float
  * textures (WebGL2 with OES_texture_float_linear; WebGPU with 'float32-filterable'), otherwise
  * four texel loads blended by hand (textureBilinear), with the edge clamped (or wrapped, for
- * a repeating map) on integer texel coordinates. Every read takes level 0 (the tables have no
+ * the global texture, along s) on integer texel coordinates. Every read takes level 0 (the tables have no
  * mipmaps), which WGSL allows outside uniform control flow.
  */
 import { tsl } from './tsl.js';

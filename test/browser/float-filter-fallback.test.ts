@@ -1,0 +1,64 @@
+/**
+ * A WebGL2 renderer without OES_texture_float_linear (some mobile GPUs): a 32-bit float
+ * texture with a linear filter is incomplete there and reads as black, so the materials set
+ * their float tables to nearest and filter them by hand (MANUAL_FILTER, glsl/table-sample.glsl),
+ * and bind three.js's half-float PMREM instead of a float32 copy (mirror-environment.ts). A page
+ * with the extension hidden before its renderer draws the client-bench rows as a page with it.
+ */
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import type { HarnessSession } from '../../src/apps/node/browser.js';
+import { call, session } from './helpers.js';
+
+interface RowPixels { floatLinear: boolean; rows: Array<{ name: string; pixels: number[]; manualFilter: boolean; linearFloatTables: number }>; errors: string[] }
+
+/** Every kind of table read: 2D lookups, the 3D footprint levels, the level atlas, the wrapping global texture, formulas and fetched micro tables, gratings' tables, spectral weights, both materials. */
+const ROWS = [
+  'three-physical',
+  'film paper, per-light OPD',
+  'film physical, per-light OPD',
+  'oil-slick (fresnel)',
+  'jewel-beetle (paper)',
+  'cd',
+  'cd (physical gratings)',
+  'morpho-wing',
+  'spectral-reference',
+  'physical shading: film physical',
+  'physical shading: film physical, mirror value',
+  'physical shading: cd',
+  'physical shading: cd (physical gratings)',
+];
+
+let withExtension: HarnessSession, without: HarnessSession;
+before(async () => { [withExtension, without] = await Promise.all([session(), session()]); });
+after(async () => { await withExtension?.close(); await without?.close(); });
+
+test('without OES_texture_float_linear the structures draw as with it: tables filtered by hand', async (t) => {
+  assert.equal(await call<boolean>(without, 'hideFloatTextureLinear'), true);
+  const a = await call<RowPixels>(withExtension, 'clientRowPixels', ROWS, 64);
+  const b = await call<RowPixels>(without, 'clientRowPixels', ROWS, 64);
+  assert.deepEqual([a.errors, b.errors], [[], []]);
+  assert.equal(a.floatLinear, true);
+  assert.equal(b.floatLinear, false);
+  for (let k = 0; k < ROWS.length; k++) {
+    const ra = a.rows[k], rb = b.rows[k];
+    let maxDiff = 0, differing = 0, sum = 0;
+    for (let i = 0; i < ra.pixels.length; i++) {
+      if (i % 4 === 3) continue;
+      const d = Math.abs(ra.pixels[i] - rb.pixels[i]);
+      if (d) { differing++; maxDiff = Math.max(maxDiff, d); }
+      sum += rb.pixels[i];
+    }
+    const mean = sum / (ra.pixels.length * 0.75);
+    t.diagnostic(`${ROWS[k]}: max |Δ| ${maxDiff}/255 in ${differing} channels; mean ${mean.toFixed(1)}/255; MANUAL_FILTER ${ra.manualFilter} → ${rb.manualFilter}`);
+    if (k === 0) continue; // three.js's own material: the reference that the page is lit alike
+    assert.equal(ra.manualFilter, false, `${ROWS[k]}: no MANUAL_FILTER with the extension`);
+    assert.equal(rb.manualFilter, true, `${ROWS[k]}: MANUAL_FILTER without it`);
+    assert.equal(rb.linearFloatTables, 0, `${ROWS[k]}: every float table nearest`);
+    assert.ok(ra.linearFloatTables > 0, `${ROWS[k]}: with the extension the tables filter linearly`);
+    // measured 0 in every row: SwiftShader's filter and the shader's by hand agree exactly
+    assert.ok(maxDiff <= 2, `${ROWS[k]}: the pictures differ by up to ${maxDiff}/255`);
+    assert.ok(differing <= 0.01 * ra.pixels.length, `${ROWS[k]}: ${differing} channels differ`);
+  }
+  assert.deepEqual([withExtension.pageErrors, without.pageErrors], [[], []]);
+});

@@ -1,0 +1,79 @@
+/**
+ * Page functions of the float-filtering fallback test (window.structuralColor): a WebGL2
+ * renderer without OES_texture_float_linear, where a 32-bit float texture with a linear filter
+ * is incomplete and reads as black. hideFloatTextureLinear hides the extension from every WebGL
+ * context made after it (call it before the page's renderer exists); clientRowPixels renders
+ * client-bench rows (the torus knot, three lights, RoomEnvironment, ACES) at 8 bits, so that
+ * the test compares a page with the extension against one without.
+ */
+import * as THREE from 'three';
+import { renderContext } from '../../src/apps/harness/harness.js';
+import { CLIENT_BENCH_EXTRA_ROWS, CLIENT_BENCH_ROWS, clientBenchScene } from '../../src/apps/harness/client-bench.js';
+import { thicknessMapData } from '../../src/apps/scenes/common.js';
+
+const EXTENSION = 'OES_texture_float_linear';
+
+/** Hides OES_texture_float_linear from getExtension and getSupportedExtensions of every WebGL context; true once hidden. */
+export function hideFloatTextureLinear(): boolean {
+  for (const C of [WebGL2RenderingContext, WebGLRenderingContext]) {
+    const getExtension = C.prototype.getExtension, getSupported = C.prototype.getSupportedExtensions;
+    const proto = C.prototype as unknown as { getExtension(name: string): unknown };
+    const original = getExtension as unknown as (this: WebGLRenderingContext, name: string) => unknown;
+    proto.getExtension = function (this: WebGLRenderingContext, name: string) { return name === EXTENSION ? null : original.call(this, name); };
+    C.prototype.getSupportedExtensions = function (this: WebGLRenderingContext) { return (getSupported.call(this) ?? []).filter((n) => n !== EXTENSION); };
+  }
+  return true;
+}
+
+export interface ClientRowPixels {
+  /** three.js's view of the extension on the page's renderer. */
+  floatLinear: boolean;
+  rows: Array<{
+    name: string;
+    /** RGBA8, bottom row first (readPixels). */
+    pixels: number[];
+    /** The material's MANUAL_FILTER define is on. */
+    manualFilter: boolean;
+    /** Float textures among the structure's uniforms that still filter linearly. */
+    linearFloatTables: number;
+  }>;
+  errors: string[];
+}
+
+/** Renders each named client-bench row (three frames, the last read back) at size². */
+export function clientRowPixels(names: string[], size = 64): ClientRowPixels {
+  const ctx = renderContext(), r = ctx.renderer, gl = r.getContext();
+  const before = ctx.errors.length;
+  const { scene, camera, mesh } = clientBenchScene(ctx);
+  const all = [...CLIENT_BENCH_ROWS, ...CLIENT_BENCH_EXTRA_ROWS];
+  const map = thicknessMapData('drainage');
+  const thicknessTexture = new THREE.DataTexture(new Uint8Array(map.width * map.height * 4).map((_v, i) => Math.round(255 * map.data[i])), map.width, map.height);
+  thicknessTexture.needsUpdate = true;
+  const old = mesh.material;
+  r.setSize(size, size, false);
+  const rows: ClientRowPixels['rows'] = [];
+  try {
+    for (const name of names) {
+      const row = all.find((x) => x.name === name);
+      if (!row) throw new Error(`no client-bench row ${name}`);
+      const made = row.create({ ctx, thicknessMap: map, thicknessTexture });
+      mesh.material = made.material;
+      for (let f = 0; f < 3; f++) r.render(scene, camera);
+      const px = new Uint8Array(size * size * 4);
+      gl.readPixels(0, 0, size, size, gl.RGBA, gl.UNSIGNED_BYTE, px);
+      const m = made.material as THREE.Material & { structure?: { uniforms: Record<string, { value: unknown }> }; uniforms?: Record<string, { value: unknown }> };
+      const uniforms = m.structure?.uniforms ?? m.uniforms ?? {};
+      let linearFloatTables = 0;
+      for (const u of Object.values(uniforms)) {
+        const t = u.value as THREE.Texture | null;
+        if (t && (t as { isTexture?: boolean }).isTexture && t.type === THREE.FloatType && !t.isRenderTargetTexture && (t.magFilter !== THREE.NearestFilter || t.minFilter !== THREE.NearestFilter)) linearFloatTables++;
+      }
+      rows.push({ name, pixels: Array.from(px), manualFilter: 'MANUAL_FILTER' in ((m as { defines?: object }).defines ?? {}), linearFloatTables });
+      if (made.owned) made.material.dispose();
+    }
+  } finally {
+    mesh.material = old;
+    thicknessTexture.dispose();
+  }
+  return { floatLinear: r.extensions.has(EXTENSION), rows, errors: ctx.errors.slice(before) };
+}
