@@ -2,8 +2,10 @@
  * A WebGL2 renderer without OES_texture_float_linear (some mobile GPUs): a 32-bit float
  * texture with a linear filter is incomplete there and reads as black, so the materials set
  * their float tables to nearest and filter them by hand (MANUAL_FILTER, glsl/table-sample.glsl),
- * and bind three.js's half-float PMREM instead of a float32 copy (mirror-environment.ts). A page
- * with the extension hidden before its renderer draws the client-bench rows as a page with it.
+ * and bind three.js's half-float PMREM instead of a float32 copy (mirror-environment.ts); the
+ * node materials on WebGPURenderer's WebGL2 backend filter by hand there too, with the tables
+ * set to nearest (webgpu/tsl/structure-nodes.ts). A page with the extension hidden before its
+ * renderers draws as a page with it.
  */
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -30,11 +32,13 @@ const ROWS = [
 ];
 
 let withExtension: HarnessSession, without: HarnessSession;
-before(async () => { [withExtension, without] = await Promise.all([session(), session()]); });
+before(async () => {
+  [withExtension, without] = await Promise.all([session(), session()]);
+  assert.equal(await call<boolean>(without, 'hideFloatTextureLinear'), true); // before the page's first renderer
+});
 after(async () => { await withExtension?.close(); await without?.close(); });
 
 test('without OES_texture_float_linear the structures draw as with it: tables filtered by hand', async (t) => {
-  assert.equal(await call<boolean>(without, 'hideFloatTextureLinear'), true);
   const a = await call<RowPixels>(withExtension, 'clientRowPixels', ROWS, 64);
   const b = await call<RowPixels>(without, 'clientRowPixels', ROWS, 64);
   assert.deepEqual([a.errors, b.errors], [[], []]);
@@ -59,6 +63,20 @@ test('without OES_texture_float_linear the structures draw as with it: tables fi
     // measured 0 in every row: SwiftShader's filter and the shader's by hand agree exactly
     assert.ok(maxDiff <= 2, `${ROWS[k]}: the pictures differ by up to ${maxDiff}/255`);
     assert.ok(differing <= 0.01 * ra.pixels.length, `${ROWS[k]}: ${differing} channels differ`);
+  }
+  assert.deepEqual([withExtension.pageErrors, without.pageErrors], [[], []]);
+});
+
+test('without OES_texture_float_linear the node materials on the WebGL2 backend draw as with it', async (t) => {
+  for (const c of ['paper-film', 'cd', 'cd-physical']) {
+    const a = await call<{ rgba: number[]; errors: string[] }>(withExtension, 'webgpuRender', c, 'webgpu-webgl', { size: 48 });
+    const b = await call<{ rgba: number[]; errors: string[] }>(without, 'webgpuRender', c, 'webgpu-webgl', { size: 48 });
+    assert.deepEqual([a.errors, b.errors], [[], []]);
+    let maxDiff = 0, sumA = 0, sumB = 0;
+    for (let i = 0; i < a.rgba.length; i++) { maxDiff = Math.max(maxDiff, Math.abs(a.rgba[i] - b.rgba[i])); sumA += Math.abs(a.rgba[i]); sumB += Math.abs(b.rgba[i]); }
+    t.diagnostic(`${c}, WebGPURenderer on WebGL2: max |Δ| ${maxDiff.toExponential(2)}; mean |rgba| ${(sumA / a.rgba.length).toFixed(4)} with the extension, ${(sumB / b.rgba.length).toFixed(4)} without`);
+    // measured 0 (before the tables were set to nearest, the means fell from 0.248, 0.154, 0.355 to 0.150, 0.138, 0.138)
+    assert.ok(maxDiff <= 1e-6, `${c}: the renders differ by up to ${maxDiff}`);
   }
   assert.deepEqual([withExtension.pageErrors, without.pageErrors], [[], []]);
 });

@@ -9,10 +9,13 @@
  * textures (WebGL2 with OES_texture_float_linear; WebGPU with 'float32-filterable'), otherwise
  * four texel loads blended by hand (textureBilinear), with the edge clamped (or wrapped, for
  * the global texture, along s) on integer texel coordinates. Every read takes level 0 (the tables have no
- * mipmaps), which WGSL allows outside uniform control flow.
+ * mipmaps), which WGSL allows outside uniform control flow. A float table read by hand is set to
+ * nearest filtering before its first draw (nearestFloatTable): on the WebGL2 backend without
+ * OES_texture_float_linear a float texture with a linear filter is incomplete, and even its
+ * texel loads read black.
  */
 import { tsl } from './tsl.js';
-import type { Texture } from 'three/webgpu';
+import { FloatType, NearestFilter, type Texture } from 'three/webgpu';
 const { materialReference, uniformTexture } = tsl;
 import { textureBilinear, type TextureWrap } from './texture-bilinear.js';
 
@@ -95,6 +98,20 @@ function uniformType(v: unknown): string {
  * The nodes of a structure whose uniforms at build time are `uniforms` (their types, and the
  * textures the program is built with) and whose switches are `switches`.
  */
+/**
+ * A 32-bit float data texture set to nearest filtering (and marked for upload) if it was not:
+ * the tables filtered by hand, whose sampler's filter then plays no part. Render targets'
+ * textures are left alone.
+ */
+function nearestFloatTable(t: Texture): Texture {
+  if (t && t.type === FloatType && !t.isRenderTargetTexture && (t.magFilter !== NearestFilter || t.minFilter !== NearestFilter)) {
+    t.magFilter = NearestFilter;
+    t.minFilter = NearestFilter;
+    t.needsUpdate = true;
+  }
+  return t;
+}
+
 export function structureNodes(switches: StructureSwitches, uniforms: Record<string, { value: unknown }>, manualFilter: boolean): StructureNodes {
   const scalars = new Map<string, TslNode>();
   const textures = new Map<string, TslNode>();
@@ -121,7 +138,7 @@ export function structureNodes(switches: StructureSwitches, uniforms: Record<str
       }
       // every read of the shared binding takes the drawn material's texture before the draw
       const track = (n: TslNode) => n.onObjectUpdate(current(name));
-      if (manualFilter) return textureBilinear(base, uv, wrap, track);
+      if (manualFilter) return textureBilinear(base, uv, wrap, (n: TslNode) => n.onObjectUpdate((frame: { material: StructureUniformSource }) => nearestFloatTable(current(name)(frame))));
       return track(base.sample(uv).level(0));
     },
   };
