@@ -4,7 +4,11 @@
  * fixed time step from t = 0 so that the state at time T is always the same, and resampled
  * into the sphere's own (u, v) parametrisation as the bubble material's global texture
  * (R = h / LIVING_FILM_MAX_NM). Render-to-texture passes only: no CPU read-back except for
- * tests (readThickness).
+ * tests (readThickness). On a renderer that does not filter float textures
+ * (filtersFloatTextures: WebGL2 without OES_texture_float_linear) the cube targets are half
+ * float, h stored as the sum of two half floats (R + G, glsl/half-float-split.glsl: filterable,
+ * h to about 2⁻²² of it), and the global texture is float with nearest filtering (the materials
+ * filter it by hand there).
  */
 import * as THREE from 'three';
 import {
@@ -14,6 +18,7 @@ import {
 // the simulation's internals, shared with the core's CPU steps (not public)
 import { drainageCoefficient, swirlVortices, LIVING_FILM_DT_S, SWIRL_SIGMA } from '../core/flow/film-drainage.js';
 import { assembleShader } from './shader-assembly.js';
+import { filtersFloatTextures } from './gpu-textures.js';
 
 const VORTICES = 4;
 
@@ -32,19 +37,23 @@ export class LivingFilmSimulation {
   private current = 0;
   private steps = -1; // no state yet
   private dirty = true;
+  /** The cube targets hold h as two half floats (the renderer does not filter float textures). */
+  private readonly halfFloat: boolean;
 
   /** faceSize: cube face texels, 16 … 512 (default 64); equirect: global texture size (default 512 × 256). */
   constructor(private readonly renderer: THREE.WebGLRenderer, params: Partial<LivingFilmParams> = {}, o: { faceSize?: number; equirectWidth?: number; equirectHeight?: number } = {}) {
     this.params = checkLivingFilmParams(params);
     this.faceSize = checkInteger('faceSize', o.faceSize ?? 64, 16, 512);
-    const cubeOptions = { type: THREE.FloatType, format: THREE.RGBAFormat, minFilter: THREE.LinearFilter, magFilter: THREE.LinearFilter, generateMipmaps: false, depthBuffer: false } as const;
+    this.halfFloat = !filtersFloatTextures(renderer);
+    const cubeOptions = { type: this.halfFloat ? THREE.HalfFloatType : THREE.FloatType, format: THREE.RGBAFormat, minFilter: THREE.LinearFilter, magFilter: THREE.LinearFilter, generateMipmaps: false, depthBuffer: false } as const;
     this.targets = [new THREE.WebGLCubeRenderTarget(this.faceSize, cubeOptions), new THREE.WebGLCubeRenderTarget(this.faceSize, cubeOptions)];
     const w = checkInteger('equirectWidth', o.equirectWidth ?? 512, 16, 4096), h = checkInteger('equirectHeight', o.equirectHeight ?? 256, 8, 4096);
-    this.equirect = new THREE.WebGLRenderTarget(w, h, { type: THREE.FloatType, format: THREE.RGBAFormat, minFilter: THREE.LinearFilter, magFilter: THREE.LinearFilter, generateMipmaps: false, depthBuffer: false, wrapS: THREE.RepeatWrapping });
+    const globalFilter = this.halfFloat ? THREE.NearestFilter : THREE.LinearFilter;
+    this.equirect = new THREE.WebGLRenderTarget(w, h, { type: THREE.FloatType, format: THREE.RGBAFormat, minFilter: globalFilter, magFilter: globalFilter, generateMipmaps: false, depthBuffer: false, wrapS: THREE.RepeatWrapping });
     this.globalTexture = this.equirect.texture;
     const vertexShader = assembleShader('fullscreen.vert.glsl');
     this.stepMaterial = new THREE.ShaderMaterial({
-      defines: { LIVING_FILM_VORTICES: VORTICES },
+      defines: { LIVING_FILM_VORTICES: VORTICES, ...(this.halfFloat ? { HALF_FLOAT_SPLIT: '' } : {}) },
       uniforms: {
         uPrev: { value: null }, uFace: { value: 0 }, uInit: { value: 1 }, uDt: { value: LIVING_FILM_DT_S },
         uK: { value: drainageCoefficient(this.params) }, uEvap: { value: this.params.evaporationNmPerS }, uBlack: { value: this.params.blackFilmNm },
@@ -55,6 +64,7 @@ export class LivingFilmSimulation {
       vertexShader, fragmentShader: assembleShader('living-film-step.frag.glsl'), depthTest: false, depthWrite: false,
     });
     this.equirectMaterial = new THREE.ShaderMaterial({
+      defines: this.halfFloat ? { HALF_FLOAT_SPLIT: '' } : {},
       uniforms: { uFilm: { value: null }, uMaxNm: { value: LIVING_FILM_MAX_NM } },
       vertexShader, fragmentShader: assembleShader('living-film-equirect.frag.glsl'), depthTest: false, depthWrite: false,
     });
@@ -117,12 +127,14 @@ export class LivingFilmSimulation {
   readThickness(): { h: Float32Array; dir: Float32Array } {
     const n = this.faceSize, r = this.renderer;
     const h = new Float32Array(6 * n * n), dir = new Float32Array(6 * n * n * 3);
-    const px = new Float32Array(n * n * 4);
+    const px = this.halfFloat ? new Uint16Array(n * n * 4) : new Float32Array(n * n * 4);
+    // h = R (float targets) or R + G (two half floats)
+    const value = (x: number) => (this.halfFloat ? THREE.DataUtils.fromHalfFloat(x) : x);
     for (let face = 0; face < 6; face++) {
       r.readRenderTargetPixels(this.targets[this.current], 0, 0, n, n, px, face);
       for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
         const k = face * n * n + j * n + i;
-        h[k] = px[4 * (j * n + i)];
+        h[k] = this.halfFloat ? value(px[4 * (j * n + i)]) + value(px[4 * (j * n + i) + 1]) : px[4 * (j * n + i)];
         const sc = (2 * (i + 0.5)) / n - 1, tc = (2 * (j + 0.5)) / n - 1;
         const d = [[1, -tc, -sc], [-1, -tc, sc], [sc, 1, tc], [sc, -1, -tc], [sc, -tc, 1], [-sc, -tc, -1]][face];
         const l = Math.hypot(d[0], d[1], d[2]);

@@ -82,9 +82,10 @@ export class LivingFilmNodeSimulation {
   /**
    * renderer: a WebGPURenderer whose init() has resolved; params: the film's
    * (checkLivingFilmParams); o: the sizes (LivingFilmSize). Float targets. On a WebGPU device
-   * without 'float32-filterable' the cube targets are half float, h stored as the sum of two
-   * half floats (R + G, halfFloatSplit: filterable, h to about 2⁻²² of it); the global texture
-   * stays float (the node materials filter it by hand there).
+   * without float filtering ('float32-filterable' on WebGPU, OES_texture_float_linear on the
+   * WebGL2 backend) the cube targets are half float, h stored as the sum of two half floats
+   * (R + G, halfFloatSplit: filterable, h to about 2⁻²² of it); the global texture stays float,
+   * with nearest filtering (the node materials filter it by hand there).
    */
   constructor(private readonly renderer: THREE.WebGPURenderer, params: Partial<LivingFilmParams> = {}, o: LivingFilmSize = {}) {
     if (!(renderer as Partial<THREE.WebGPURenderer>)?.isWebGPURenderer) throw new ParameterError('renderer', 'must be a three/webgpu WebGPURenderer (LivingFilmSimulation from structural-color/three runs on WebGLRenderer)');
@@ -92,11 +93,16 @@ export class LivingFilmNodeSimulation {
     this.params = checkLivingFilmParams(params);
     this.faceSize = checkInteger('faceSize', o.faceSize ?? 64, 16, 512);
     const w = checkInteger('equirectWidth', o.equirectWidth ?? 512, 16, 4096), h = checkInteger('equirectHeight', o.equirectHeight ?? 256, 8, 4096);
-    const halfFloat = (renderer.backend as { isWebGPUBackend?: boolean }).isWebGPUBackend === true && !renderer.hasFeature('float32-filterable');
+    // float filtering: WebGPU's 'float32-filterable'; on the WebGL2 backend OES_texture_float_linear
+    const backend = renderer.backend as { isWebGPUBackend?: boolean; extensions?: { has(name: string): boolean } };
+    const floatFilterable = backend.isWebGPUBackend === true ? renderer.hasFeature('float32-filterable') : backend.extensions?.has('OES_texture_float_linear') === true;
+    const halfFloat = !floatFilterable;
     const options = { type: THREE.FloatType, format: THREE.RGBAFormat, minFilter: THREE.LinearFilter, magFilter: THREE.LinearFilter, generateMipmaps: false, depthBuffer: false } as const;
     const cubeOptions = { ...options, type: halfFloat ? THREE.HalfFloatType : THREE.FloatType };
     this.targets = [new THREE.CubeRenderTarget(this.faceSize, cubeOptions), new THREE.CubeRenderTarget(this.faceSize, cubeOptions)];
-    this.equirect = new THREE.RenderTarget(w, h, { ...options, wrapS: THREE.RepeatWrapping });
+    // read by hand where floats do not filter: nearest (a float texture with a linear filter is incomplete on WebGL2 there)
+    const globalFilter = floatFilterable ? THREE.LinearFilter : THREE.NearestFilter;
+    this.equirect = new THREE.RenderTarget(w, h, { ...options, minFilter: globalFilter, magFilter: globalFilter, wrapS: THREE.RepeatWrapping });
     this.globalTexture = this.equirect.texture;
 
     this.prevNode = cubeTexture(this.targets[0].texture);

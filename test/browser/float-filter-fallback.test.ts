@@ -31,6 +31,9 @@ const ROWS = [
   'physical shading: cd (physical gratings)',
 ];
 
+/** Half float against float: about 3× the measured 6.8e-3 nm, 1.4e-4 nm, 3.9e-6 and 3.9e-5. */
+const LIVING_LIMIT = { maxNm: 0.02, meanNm: 4.5e-4, global: 1.2e-5, render: 1.2e-4 } as const;
+
 let withExtension: HarnessSession, without: HarnessSession;
 before(async () => {
   [withExtension, without] = await Promise.all([session(), session()]);
@@ -79,4 +82,39 @@ test('without OES_texture_float_linear the node materials on the WebGL2 backend 
     assert.ok(maxDiff <= 1e-6, `${c}: the renders differ by up to ${maxDiff}`);
   }
   assert.deepEqual([withExtension.pageErrors, without.pageErrors], [[], []]);
+});
+
+test('without OES_texture_float_linear the living film steps in half float: its thickness and global texture at 30 s, and a bubble film on it', async (t) => {
+  const a = await call<{ h: number[]; global: number[]; halfFloatCube: boolean; errors: string[] }>(withExtension, 'livingFilmDump', 30);
+  const b = await call<{ h: number[]; global: number[]; halfFloatCube: boolean; errors: string[] }>(without, 'livingFilmDump', 30);
+  assert.deepEqual([a.errors, b.errors], [[], []]);
+  assert.deepEqual([a.halfFloatCube, b.halfFloatCube], [false, true]);
+  let maxNm = 0, sumNm = 0, sumH = 0, maxGlobal = 0;
+  for (let i = 0; i < a.h.length; i++) { const d = Math.abs(a.h[i] - b.h[i]); maxNm = Math.max(maxNm, d); sumNm += d; sumH += a.h[i]; }
+  for (let i = 0; i < a.global.length; i++) maxGlobal = Math.max(maxGlobal, Math.abs(a.global[i] - b.global[i]));
+  const meanNm = sumNm / a.h.length;
+  t.diagnostic(`living film at 30 s, half float against float: max |Δh| ${maxNm.toExponential(2)} nm, mean |Δh| ${meanNm.toExponential(2)} nm (mean h ${(sumH / a.h.length).toFixed(1)} nm); global texture max |Δ| ${maxGlobal.toExponential(2)}`);
+  assert.ok(sumH / a.h.length > 100, 'the film has a thickness');
+  assert.ok(maxNm <= LIVING_LIMIT.maxNm, `max |Δh| ${maxNm} nm`);
+  assert.ok(meanNm <= LIVING_LIMIT.meanNm, `mean |Δh| ${meanNm} nm`);
+  assert.ok(maxGlobal <= LIVING_LIMIT.global, `global texture max |Δ| ${maxGlobal}`);
+  // the film material reads the simulation's global texture (a float render target, nearest there)
+  const o = { material: 'color', livingFilmTimeS: 30, size: 48 };
+  const ra = await call<{ rgba: number[]; errors: string[] }>(withExtension, 'webgpuRender', 'paper-film', 'webgl', o);
+  const rb = await call<{ rgba: number[]; errors: string[] }>(without, 'webgpuRender', 'paper-film', 'webgl', o);
+  assert.deepEqual([ra.errors, rb.errors], [[], []]);
+  let maxDiff = 0, sum = 0;
+  for (let i = 0; i < ra.rgba.length; i++) { maxDiff = Math.max(maxDiff, Math.abs(ra.rgba[i] - rb.rgba[i])); sum += Math.abs(ra.rgba[i]); }
+  t.diagnostic(`a paper film on the living film at 30 s: max |Δrgba| ${maxDiff.toExponential(2)} (mean |rgba| ${(sum / ra.rgba.length).toFixed(4)})`);
+  assert.ok(maxDiff <= LIVING_LIMIT.render, `the renders differ by up to ${maxDiff}`);
+});
+
+test('without OES_texture_float_linear the node living film on the WebGL2 backend steps in half float, as LivingFilmSimulation', async (t) => {
+  const r = await call<{ maxDiffNm: number; meanDiffNm: number; meanNm: number; maxGlobalDiff: number }>(without, 'webgpuLivingFilmThickness', 'webgpu-webgl', 30);
+  t.diagnostic(`node living film (WebGL2 backend) against LivingFilmSimulation, both half float, at 30 s: max |Δh| ${r.maxDiffNm.toExponential(2)} nm, mean |Δh| ${r.meanDiffNm.toExponential(2)} nm (mean h ${r.meanNm.toFixed(1)} nm); global texture max |Δ| ${r.maxGlobalDiff.toExponential(2)}`);
+  assert.ok(r.meanNm > 100, 'the film has a thickness');
+  // about 3× the measured 2.4e-4 nm, 3.9e-7 nm and 2.4e-7: the same half-float steps on both
+  assert.ok(r.maxDiffNm <= 7.5e-4, `max |Δh| ${r.maxDiffNm} nm`);
+  assert.ok(r.meanDiffNm <= 1.2e-6, `mean |Δh| ${r.meanDiffNm} nm`);
+  assert.ok(r.maxGlobalDiff <= 7.5e-7, `global texture max |Δ| ${r.maxGlobalDiff}`);
 });

@@ -10,6 +10,7 @@ import * as THREE from 'three';
 import { renderContext } from '../../src/apps/harness/harness.js';
 import { CLIENT_BENCH_EXTRA_ROWS, CLIENT_BENCH_ROWS, clientBenchScene } from '../../src/apps/harness/client-bench.js';
 import { thicknessMapData } from '../../src/apps/scenes/common.js';
+import { LivingFilmSimulation } from '../../src/three/index.js';
 
 const EXTENSION = 'OES_texture_float_linear';
 
@@ -76,4 +77,23 @@ export function clientRowPixels(names: string[], size = 64): ClientRowPixels {
     thicknessTexture.dispose();
   }
   return { floatLinear: r.extensions.has(EXTENSION), rows, errors: ctx.errors.slice(before) };
+}
+
+/** The living film (LivingFilmSimulation, 32² faces, a 128 × 64 global texture) at time T (s): h of every cube texel (nm) and the global texture's R, rows bottom-up. */
+export function livingFilmDump(timeS: number): { h: number[]; global: number[]; halfFloatCube: boolean; errors: string[] } {
+  const c = renderContext(), r = c.renderer;
+  const before = c.errors.length;
+  const sim = new LivingFilmSimulation(r, {}, { faceSize: 32, equirectWidth: 128, equirectHeight: 64 });
+  try {
+    sim.advanceTo(timeS);
+    const { h } = sim.readThickness();
+    const target = (sim.globalTexture as THREE.Texture & { renderTarget: THREE.WebGLRenderTarget }).renderTarget;
+    const px = new Float32Array(128 * 64 * 4);
+    r.readRenderTargetPixels(target, 0, 0, 128, 64, px);
+    const global: number[] = [];
+    for (let i = 0; i < 128 * 64; i++) global.push(px[4 * i]);
+    return { h: Array.from(h), global, halfFloatCube: (sim as unknown as { halfFloat: boolean }).halfFloat, errors: c.errors.slice(before) };
+  } finally {
+    sim.dispose();
+  }
 }
