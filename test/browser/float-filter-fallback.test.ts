@@ -4,8 +4,9 @@
  * their float tables to nearest and filter them by hand (MANUAL_FILTER, glsl/table-sample.glsl),
  * and bind three.js's half-float PMREM instead of a float32 copy (mirror-environment.ts); the
  * node materials on WebGPURenderer's WebGL2 backend filter by hand there too, with the tables
- * set to nearest (webgpu/tsl/structure-nodes.ts). A page with the extension hidden before its
- * renderers draws as a page with it.
+ * set to nearest (webgpu/tsl/structure-nodes.ts); the living film steps in half float. A page
+ * with the extension hidden before its renderers draws the client-bench rows, the viewer's
+ * scenes and the node materials as a page with it.
  */
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -117,4 +118,21 @@ test('without OES_texture_float_linear the node living film on the WebGL2 backen
   assert.ok(r.maxDiffNm <= 7.5e-4, `max |Δh| ${r.maxDiffNm} nm`);
   assert.ok(r.meanDiffNm <= 1.2e-6, `mean |Δh| ${r.meanDiffNm} nm`);
   assert.ok(r.maxGlobalDiff <= 7.5e-7, `global texture max |Δ| ${r.maxGlobalDiff}`);
+});
+
+test('without OES_texture_float_linear every viewer scene renders as with it', async (t) => {
+  const { PNG } = await import('pngjs');
+  const scenes = ['soap-bubble', 'star-bubble', 'cd', 'dvd', 'bluray', 'morpho-wing', 'jewel-beetle', 'dielectric-mirror', 'oil-slick', 'anodized-titanium', 'holographic-foil', 'opal'];
+  for (const scene of scenes) {
+    const req = { scene, width: 64, height: 64 };
+    const ra = await call<{ pngBase64: string; errors: string[] }>(withExtension, 'render', req);
+    const rb = await call<{ pngBase64: string; errors: string[] }>(without, 'render', req);
+    assert.deepEqual([ra.errors, rb.errors], [[], []]);
+    const pa = PNG.sync.read(Buffer.from(ra.pngBase64, 'base64')).data, pb = PNG.sync.read(Buffer.from(rb.pngBase64, 'base64')).data;
+    let maxDiff = 0, differing = 0;
+    for (let i = 0; i < pa.length; i++) { const d = Math.abs(pa[i] - pb[i]); if (d) { differing++; maxDiff = Math.max(maxDiff, d); } }
+    t.diagnostic(`${scene}: max |Δ| ${maxDiff}/255 in ${differing} channels`);
+    // measured 0 in every scene
+    assert.ok(maxDiff <= 2 && differing <= 0.01 * pa.length, `${scene}: up to ${maxDiff}/255 in ${differing} channels`);
+  }
 });
