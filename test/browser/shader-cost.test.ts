@@ -88,13 +88,16 @@ test('GPU compilers: every row compiled; iridescence about twice plain physical;
   assert.equal(row('three-physical').maliG52_cycles_ratio_to_three_physical, 1);
   for (const [k, v] of [['Adreno', row('three-iridescence').adreno630_instructions_ratio_to_three_physical!], ['Mali', row('three-iridescence').maliG52_cycles_ratio_to_three_physical!]] as const)
     assert.ok(v >= 1.5 && v <= 2.5, `iridescence ${v}× plain physical on the ${k} (measured 1.95)`);
-  // Adreno: the per-light physical-shading film, measured 712 against iridescence's 1018 (0.70)
+  // Adreno: the per-light physical-shading film, measured 690 against iridescence's 1018 (0.68)
   const film = a('physical shading: film physical').instructions / a('three-iridescence').instructions;
   assert.ok(film <= 0.85, `physical-shading film ${film.toFixed(2)}× iridescence on the Adreno`);
-  // Mali: the default physical film (one lookup per pixel), measured 25.8 cycles against 40.4 (0.64), nothing spilled
+  // Mali: the default physical film (one lookup per pixel), measured 25.5 cycles against 40.4 (0.63), nothing spilled
   const mirror = m('physical shading: film physical, mirror value');
   assert.equal(mirror.spills, 0);
   assert.ok(mirror.cycles / m('three-iridescence').cycles <= 0.85, `default physical film ${mirror.cycles} Mali cycles against iridescence's ${m('three-iridescence').cycles}`);
+  // a grating's computed micro OPD texel is not encoded and decoded again (component-texel.glsl):
+  // the paper-model CD measured 618 Adreno instructions, 656 with the round trip
+  assert.ok(a('cd').instructions <= 635, `paper-model CD ${a('cd').instructions} Adreno instructions`);
   // the per-light film reads its table once per light, as in the SPIR-V counts (measured 6)
   assert.equal(a('film paper, per-light OPD').samples, row('film paper, per-light OPD').fragment.samples);
 });
