@@ -5,7 +5,8 @@
  */
 import * as THREE from 'three';
 import type { TextureData } from '../core/index.js';
-import { dataTexture3DOf, dataTextureOf } from './structure-textures.js';
+import type { ReflectanceSource, Structure } from './structure.js';
+import { dataTexture3DOf, dataTextureOf, sharedReflectanceFor } from './structure-textures.js';
 
 export { sharedReflectanceFor, sharedReflectanceData, spectralWeightsData, illuminantRatio, isIsotropic } from './structure-textures.js';
 
@@ -64,5 +65,37 @@ export function makeFloatTablesComplete(uniforms: Record<string, { value: unknow
     t.magFilter = THREE.NearestFilter;
     t.minFilter = THREE.NearestFilter;
     t.needsUpdate = true;
+  }
+}
+
+/** The default reflectance source narrowed to a width (fitReflectanceToRenderer), one function per width so that a structure sees the same source on every draw. */
+const narrowSources = new Map<number, ReflectanceSource>();
+const warnedTooWide = new WeakSet<Structure>();
+
+/**
+ * Fits a structure's reflectance texture to a renderer's MAX_TEXTURE_SIZE
+ * (renderer.capabilities.maxTextureSize; WebGL2 guarantees 2048, most GPUs give 8192 or more). A
+ * texture wider than it cannot be uploaded: three.js warns and the structure draws black. Where
+ * the structure reads the library's own paper table (the default source, sharedReflectanceFor:
+ * 6144 Δ samples), it is given the same table built with maxTextureSize samples instead
+ * (approximation: the same Δ range sampled more coarsely). A structure with a source or texture
+ * of its own that is too wide is left as it is, with one console error naming its width and the limit.
+ */
+export function fitReflectanceToRenderer(structure: Structure, renderer: THREE.WebGLRenderer): void {
+  const max = renderer.capabilities?.maxTextureSize;
+  if (!max) return;
+  const width = structure.reflectanceTexture.width;
+  if (width <= max) return;
+  const source = structure.reflectanceSource;
+  if (source === sharedReflectanceFor || (source && [...narrowSources.values()].includes(source))) {
+    let narrow = narrowSources.get(max);
+    if (!narrow) {
+      narrow = (illuminant: string) => sharedReflectanceFor(illuminant, max);
+      narrowSources.set(max, narrow);
+    }
+    structure.setReflectanceSource(narrow);
+  } else if (!warnedTooWide.has(structure)) {
+    warnedTooWide.add(structure);
+    console.error(`structural-color: the structure's reflectance texture is ${width} texels wide, more than this renderer's MAX_TEXTURE_SIZE of ${max}: it cannot be uploaded (give the structure a reflectance source of at most ${max} Δ samples)`);
   }
 }

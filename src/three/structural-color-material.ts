@@ -53,7 +53,7 @@ import { ReadThroughUniform } from './read-through-uniform.js';
 import type { MicroOpdTablesInput } from './texture-input.js';
 import { cubeFromCubeUV, isCubeUVEnvironment } from './cube-uv-environment.js';
 import { mirrorEnvironment } from './mirror-environment.js';
-import { filtersFloatTextures, makeFloatTablesComplete, max3DTextureSize } from './gpu-textures.js';
+import { filtersFloatTextures, fitReflectanceToRenderer, makeFloatTablesComplete, max3DTextureSize } from './gpu-textures.js';
 import {
   Structure, STRUCTURE_AXES, STRUCTURE_UNIFORM_NAMES,
   type IntensitySpec, type ReflectanceSource, type StructureAxis, type StructureComponent, type StructureDirection, type StructureOptions,
@@ -307,6 +307,7 @@ export class StructuralColorMaterial extends THREE.ShaderMaterial {
     if (typeof renderer?.getContext === 'function') {
       this._max3DSize = max3DTextureSize(renderer);
       this._manualFilter = !filtersFloatTextures(renderer);
+      fitReflectanceToRenderer(this._structure, renderer);
     }
     if (this._manualFilter) makeFloatTablesComplete(this._structure.uniforms);
     const env = this._envMap ?? (this._structure.transmissionPass ? null : scene?.environment ?? null);

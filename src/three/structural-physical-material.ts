@@ -59,7 +59,7 @@ import type { StructuralColorMaterial } from './structural-color-material.js';
 import { structureOf } from './structure-build.js';
 import { ReadThroughUniform } from './read-through-uniform.js';
 import { changeUniformName, readsReflectanceChange, Structure, STRUCTURE_DIRECTIONS, STRUCTURE_UNIFORM_NAMES, type StructureDirection } from './structure.js';
-import { filtersFloatTextures, makeFloatTablesComplete, max3DTextureSize } from './gpu-textures.js';
+import { filtersFloatTextures, fitReflectanceToRenderer, makeFloatTablesComplete, max3DTextureSize } from './gpu-textures.js';
 import { floatEnvironment, madeFloatEnvironment } from './mirror-environment.js';
 import { MIRRORED_STRUCTURE_PROPERTIES, mirrorStructureProperties } from './structure-properties.js';
 
@@ -432,6 +432,7 @@ export class StructuralPhysicalMaterial extends THREE.MeshPhysicalMaterial {
     if (typeof renderer?.getContext === 'function') {
       this._max3DSize = max3DTextureSize(renderer);
       this._manualFilter = !filtersFloatTextures(renderer);
+      fitReflectanceToRenderer(s, renderer);
       this._renderer = renderer;
     }
     if (this._manualFilter) makeFloatTablesComplete(s.uniforms);

@@ -10,7 +10,7 @@
  */
 import type * as THREE from 'three';
 import {
-  buildReflectanceTexture, CMF_XBAR, CMF_YBAR, CMF_ZBAR, illuminantToLinearSRGB, parseIlluminant,
+  buildReflectanceTexture, CMF_XBAR, DEFAULT_OPD_SAMPLES, CMF_YBAR, CMF_ZBAR, illuminantToLinearSRGB, parseIlluminant,
   SAMPLE_COUNT, WAVELENGTHS_NM, checkInteger, ParameterError, type Illuminant, type MicroOpdTables, type TextureData,
 } from '../core/index.js';
 
@@ -142,16 +142,23 @@ export function opdTableMeta(tex: TextureData): [number, number, number, number]
   return [Number(tex.meta.opdPerNmOffset), Number(tex.meta.opdPerNmRange), tex.width, tex.height];
 }
 
-let reflectanceCache: TextureData | null = null;
+const reflectanceBySamples = new Map<number, TextureData>();
 
 /**
- * The reflectance texture R(Δ, m) under E, built once per page (~0.7 s) and shared by every
- * material: light spectra are applied by the per-channel ratio (illuminantRatio), so it never
- * needs rebuilding when the light changes.
+ * The reflectance texture R(Δ, m) under E, built once per page and Δ sample count (~0.7 s at
+ * the default 6144) and shared by every material: light spectra are applied by the per-channel
+ * ratio (illuminantRatio), so it never needs rebuilding when the light changes.
+ * `opdSamples`: texels along Δ, 2 … 8192 (core buildReflectanceTexture); default
+ * DEFAULT_OPD_SAMPLES. Fewer samples (a renderer whose MAX_TEXTURE_SIZE is smaller,
+ * fitReflectanceToRenderer) cover the same Δ range more coarsely.
  */
-export function sharedReflectanceData(): TextureData {
-  if (!reflectanceCache) reflectanceCache = buildReflectanceTexture({ illuminant: 'E' });
-  return reflectanceCache;
+export function sharedReflectanceData(opdSamples: number = DEFAULT_OPD_SAMPLES): TextureData {
+  let t = reflectanceBySamples.get(opdSamples);
+  if (!t) {
+    t = buildReflectanceTexture({ illuminant: 'E', opdSamples });
+    reflectanceBySamples.set(opdSamples, t);
+  }
+  return t;
 }
 
 /** Lights whose R(Δ, m) stays cached (oldest dropped first). */
@@ -161,16 +168,18 @@ const reflectanceByLight = new Map<string, TextureData>();
  * The paper's reflectance texture R(Δ, m) built under a light spectrum (the 'exact' light path),
  * ~10 ms on first use per light, then cached for the last REFLECTANCE_LIGHT_CACHE
  * lights: switching back among them is free. 'E' is the shared texture above.
+ * `opdSamples`: texels along Δ, 2 … 8192; default DEFAULT_OPD_SAMPLES (as sharedReflectanceData).
  */
-export function sharedReflectanceFor(illuminant: string): TextureData {
+export function sharedReflectanceFor(illuminant: string, opdSamples: number = DEFAULT_OPD_SAMPLES): TextureData {
   const name = parseIlluminant(illuminant, 'illuminant').name;
-  if (name === 'E') return sharedReflectanceData();
-  let t = reflectanceByLight.get(name);
+  if (name === 'E') return sharedReflectanceData(opdSamples);
+  const key = `${name} ${opdSamples}`;
+  let t = reflectanceByLight.get(key);
   if (!t) {
-    t = buildReflectanceTexture({ illuminant: name });
+    t = buildReflectanceTexture({ illuminant: name, opdSamples });
     // a bounded cache: a dragged temperature slider makes a new light per step (3 MB each)
     if (reflectanceByLight.size >= REFLECTANCE_LIGHT_CACHE) reflectanceByLight.delete(reflectanceByLight.keys().next().value as string);
-    reflectanceByLight.set(name, t);
+    reflectanceByLight.set(key, t);
   }
   return t;
 }

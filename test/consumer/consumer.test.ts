@@ -70,9 +70,9 @@ test('the tarball ships dist/, bin/, README, LICENSE and types, and no sources, 
   const pageBytes = list.filter((f) => f.startsWith('package/dist/web/harness/')).reduce((n, f) => n + statSync(join(app, 'node_modules', 'structural-color', f.slice('package/'.length))).size, 0);
   assert.ok(pageBytes < 120_000, `harness page ${pageBytes} B (measured 76 kB)`);
   // a lean package: no copy of three.js, no test-only code (above); its size, bounded by the
-  // package's budget of 315 kB (docs/package.md; measured 314.4)
+  // package's budget of 315 kB (docs/package.md; measured 314.8)
   const kB = statSync(tarball).size / 1000;
-  assert.ok(kB <= 315, `tarball ${kB.toFixed(1)} kB (budget 315, measured 314.4)`);
+  assert.ok(kB <= 315, `tarball ${kB.toFixed(1)} kB (budget 315, measured 314.8)`);
   const pkg = JSON.parse(readFileSync(join(app, 'node_modules', 'structural-color', 'package.json'), 'utf8'));
   assert.ok(pkg.peerDependencies.three, 'three is a peer dependency');
   assert.equal(pkg.dependencies.three, undefined);

@@ -10,7 +10,7 @@ import * as THREE from 'three';
 import { renderContext } from '../../src/apps/harness/harness.js';
 import { CLIENT_BENCH_EXTRA_ROWS, CLIENT_BENCH_ROWS, clientBenchScene } from '../../src/apps/harness/client-bench.js';
 import { thicknessMapData } from '../../src/apps/scenes/common.js';
-import { LivingFilmSimulation } from '../../src/three/index.js';
+import { createThinFilmMaterial, LivingFilmSimulation, sharedReflectanceFor } from '../../src/three/index.js';
 
 const EXTENSION = 'OES_texture_float_linear';
 
@@ -96,4 +96,65 @@ export function livingFilmDump(timeS: number): { h: number[]; global: number[]; 
   } finally {
     sim.dispose();
   }
+}
+
+/** Makes every WebGL context made after it report MAX_TEXTURE_SIZE = size (a smaller GPU's limit); true once set. */
+export function limitMaxTextureSize(size: number): boolean {
+  for (const C of [WebGL2RenderingContext, WebGLRenderingContext]) {
+    const proto = C.prototype as unknown as { getParameter(p: number): unknown };
+    const original = proto.getParameter;
+    proto.getParameter = function (this: WebGLRenderingContext, p: number) { return p === 0x0d33 ? size : original.call(this, p); };
+  }
+  return true;
+}
+
+/** The widths of the reflectance textures the named client rows' structures read after one draw (the same scene as clientRowPixels). */
+export function clientRowReflectanceWidths(names: string[]): Record<string, number> {
+  const ctx = renderContext(), r = ctx.renderer;
+  const { scene, camera, mesh } = clientBenchScene(ctx);
+  const all = [...CLIENT_BENCH_ROWS, ...CLIENT_BENCH_EXTRA_ROWS];
+  const map = thicknessMapData('drainage');
+  const old = mesh.material;
+  const out: Record<string, number> = {};
+  try {
+    for (const name of names) {
+      const row = all.find((x) => x.name === name);
+      if (!row) throw new Error(`no client-bench row ${name}`);
+      const made = row.create({ ctx, thicknessMap: map, thicknessTexture: null as unknown as THREE.Texture });
+      mesh.material = made.material;
+      r.render(scene, camera);
+      out[name] = (made.material as THREE.Material & { structure: { reflectanceTexture: { width: number } } }).structure.reflectanceTexture.width;
+      if (made.owned) made.material.dispose();
+    }
+  } finally {
+    mesh.material = old;
+  }
+  return out;
+}
+
+/**
+ * A paper film whose structure has a reflectance source of its own, 6144 Δ samples wide, drawn
+ * twice on the page's renderer: the console errors fitReflectanceToRenderer wrote (caught here,
+ * not passed on) and the width the structure still reads.
+ */
+export function ownTooWideReflectance(): { errors: string[]; width: number } {
+  const ctx = renderContext(), r = ctx.renderer;
+  const { scene, camera, mesh } = clientBenchScene(ctx);
+  const material = createThinFilmMaterial({ amplitudes: 'paper' });
+  const own = (illuminant: string) => sharedReflectanceFor(illuminant, 6144);
+  material.structure.setReflectanceSource(own);
+  const old = mesh.material, consoleError = console.error;
+  const errors: string[] = [];
+  console.error = (...a: unknown[]) => { errors.push(a.map(String).join(' ')); };
+  try {
+    mesh.material = material;
+    r.render(scene, camera);
+    r.render(scene, camera);
+  } finally {
+    console.error = consoleError;
+    mesh.material = old;
+  }
+  const width = material.structure.reflectanceTexture.width;
+  material.dispose();
+  return { errors: errors.filter((e) => e.startsWith('structural-color:')), width };
 }
